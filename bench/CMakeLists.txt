@@ -1,9 +1,9 @@
 find_package(benchmark REQUIRED)
 
 add_executable(bench_clumped_mill bench_clumped_mill.cpp)
-target_link_libraries(bench_clumped_mill PRIVATE ribbonmill benchmark::benchmark)
+target_link_libraries(bench_clumped_mill PRIVATE ribbonmill_scenes benchmark::benchmark)
 ribbonmill_warnings(bench_clumped_mill)
 
 add_executable(bench_bend_test bench_bend_test.cpp)
-target_link_libraries(bench_bend_test PRIVATE ribbonmill benchmark::benchmark)
+target_link_libraries(bench_bend_test PRIVATE ribbonmill_scenes benchmark::benchmark)
 ribbonmill_warnings(bench_bend_test)

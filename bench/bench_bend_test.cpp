@@ -3,7 +3,7 @@
 // Run: build/bench/bench_bend_test --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
-#include "bend_test.hpp"
+#include "bend_test/bend_test.hpp"
 
 namespace {
 

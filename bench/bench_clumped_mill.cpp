@@ -5,8 +5,8 @@
 //   build/bench/bench_clumped_mill --benchmark_filter=Kept/50       # the full kept case (long)
 #include <benchmark/benchmark.h>
 
-#include "clumped_mill.hpp"
-#include "clumped_mill_run.hpp"
+#include "clumped_mill/clumped_mill.hpp"
+#include "clumped_mill/clumped_mill_run.hpp"
 
 namespace {
 

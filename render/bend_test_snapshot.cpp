@@ -2,8 +2,8 @@
 
 #include <btBulletDynamicsCommon.h>
 
-#include "bend_test.hpp"
-#include "bond.hpp"
+#include "bend_test/bend_test.hpp"
+#include "engine/bond.hpp"
 
 namespace rm {
 

@@ -3,7 +3,7 @@
 
 #include <Eigen/Geometry>
 
-#include "clumped_mill.hpp"
+#include "clumped_mill/clumped_mill.hpp"
 #include "scene_snapshot.hpp"
 
 namespace rm {

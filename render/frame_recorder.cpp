@@ -7,8 +7,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "config.hpp"
-#include "run_io.hpp"
+#include "core/config.hpp"
+#include "run/run_io.hpp"
 
 namespace rm {
 

@@ -3,7 +3,7 @@
 #include <cstdlib>
 #include <stdexcept>
 
-#include "config.hpp"
+#include "core/config.hpp"
 
 #ifndef RIBBONMILL_PYTHON
 #define RIBBONMILL_PYTHON "python3"

@@ -8,8 +8,8 @@
 #include <numbers>
 #include <sstream>
 
-#include "config.hpp"
-#include "run_io.hpp"
+#include "core/config.hpp"
+#include "run/run_io.hpp"
 
 namespace rm {
 

@@ -10,8 +10,8 @@ cd "$(dirname "$0")/.."
 scripts/install_deps.sh
 scripts/build.sh
 out=out/main
-./build/scenes/clumped_mill --out "$out/clumped_mill" --quiet --set render.plots=true "$@"
-./build/scenes/predict --from-paper --impact-summary "$out/clumped_mill/summary.json" \
+./build/bin/clumped_mill --out "$out/clumped_mill" --quiet --set render.plots=true "$@"
+./build/bin/predict --from-paper --impact-summary "$out/clumped_mill/summary.json" \
   --out "$out/predict"
 /usr/bin/python3 render/plot_predict.py "$out/predict"
 echo "main: outputs in $out/ (plots: $out/clumped_mill/plots/, $out/predict/*.png)"

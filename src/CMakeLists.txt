@@ -1,32 +1,33 @@
+# The library, by layer (each may include only its own layer and those listed before it):
+#   core/      parameters and config, random numbers, statistics, CSV tables
+#   run/       run plumbing: atomic output, progress and interrupts, the scene CLI, campaigns
+#   engine/    everything behind the Bullet boundary: the world, materials, bodies, contacts,
+#              bonds, the mill's geometry and the feeder
+#   pipeline/  the paper's prediction pipeline (sieving, shear sequences, residence time)
+# Scenes (scenes/<scene>/) build on these; the renderer (render/) observes the scenes.
 add_library(ribbonmill STATIC
-  clump.cpp
-  clump_collision.cpp
-  clumped_mill.cpp
-  campaign.cpp
-  clumped_mill_run.cpp
-  config.cpp
-  feeder.cpp
-  first_impact.cpp
-  kinematic_first_impact.cpp
-  materials.cpp
-  mill.cpp
-  physics_world.cpp
-  run_io.cpp
-  scene_cli.cpp
-  stats.cpp
-  trough_shape.cpp
-  csv_table.cpp
-  sieve.cpp
-  shearable.cpp
-  residence_time.cpp
-  stage_data.cpp
-  pipeline.cpp
-  fines_model.cpp
-  shear_sequence.cpp
-  bond.cpp
-  bonded_ribbon.cpp
-  bend_test.cpp
-  calibration.cpp
+  core/config.cpp
+  core/csv_table.cpp
+  core/stats.cpp
+  run/campaign.cpp
+  run/run_io.cpp
+  run/scene_cli.cpp
+  engine/bond.cpp
+  engine/bonded_ribbon.cpp
+  engine/clump.cpp
+  engine/clump_collision.cpp
+  engine/feeder.cpp
+  engine/materials.cpp
+  engine/mill.cpp
+  engine/physics_world.cpp
+  engine/trough_shape.cpp
+  pipeline/fines_model.cpp
+  pipeline/pipeline.cpp
+  pipeline/residence_time.cpp
+  pipeline/shear_sequence.cpp
+  pipeline/shearable.cpp
+  pipeline/sieve.cpp
+  pipeline/stage_data.cpp
 )
 target_include_directories(ribbonmill PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribbonmill PUBLIC Bullet::Bullet Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -5,7 +5,7 @@ include(GoogleTest)
 # Labels: "unit" (seconds each) and "validation" (physics against closed forms and the paper).
 function(ribbonmill_test name label)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE ribbonmill GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE ribbonmill_scenes GTest::gtest GTest::gtest_main)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   ribbonmill_warnings(${name})
   gtest_discover_tests(${name} PROPERTIES LABELS ${label} TIMEOUT 900 DISCOVERY_TIMEOUT 60)

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bend_test.hpp"
+#include "bend_test/bend_test.hpp"
 
 namespace rm {
 namespace {

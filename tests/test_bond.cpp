@@ -9,8 +9,8 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
-#include "bond.hpp"
-#include "physics_world.hpp"
+#include "engine/bond.hpp"
+#include "engine/physics_world.hpp"
 #include "world_health.hpp"
 
 namespace rm {

@@ -5,7 +5,7 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
-#include "clump.hpp"
+#include "engine/clump.hpp"
 
 namespace rm {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <gtest/gtest.h>
 
-#include "clumped_mill.hpp"
-#include "clumped_mill_run.hpp"
-#include "kinematic_first_impact.hpp"
+#include "clumped_mill/clumped_mill.hpp"
+#include "clumped_mill/clumped_mill_run.hpp"
+#include "clumped_mill/kinematic_first_impact.hpp"
 #include "world_health.hpp"
 
 namespace rm {

@@ -16,8 +16,8 @@
 
 #include <gtest/gtest.h>
 
-#include "clumped_mill.hpp"
-#include "clumped_mill_run.hpp"
+#include "clumped_mill/clumped_mill.hpp"
+#include "clumped_mill/clumped_mill_run.hpp"
 
 namespace rm {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include "clumped_mill.hpp"
-#include "config.hpp"
+#include "clumped_mill/clumped_mill.hpp"
+#include "core/config.hpp"
 #include "scratch_dir.hpp"
 
 namespace rm {

@@ -7,9 +7,9 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
-#include "first_impact.hpp"
-#include "mill.hpp"
-#include "physics_world.hpp"
+#include "clumped_mill/first_impact.hpp"
+#include "engine/mill.hpp"
+#include "engine/physics_world.hpp"
 #include "world_health.hpp"
 
 namespace rm {

@@ -9,9 +9,9 @@
 
 #include <gtest/gtest.h>
 
-#include "csv_table.hpp"
-#include "fines_model.hpp"
-#include "pipeline.hpp"
+#include "core/csv_table.hpp"
+#include "pipeline/fines_model.hpp"
+#include "pipeline/pipeline.hpp"
 #include "scratch_dir.hpp"
 
 namespace rm {

@@ -12,8 +12,8 @@
 
 #include <gtest/gtest.h>
 
-#include "csv_table.hpp"
-#include "pipeline.hpp"
+#include "core/csv_table.hpp"
+#include "pipeline/pipeline.hpp"
 #include "scratch_dir.hpp"
 
 namespace rm {

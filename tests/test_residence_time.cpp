@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "residence_time.hpp"
+#include "pipeline/residence_time.hpp"
 
 namespace rm {
 namespace {

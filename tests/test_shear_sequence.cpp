@@ -8,10 +8,10 @@
 
 #include <gtest/gtest.h>
 
-#include "csv_table.hpp"
-#include "pipeline.hpp"
+#include "core/csv_table.hpp"
+#include "pipeline/pipeline.hpp"
+#include "pipeline/shear_sequence.hpp"
 #include "scratch_dir.hpp"
-#include "shear_sequence.hpp"
 
 namespace rm {
 namespace {

@@ -6,8 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "shearable.hpp"
-#include "sieve.hpp"
+#include "pipeline/shearable.hpp"
+#include "pipeline/sieve.hpp"
 
 namespace rm {
 namespace {

@@ -7,7 +7,7 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
-#include "physics_world.hpp"
+#include "engine/physics_world.hpp"
 
 namespace rm::testing {
 

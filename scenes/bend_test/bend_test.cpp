@@ -1,0 +1,433 @@
+#include "bend_test/bend_test.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include <btBulletDynamicsCommon.h>
+#include <nlohmann/json.hpp>
+
+#include "core/config.hpp"
+#include "run/run_io.hpp"
+
+namespace rm {
+
+double BendTestSpec::autoTimeStep() const {
+  const BondSection s = bondSection(bond, ribbon.sphere_radius, 2 * ribbon.sphere_radius);
+  return time_step_factor * std::sqrt(ribbon.sphereMass() / s.k_normal);
+}
+
+void BendTestSpec::applyFormulaDefaults() {
+  // Paper 2.2 (sizes), Table 2 (densities), Tables 6/7 (the calibrated bonds).
+  if (formula == Formula::A) {
+    ribbon.sphere_radius = 0.9e-3;
+    ribbon.width = 20e-3;
+    ribbon.density = kFormulaADensity;
+    bond.youngs_modulus = 60e6;
+    bond.tensile_strength = 2.9e6;
+  } else {
+    ribbon.sphere_radius = 0.45e-3;
+    ribbon.width = 26e-3;
+    ribbon.density = kFormulaBDensity;
+    bond.youngs_modulus = 300e6;
+    bond.tensile_strength = 4.5e6;
+  }
+  ribbon.length = 50e-3;
+  bond.shear_strength = bond.compressive_strength = bond.tensile_strength;
+}
+
+void BendTestSpec::registerParams(ParamSet& p) {
+  p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
+           "ribbon formula; sets ribbon size and density and the paper's calibrated bond "
+           "(A: r 0.9 mm, 50 x 20 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, 50 x 26 mm, E 300 MPa, "
+           "4.5 MPa)");
+  p.then([this] { applyFormulaDefaults(); });
+  ribbon.registerParams(p, "ribbon");
+  bond.registerParams(p, "bond");
+  p.real("support.span", &support.span, "m", "distance between the support axes", 1e-3, 1.0);
+  p.real("support.radius", &support.radius, "m", "radius of the support cylinders", 1e-5, 0.05);
+  p.real("blade.thickness", &blade.thickness, "m", "blade face extent along the ribbon", 1e-5,
+         0.05);
+  p.real("blade.height", &blade.height, "m", "blade body height", 1e-4, 0.1);
+  p.real("blade.speed", &blade.speed, "m/s", "blade speed (down)", 1e-5, 10.0);
+  p.real("blade.start_gap", &blade.start_gap, "m", "blade clearance above the ribbon at t = 0", 0.0,
+         0.01);
+  contact.registerParams(p, "contact");
+  p.real("solver.time_step", &solver.time_step, "s",
+         "fixed time step; 0 = automatic (solver.time_step_factor * sqrt(m / k_n))", 0.0, 1e-3);
+  p.real("solver.time_step_factor", &time_step_factor, "-",
+         "automatic time step as a fraction of sqrt(sphere mass / bond k_n)", 0.01, 0.6);
+  p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
+  p.real("run.max_displacement", &max_displacement, "m",
+         "blade travel after touching at which the run ends", 1e-5, 0.05);
+  p.real("run.drop_fraction", &drop_fraction, "-",
+         "the run ends when bonds have broken and the force is below this fraction of the peak",
+         0.0, 1.0);
+  p.real("run.sample_interval", &sample_interval, "m", "blade travel per force sample", 1e-8, 1e-3);
+  p.real("run.frame_interval", &frame_interval, "m",
+         "blade travel per side-view frame (0: no frames)", 0.0, 0.05);
+  p.seed("run.seed", &seed, "seed of the bond strength draws");
+}
+
+const char* bendStatusName(BendStatus s) {
+  switch (s) {
+    case BendStatus::Running:
+      return "interrupted";
+    case BendStatus::Finished:
+      return "finished";
+    case BendStatus::Unstable:
+      return "unstable";
+  }
+  return "?";
+}
+
+BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
+  const double r = spec.ribbon.sphere_radius;
+  const double R = spec.support.radius;
+  const double half = 0.5 * spec.support.span;
+  if (spec.ribbon.spheresLong() * 2 * r < spec.support.span + 2 * r) {
+    throw std::invalid_argument("ribbon.length: the ribbon must be longer than support.span");
+  }
+  dt_ = spec.timeStep();
+  SolverSpec solver = spec.solver;
+  solver.time_step = dt_;
+  // Exact-AABB broadphase over a box holding the test (the default one pairs every two
+  // spheres of the ribbon; physics_world.hpp).
+  solver.broadphase_half_extent = std::max(0.1, spec.ribbon.length);
+  world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
+
+  // Supports: capsules along y (a capsule is a segment plus a radius, so contacts with
+  // spheres are exact; a btCylinderShape would carry Bullet's 4 cm default margin).
+  const double across = spec.ribbon.spheresWide() * 2 * r + 4e-3;
+  supportShape_ = std::make_unique<btCapsuleShape>(R, across);
+  BodyInfo steel;
+  steel.material = Material::Steel;
+  steel.kind = BodyKind::Other;
+  for (int k = 0; k < 2; ++k) {
+    steel.index = k;
+    supports_[k] = world_->addStatic(
+        supportShape_.get(),
+        btTransform(btQuaternion::getIdentity(), btVector3(k == 0 ? -half : half, 0, 0)), steel);
+  }
+
+  // The ribbon rests on the supports: its mid-plane at the lowest height where no sphere
+  // overlaps a support. With the grid centred, the supports fall between two sphere centres
+  // and only the inner one of each pair touches.
+  double z = R;  // at least clear of the supports' tops
+  for (const Eigen::Vector3d& c : BondedRibbon::gridCentres(spec.ribbon)) {
+    for (double xc : {-half, half}) {
+      const double dx = std::fabs(c.x() - xc);
+      if (dx < r + R) z = std::max(z, std::sqrt((r + R) * (r + R) - dx * dx));
+    }
+  }
+  ribbon_ = std::make_unique<BondedRibbon>(*world_, spec.ribbon, spec.bond,
+                                           Eigen::Vector3d(0, 0, z), spec.seed);
+
+  // Blade: a box whose bottom face (thickness along x) sits start_gap above the highest
+  // sphere surface under it. Bullet rounds a box's edges by its margin; a 2 um margin keeps
+  // the face flat to that (the default 4 cm margin is larger than the blade).
+  const double t2 = 0.5 * spec.blade.thickness;
+  bladeShape_ = std::make_unique<btBoxShape>(btVector3(t2, 0.5 * across, 0.5 * spec.blade.height));
+  bladeShape_->setMargin(std::min(2e-6, 0.5 * t2));
+  double top = -1e9;
+  for (const Eigen::Vector3d& c : BondedRibbon::gridCentres(spec.ribbon)) {
+    const double dx = std::max(0.0, std::fabs(c.x()) - t2);
+    if (dx < r) top = std::max(top, z + std::sqrt(r * r - dx * dx));
+  }
+  if (top < -1e8) top = z + r;
+  bladeStartZ_ = top + spec.blade.start_gap;
+  touchTravel_ = spec.blade.start_gap;
+  steel.index = 2;
+  blade_ =
+      world_->addKinematic(bladeShape_.get(),
+                           btTransform(btQuaternion::getIdentity(),
+                                       btVector3(0, 0, bladeStartZ_ + 0.5 * spec.blade.height)),
+                           steel);
+  nextSampleTravel_ = spec.sample_interval;
+}
+
+BendTestScene::~BendTestScene() {
+  ribbon_.reset();  // its bodies and bonds leave the world before the world goes
+}
+
+double BendTestScene::bladeBottom() const {
+  return bladeStartZ_ - spec_.blade.speed * time_;
+}
+
+double BendTestScene::displacement() const {
+  return spec_.blade.speed * time_ - touchTravel_;
+}
+
+double BendTestScene::effectiveHalfSpan() const {
+  return spanWeight_ > 0 ? spanMoment_ / spanWeight_ : 0.0;
+}
+
+void BendTestScene::moveBlade() {
+  const double zNext = bladeStartZ_ - spec_.blade.speed * (time_ + dt_);
+  PhysicsWorld::setKinematicPose(
+      blade_,
+      btTransform(btQuaternion::getIdentity(), btVector3(0, 0, zNext + 0.5 * spec_.blade.height)));
+}
+
+void BendTestScene::measureContacts() {
+  // Contact impulses of this step / dt. In a manifold, m_normalWorldOnB points from body 1 to
+  // body 0, and the normal and friction impulses are those applied to body 0.
+  bladeForce_ = supportForce_ = 0;
+  btDispatcher* dispatcher = world_->bullet().getDispatcher();
+  const bool intact = ribbon_->bonds().broken().empty();
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* man = dispatcher->getManifoldByIndexInternal(m);
+    const btCollisionObject* b0 = man->getBody0();
+    const btCollisionObject* b1 = man->getBody1();
+    const bool blade = b0 == blade_ || b1 == blade_;
+    const bool support =
+        b0 == supports_[0] || b1 == supports_[0] || b0 == supports_[1] || b1 == supports_[1];
+    if (!blade && !support) continue;
+    const bool steelIs0 = b0 == blade_ || b0 == supports_[0] || b0 == supports_[1];
+    const btCollisionObject* sphere = steelIs0 ? b1 : b0;
+    for (int p = 0; p < man->getNumContacts(); ++p) {
+      const btManifoldPoint& pt = man->getContactPoint(p);
+      btVector3 impulseOn0 = pt.m_normalWorldOnB * pt.m_appliedImpulse +
+                             pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                             pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
+      const btVector3 onSteel = steelIs0 ? impulseOn0 : -impulseOn0;
+      if (blade) {
+        bladeForce_ += onSteel.z() / dt_;
+      } else {
+        supportForce_ += -onSteel.z() / dt_;  // on the ribbon
+        if (intact && pt.m_appliedImpulse > 0) {
+          // The frictionless reaction's line passes through the sphere centre, so on the
+          // ribbon's mid-plane it acts at the centre's x.
+          spanWeight_ += pt.m_appliedImpulse;
+          spanMoment_ +=
+              pt.m_appliedImpulse * std::fabs(sphere->getWorldTransform().getOrigin().x());
+        }
+      }
+    }
+  }
+}
+
+void BendTestScene::sample() {
+  accForce_ += bladeForce_;
+  accSupport_ += supportForce_;
+  accDisp_ += displacement();
+  ++accCount_;
+  const double travel = spec_.blade.speed * time_;
+  if (travel < nextSampleTravel_) return;
+  nextSampleTravel_ += spec_.sample_interval;
+  ForceSample s;
+  s.time = time_;
+  s.displacement = accDisp_ / accCount_;
+  s.force = accForce_ / accCount_;
+  s.support_force = accSupport_ / accCount_;
+  s.bonds_broken = static_cast<int>(ribbon_->bonds().broken().size());
+  samples_.push_back(s);
+  accForce_ = accSupport_ = accDisp_ = 0;
+  accCount_ = 0;
+  peak_ = std::max(peak_, s.force);
+  checkEnd();
+}
+
+void BendTestScene::checkEnd() {
+  const ForceSample& s = samples_.back();
+  if (s.bonds_broken > 0 && s.force < spec_.drop_fraction * peak_) {
+    status_ = BendStatus::Finished;
+    statusMessage_ = "force dropped after breakage";
+  } else if (s.displacement > spec_.max_displacement) {
+    status_ = BendStatus::Finished;
+    statusMessage_ = "reached run.max_displacement";
+  }
+}
+
+void BendTestScene::checkHealth() {
+  for (int i = 0; i < ribbon_->sphereCount(); ++i) {
+    const btRigidBody* b = ribbon_->sphere(i);
+    const btVector3 p = b->getCenterOfMassPosition();
+    const btVector3 v = b->getLinearVelocity();
+    bool ok = true;
+    for (int k = 0; k < 3; ++k) ok = ok && std::isfinite(p[k]) && std::isfinite(v[k]);
+    ok = ok && std::fabs(p.x()) < 0.2 && std::fabs(p.y()) < 0.2 && p.z() > -0.2 && p.z() < 0.2;
+    if (!ok) {
+      status_ = BendStatus::Unstable;
+      statusMessage_ = "sphere " + std::to_string(i) +
+                       " has a non-finite state or left the test (time step too large?)";
+      return;
+    }
+  }
+}
+
+void BendTestScene::step() {
+  if (done()) return;
+  moveBlade();
+  world_->step();
+  time_ += dt_;
+  ++steps_;
+  ribbon_->bonds().checkBreakage(time_);
+  measureContacts();
+  sample();
+  if ((steps_ & 63) == 0 || done()) checkHealth();
+}
+
+double elasticSlope(const std::vector<ForceSample>& samples, double peak, double lo, double hi) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  int n = 0;
+  for (const ForceSample& s : samples) {
+    if (s.bonds_broken > 0) break;
+    if (s.force < lo * peak || s.force > hi * peak) continue;
+    sx += s.displacement;
+    sy += s.force;
+    sxx += s.displacement * s.displacement;
+    sxy += s.displacement * s.force;
+    ++n;
+  }
+  if (n < 3) return 0;
+  const double den = n * sxx - sx * sx;
+  return den > 0 ? (n * sxy - sx * sy) / den : 0.0;
+}
+
+BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& options) {
+  const std::clock_t cpuStart = std::clock();
+  BendTestScene scene(spec);
+  const double endTime =
+      (spec.max_displacement + spec.blade.start_gap) / spec.blade.speed;  // at most
+  Progress progress("bend_test", endTime, options.progress);
+  while (!scene.done()) {
+    if (options.stopOnInterrupt && interruptRequested()) break;
+    scene.step();
+    if (options.observer) options.observer(scene);
+    if ((scene.steps() & 1023) == 0) {
+      char buf[160];
+      const double f = scene.samples().empty() ? 0.0 : scene.samples().back().force;
+      std::snprintf(buf, sizeof buf, "d %.3f mm, F %.3f N (peak %.3f), %d bonds broken",
+                    1e3 * scene.displacement(), f, scene.peakForce(),
+                    static_cast<int>(scene.ribbon().bonds().broken().size()));
+      progress.update(scene.time(), buf);
+    }
+  }
+  BendTestResult r;
+  r.status = scene.status();
+  r.message = scene.statusMessage();
+  if (r.status == BendStatus::Running) r.message = "interrupted by a signal";
+  r.samples = scene.samples();
+  r.broken = scene.ribbon().bonds().broken();
+  for (const ForceSample& s : r.samples) {
+    if (s.force > r.peak_force) {
+      r.peak_force = s.force;
+      r.displacement_at_peak = s.displacement;
+    }
+    if (s.bonds_broken > 0 && r.first_break_displacement < 0) {
+      r.first_break_displacement = s.displacement;
+    }
+  }
+  r.elastic_slope = elasticSlope(r.samples, r.peak_force, 0.1, 0.5);
+  r.bonds_total = scene.ribbon().bonds().size();
+  r.fragments = scene.ribbon().fragmentCount();
+  r.spheres = scene.ribbon().sphereCount();
+  r.effective_span = 2 * scene.effectiveHalfSpan();
+  r.time_step = scene.dt();
+  r.steps = scene.steps();
+  r.wall_seconds = progress.wallSeconds();
+  r.cpu_seconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
+  r.sphere_steps_per_second =
+      r.wall_seconds > 0 ? static_cast<double>(r.steps) * r.spheres / r.wall_seconds : 0.0;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "%s, peak %.3f N", bendStatusName(r.status), r.peak_force);
+  progress.finish(scene.time(), buf);
+  return r;
+}
+
+double eulerBernoulliSlope(const BendTestSpec& spec, double span) {
+  const BondSection s =
+      bondSection(spec.bond, spec.ribbon.sphere_radius, 2 * spec.ribbon.sphere_radius);
+  const double I = spec.ribbon.spheresWide() * s.inertia;
+  return 48.0 * spec.bond.youngs_modulus * I / (span * span * span);
+}
+
+double beamEstimatePeak(const BendTestSpec& spec, double span) {
+  const double Rb = spec.bond.radius_multiplier * spec.ribbon.sphere_radius;
+  return spec.ribbon.spheresWide() * spec.bond.tensile_strength * std::numbers::pi * Rb * Rb * Rb /
+         span;
+}
+
+double paperSimulatedPeak(Formula f) {
+  return f == Formula::A ? 2.98 : 1.06;
+}
+double paperMeasuredMean(Formula f) {
+  return f == Formula::A ? 2.85 : 1.13;
+}
+
+std::string forceCsv(const std::vector<ForceSample>& samples) {
+  std::ostringstream out;
+  out << "time_s,displacement_m,force_N,support_force_N,bonds_broken\n";
+  char buf[200];
+  for (const ForceSample& s : samples) {
+    std::snprintf(buf, sizeof buf, "%.7f,%.9e,%.6e,%.6e,%d\n", s.time, s.displacement, s.force,
+                  s.support_force, s.bonds_broken);
+    out << buf;
+  }
+  return out.str();
+}
+
+std::string brokenBondsCsv(const std::vector<BrokenBond>& broken) {
+  std::ostringstream out;
+  out << "time_s,bond,sphere_a,sphere_b,mode,x_m,y_m,z_m,normal_N,shear_N,bending_Nm,"
+         "torsion_Nm,tensile_stress_Pa,shear_stress_Pa,compressive_stress_Pa\n";
+  char buf[400];
+  for (const BrokenBond& b : broken) {
+    std::snprintf(buf, sizeof buf,
+                  "%.7f,%d,%d,%d,%s,%.6e,%.6e,%.6e,%.5e,%.5e,%.5e,%.5e,%.5e,%.5e,%.5e\n", b.time,
+                  b.bond, b.a, b.b, breakModeName(b.mode), b.position.x(), b.position.y(),
+                  b.position.z(), b.load.normal, b.load.shear, b.load.bending, b.load.torsion,
+                  b.stress.tensile, b.stress.shear, b.stress.compressive);
+    out << buf;
+  }
+  return out.str();
+}
+
+nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResult& r) {
+  nlohmann::json j;
+  j["scene"] = "bend_test";
+  j["status"] = bendStatusName(r.status);
+  if (!r.message.empty()) j["status_message"] = r.message;
+  j["formula"] = spec.formula == Formula::A ? "A" : "B";
+  j["seed"] = spec.seed;
+  j["peak_force_N"] = r.peak_force;
+  j["displacement_at_peak_m"] = r.displacement_at_peak;
+  j["elastic_slope_N_per_m"] = r.elastic_slope;
+  j["first_break_displacement_m"] = r.first_break_displacement;
+  int modes[3] = {0, 0, 0};
+  for (const BrokenBond& b : r.broken) ++modes[static_cast<int>(b.mode)];
+  j["bonds_total"] = r.bonds_total;
+  j["bonds_broken"] = static_cast<int>(r.broken.size());
+  j["bonds_broken_by_mode"] = {
+      {"tension", modes[0]}, {"shear", modes[1]}, {"compression", modes[2]}};
+  j["fragments"] = r.fragments;
+  j["spheres"] = r.spheres;
+  j["spheres_long"] = spec.ribbon.spheresLong();
+  j["spheres_wide"] = spec.ribbon.spheresWide();
+  j["time_step_s"] = r.time_step;
+  j["steps"] = r.steps;
+  j["wall_s"] = r.wall_seconds;
+  j["sphere_steps_per_s"] = r.sphere_steps_per_second;
+  j["cpu_s"] = r.cpu_seconds;
+  j["sphere_steps_per_cpu_s"] =
+      r.cpu_seconds > 0 ? static_cast<double>(r.steps) * r.spheres / r.cpu_seconds : 0.0;
+  j["effective_span_m"] = r.effective_span;
+  j["reference"] = {
+      {"euler_bernoulli_slope_nominal_span_N_per_m", eulerBernoulliSlope(spec, spec.support.span)},
+      {"euler_bernoulli_slope_effective_span_N_per_m",
+       r.effective_span > 0 ? eulerBernoulliSlope(spec, r.effective_span) : 0.0},
+      {"beam_estimate_peak_nominal_span_N", beamEstimatePeak(spec, spec.support.span)},
+      {"beam_estimate_peak_effective_span_N",
+       r.effective_span > 0 ? beamEstimatePeak(spec, r.effective_span) : 0.0},
+      {"paper_simulated_peak_N", paperSimulatedPeak(spec.formula)},
+      {"paper_measured_mean_N", paperMeasuredMean(spec.formula)},
+      {"source", "SPEC Scene 2; paper Tables 5-7"}};
+  return j;
+}
+
+}  // namespace rm

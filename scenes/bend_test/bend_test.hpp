@@ -1,0 +1,196 @@
+// Scene 2: the three-point bend test of a bonded ribbon (paper 2.3, 3.2, Fig. 11, Table 5).
+//
+// The ribbon lies flat on two steel supports (cylinders across its width, `support.span`
+// apart, centre to centre). A steel blade, a box whose 0.5 mm thick face spans the whole
+// width, moves down at mid-span at a constant speed. The blade force is the sum of its
+// contact impulses / dt, averaged over each `run.sample_interval` of blade travel; the
+// breakage force is the peak of that curve before the sudden drop.
+//
+// World frame: x along the ribbon, y across it (the supports' and blade's long axis), z up;
+// the supports' axes at z = 0, x = +-span/2.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "clumped_mill/clumped_mill.hpp"  // Formula
+#include "engine/bond.hpp"
+#include "engine/bonded_ribbon.hpp"
+#include "engine/materials.hpp"
+#include "engine/physics_world.hpp"
+
+class btCapsuleShape;
+class btBoxShape;
+
+namespace rm {
+
+class ParamSet;
+
+struct BendSupportSpec {
+  double span = 25e-3;   // m, centre-to-centre distance of the support cylinders (paper 2.3)
+  double radius = 1e-3;  // m. Not stated in the paper; a 2 mm rod, as in the shared notes.
+};
+
+struct BladeSpec {
+  double thickness = 0.5e-3;  // m, the face's extent along the ribbon (paper 2.3)
+  double height = 5e-3;       // m, only needs to be a solid body
+  double speed = 0.02;        // m/s. The lab used 1e-4 m/s; 0.02 m/s is still quasi-static
+                              // (the ribbon's first bending period is ~6 ms, the loading to
+                              // the peak ~0.14 s): test_bend_test checks that halving it moves
+                              // the peak by under 5 % (measured -0.7 %). At 0.05 m/s the peak is
+                              // 1.9 % higher, at 0.1 m/s 7.5 % (README, Speed).
+  double start_gap = 20e-6;   // m, clearance between blade and ribbon at t = 0
+};
+
+struct BendTestSpec {
+  Formula formula = Formula::A;  // sets ribbon size, density and the paper's calibrated bond
+                                 // (A: r 0.9 mm, 50 x 20 mm, 4000 kg/m^3, E 60 MPa, 2.9 MPa;
+                                 //  B: r 0.45 mm, 50 x 26 mm, 7000 kg/m^3, E 300 MPa, 4.5 MPa)
+  BondedRibbonSpec ribbon;
+  BondSpec bond;
+  BendSupportSpec support;
+  BladeSpec blade;
+  InteractionSpec contact;         // Table 3; supports and blade are steel (ribbon_steel pair)
+  SolverSpec solver{0.0, 10};      // time_step 0: automatic, see autoTimeStep()
+  double time_step_factor = 0.2;   // -, automatic dt = factor * sqrt(m / k_n)
+  double max_displacement = 5e-3;  // m of blade travel after touching: the run ends here
+  double drop_fraction = 0.4;      // -, the run ends once bonds have broken and the force has
+                                   // fallen below this fraction of the peak (the sudden drop)
+  double sample_interval = 5e-6;   // m of blade travel per force sample (CSV row)
+  double frame_interval = 0.1e-3;  // m of blade travel per side-view frame (0: none)
+  std::uint64_t seed = 1;          // bond strength draws
+
+  // Stable explicit step for the bond springs: the stiffest mode of a bonded pair has
+  // omega ~ sqrt(7 k_t/m) (the shear spring at the contact point also turns the spheres),
+  // about 1.7 sqrt(k_n/m), and a sphere with four bonds sees up to about twice that; the
+  // explicit limit dt < 2/omega is then ~0.6 sqrt(m/k_n). 0.2 leaves a factor of three.
+  double autoTimeStep() const;
+  double timeStep() const { return solver.time_step > 0 ? solver.time_step : autoTimeStep(); }
+  void applyFormulaDefaults();
+  void registerParams(ParamSet& params);
+};
+
+struct ForceSample {
+  double time = 0;           // s, end of the sample
+  double displacement = 0;   // m, blade travel since touching (mean over the sample)
+  double force = 0;          // N, upward force of the ribbon on the blade (mean)
+  double support_force = 0;  // N, total upward force of the supports on the ribbon (mean)
+  int bonds_broken = 0;      // so far
+};
+
+enum class BendStatus { Running, Finished, Unstable };
+
+class BendTestScene {
+ public:
+  explicit BendTestScene(const BendTestSpec& spec);
+  ~BendTestScene();
+
+  // One fixed step: move blade -> Bullet step -> bond breakage -> contact forces -> sample ->
+  // end criteria -> health check.
+  void step();
+  bool done() const { return status_ != BendStatus::Running; }
+  BendStatus status() const { return status_; }
+  const std::string& statusMessage() const { return statusMessage_; }
+
+  double time() const { return time_; }
+  double dt() const { return dt_; }
+  long long steps() const { return steps_; }
+  double displacement() const;  // m, blade travel since touching
+  const std::vector<ForceSample>& samples() const { return samples_; }
+  const BondedRibbon& ribbon() const { return *ribbon_; }
+  const BendTestSpec& spec() const { return spec_; }
+  double peakForce() const { return peak_; }
+  // Impulse-weighted mean |x| of the centres of spheres touching a support, i.e. where the
+  // (frictionless) reactions act on the ribbon's mid-plane; 0 if none yet.
+  double effectiveHalfSpan() const;
+  double bladeBottom() const;  // m, z of the blade face
+  double supportTop() const { return spec_.support.radius; }
+
+ private:
+  void moveBlade();
+  void measureContacts();
+  void sample();
+  void checkEnd();
+  void checkHealth();
+
+  BendTestSpec spec_;
+  double dt_ = 0;
+  std::unique_ptr<btCapsuleShape> supportShape_;
+  std::unique_ptr<btBoxShape> bladeShape_;
+  std::unique_ptr<PhysicsWorld> world_;
+  std::unique_ptr<BondedRibbon> ribbon_;
+  btRigidBody* blade_ = nullptr;
+  btRigidBody* supports_[2] = {nullptr, nullptr};
+  double bladeStartZ_ = 0;  // m, blade face z at t = 0
+  double touchTravel_ = 0;  // m, blade travel at which it touches the ribbon (geometry)
+  double time_ = 0;
+  long long steps_ = 0;
+  // This step's contact forces.
+  double bladeForce_ = 0, supportForce_ = 0;
+  double spanWeight_ = 0, spanMoment_ = 0;  // accumulated over the test until first break
+  // Current sample's accumulators.
+  double accForce_ = 0, accSupport_ = 0, accDisp_ = 0;
+  int accCount_ = 0;
+  double nextSampleTravel_ = 0;
+  std::vector<ForceSample> samples_;
+  double peak_ = 0;
+  BendStatus status_ = BendStatus::Running;
+  std::string statusMessage_;
+};
+
+// The result of a whole test and what it is compared with.
+struct BendTestResult {
+  BendStatus status = BendStatus::Running;  // Running: interrupted
+  std::string message;
+  std::vector<ForceSample> samples;
+  std::vector<BrokenBond> broken;
+  double peak_force = 0;                 // N
+  double displacement_at_peak = 0;       // m
+  double elastic_slope = 0;              // N/m, fit over 10-50 % of the peak before any break
+  double first_break_displacement = -1;  // m (-1: none)
+  int bonds_total = 0;
+  int fragments = 0;
+  int spheres = 0;
+  double effective_span = 0;  // m
+  double time_step = 0;       // s
+  long long steps = 0;
+  double wall_seconds = 0;
+  double cpu_seconds = 0;              // process CPU time of the run (the machine may be shared)
+  double sphere_steps_per_second = 0;  // per wall second
+};
+
+struct BendRunOptions {
+  bool progress = true;
+  bool stopOnInterrupt = true;
+  // Called after every step (e.g. to write frames); may be empty.
+  std::function<void(const BendTestScene&)> observer;
+};
+
+BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& options);
+
+// Least-squares slope of force on displacement over samples with force in
+// [lo, hi] * peak, taken before the first broken bond. 0 if fewer than 3 samples qualify.
+double elasticSlope(const std::vector<ForceSample>& samples, double peak, double lo, double hi);
+
+// Closed forms the scene is compared with (SPEC Scene 2).
+// Euler-Bernoulli stiffness of the ribbon as a simply supported beam of span L with a
+// central load: 48 E I_total / L^3, I_total = n_w pi R_b^4 / 4 (one bond row per sphere row).
+double eulerBernoulliSlope(const BendTestSpec& spec, double span);
+// Beam estimate of the breaking load: F = n_w sigma pi R_b^3 / L.
+double beamEstimatePeak(const BendTestSpec& spec, double span);
+// The paper's simulated breakage force for its calibrated bonds (Tables 6/7): A 2.98 N,
+// B 1.06 N; and the measured means of Table 5: A 2.85 N, B 1.13 N.
+double paperSimulatedPeak(Formula f);
+double paperMeasuredMean(Formula f);
+
+std::string forceCsv(const std::vector<ForceSample>& samples);
+std::string brokenBondsCsv(const std::vector<BrokenBond>& broken);
+nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResult& r);
+const char* bendStatusName(BendStatus s);
+
+}  // namespace rm

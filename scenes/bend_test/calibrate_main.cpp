@@ -1,0 +1,59 @@
+// calibrate: bond strength (and optionally modulus) from a target bend-test breakage force
+// (paper 3.2-3.3, Tables 5-7).
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "bend_test/calibration.hpp"
+#include "calibration_plot.hpp"
+#include "core/config.hpp"
+#include "run/run_io.hpp"
+#include "run/scene_cli.hpp"
+
+int main(int argc, char** argv) {
+  rm::CalibrationSpec spec;
+  rm::SceneCommand cmd;
+  cmd.name = "calibrate";
+  cmd.description =
+      "Searches the bond strength (for each modulus in a list) until the simulated three-point "
+      "bend breakage force is within a tolerance of the target (paper 3.3, Tables 6/7).";
+  cmd.seedKey = "run.seed";
+  cmd.registerParams = [&spec](rm::ParamSet& p) { spec.registerParams(p); };
+  cmd.validate = [&spec] { rm::BendTestScene check(spec.bend); };
+  cmd.run = [&spec](const std::string& outDir, bool quiet) {
+    const rm::CalibrationResult r = rm::runCalibration(spec, !quiet);
+    const std::filesystem::path out(outDir);
+    rm::writeFileAtomic(out / "trials.csv", rm::trialsCsv(r));
+    rm::writeFileAtomic(out / "calibrated_bond.yaml", rm::chosenBondYaml(spec, r));
+    rm::writeFileAtomic(out / "summary.json", rm::calibrationSummaryJson(spec, r).dump(2) + "\n");
+    std::vector<rm::CalibrationPoint> pts;
+    std::vector<std::string> names;
+    double lastE = -1;
+    for (const auto& t : r.trials) {
+      if (t.youngs_modulus != lastE) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "E = %.0f MPa", t.youngs_modulus / 1e6);
+        names.push_back(buf);
+        lastE = t.youngs_modulus;
+      }
+      pts.push_back({t.strength, t.peak_force, static_cast<int>(names.size()) - 1});
+    }
+    rm::writeCalibrationPlot((out / "calibration.png").string(), pts, names, spec.target(),
+                             spec.tolerance);
+    std::printf("calibrate: target %.3f N +- %.0f %%, %zu trials\n", spec.target(),
+                100 * spec.tolerance, r.trials.size());
+    for (const auto& t : r.trials) {
+      std::printf("  %2d  E %8.3g Pa  strength %8.4g Pa  -> %.4f N  (%+.1f %%)%s\n", t.trial,
+                  t.youngs_modulus, t.strength, t.peak_force, 100 * t.relative_error,
+                  t.within ? "  within" : "");
+    }
+    if (r.chosen < 0 || !r.trials[r.chosen].within) {
+      std::cerr << "calibrate: no trial within tolerance; closest written\n";
+      return 4;
+    }
+    return 0;
+  };
+  return rm::runSceneMain(argc, argv, cmd);
+}

@@ -1,0 +1,63 @@
+// Calibration of the bond strength (and optionally the modulus) to a measured breakage force
+// (paper 3.2-3.3, Tables 5-7): for each modulus in a list, run bend tests and update the
+// strength until the simulated peak is within a tolerance of the target.
+//
+// The search uses that the peak force is proportional to the strength when the modulus is
+// fixed (the elastic response does not depend on it, and a bond breaks when its stress
+// reaches it: F = n_w sigma pi R_b^3 / L for a beam), so each trial rescales the strength by
+// target / peak; it converges in one or two trials and the table records every one.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "bend_test/bend_test.hpp"
+
+namespace rm {
+
+class ParamSet;
+
+struct CalibrationSpec {
+  BendTestSpec bend;           // the test (formula, ribbon, bond start values, ...)
+  double target_force = 0;     // N; 0: Table 5's mean for the formula (A 2.85, B 1.13)
+  double tolerance = 0.10;     // -, relative (the paper's criterion, 3.3)
+  int modulus_count = 1;       // -, moduli tried: bond.youngs_modulus * modulus_ratio^k
+  double modulus_ratio = 2.0;  // -
+  int max_trials = 6;          // - per modulus
+  int rows = 1;        // sphere rows of the strip simulated (0: the whole width); the force is
+                       // scaled by n_w / rows (every row is loaded alike; tests/test_bend_test.cpp)
+  int replicates = 0;  // - ribbons run with the chosen bond and different seeds (with
+                       // bond.strength_cov > 0) to compare the spread with Table 5
+
+  double target() const;
+  void registerParams(ParamSet& params);
+};
+
+struct CalibrationTrial {
+  int trial = 0;
+  double youngs_modulus = 0;  // Pa
+  double strength = 0;        // Pa
+  double peak_force = 0;      // N, for the whole ribbon width
+  double elastic_slope = 0;   // N/m, whole width
+  double relative_error = 0;  // (peak - target) / target
+  bool within = false;
+};
+
+struct CalibrationResult {
+  std::vector<CalibrationTrial> trials;
+  int chosen = -1;  // index into trials (the best within tolerance, else the closest)
+  std::vector<double> replicate_peaks;  // N
+  double wall_seconds = 0;
+};
+
+CalibrationResult runCalibration(const CalibrationSpec& spec, bool progress);
+
+std::string trialsCsv(const CalibrationResult& r);
+// The chosen bond as a YAML config fragment other scenes can include (keys bond.*).
+std::string chosenBondYaml(const CalibrationSpec& spec, const CalibrationResult& r);
+nlohmann::json calibrationSummaryJson(const CalibrationSpec& spec, const CalibrationResult& r);
+
+}  // namespace rm

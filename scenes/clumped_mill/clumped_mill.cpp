@@ -1,0 +1,230 @@
+#include "clumped_mill/clumped_mill.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include <btBulletDynamicsCommon.h>
+
+#include "core/config.hpp"
+#include "core/stats.hpp"
+
+namespace rm {
+
+void ClumpedMillSpec::registerParams(ParamSet& p) {
+  p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
+           "ribbon formula; sets ribbon.density to Table 2's value (A 4000, B 7000 kg/m^3)");
+  p.then([this] { ribbon.density = formula == Formula::A ? kFormulaADensity : kFormulaBDensity; });
+  p.real("ribbon.density", &ribbon.density, "kg/m^3", "ribbon density", 100.0, 30000.0);
+  p.real("ribbon.sphere_diameter", &ribbon.sphere_diameter, "m", "clump sphere diameter", 1e-4,
+         0.05);
+  p.integer("ribbon.spheres_wide", &ribbon.spheres_wide, "-", "spheres across the width", 1, 200);
+  p.integer("ribbon.spheres_long", &ribbon.spheres_long, "-",
+            "spheres along the length (28: 50.4 mm, 56: 100.8 mm)", 1, 400);
+  mill.registerParams(p, "mill");
+  feeder.registerParams(p, "feeder");
+  contact.registerParams(p, "contact");
+  p.real("solver.time_step", &solver.time_step, "s", "fixed time step", 1e-7, 1e-3);
+  p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
+  p.flag("solver.direct_clump_contacts", &solver.direct_clump_contacts,
+         "per-sphere clump-trough and clump-bar contacts (false: Bullet's generic compound "
+         "algorithm, same contacts, slower)");
+  p.choice("run.mode", &mode,
+           {{"kept", ImpactMode::Kept},
+            {"first_impact", ImpactMode::FirstImpact},
+            {"kinematic", ImpactMode::Kinematic}},
+           "kept: ribbons stay after their first impact (paper); first_impact: each is removed at "
+           "it; kinematic: no DEM, first contacts of free-falling ribbons computed exactly");
+  p.real("run.follow_time", &follow_time, "s",
+         "a ribbon with no contact this long after release is recorded as a miss", 0.01, 100.0);
+  p.real("run.escape_margin", &escape_margin, "m",
+         "a body this far outside the mill has escaped and the run is unstable", 1e-3, 10.0);
+  p.real("run.min_duration", &min_duration, "s",
+         "simulate at least this long, even after every first impact is recorded", 0.0, 1e5);
+  p.seed("run.seed", &seed, "seed of the release schedule (phase, heading, position)");
+}
+
+ClumpedMillSummary summarize(const std::vector<FirstImpact>& impacts) {
+  ClumpedMillSummary s;
+  std::vector<double> top, bottom;
+  for (const auto& r : impacts) {
+    ++s.n_released;
+    if (!r.hit) {
+      ++s.n_missed;
+      continue;
+    }
+    ++s.n_hit;
+    (r.zone == Zone::Top ? top : bottom).push_back(r.speed);
+    switch (r.partner) {
+      case Partner::Bar:
+        ++s.n_bar;
+        break;
+      case Partner::Trough:
+        ++s.n_trough;
+        break;
+      case Partner::EndWall:
+      case Partner::SideWall:
+        ++s.n_wall;
+        break;
+      case Partner::Ribbon:
+        ++s.n_ribbon;
+        break;
+      case Partner::None:
+        break;
+    }
+  }
+  s.n_top = static_cast<int>(top.size());
+  s.n_bottom = static_cast<int>(bottom.size());
+  const Proportion p = proportion(s.n_top, s.n_hit);
+  s.top_fraction = p.value;
+  s.top_fraction_se = p.standard_error;
+  s.mean_top_speed = mean(top);
+  s.sd_top_speed = sampleSd(top);
+  s.mean_bottom_speed = mean(bottom);
+  s.sd_bottom_speed = sampleSd(bottom);
+  return s;
+}
+
+ClumpedMillScene::ClumpedMillScene(const ClumpedMillSpec& spec) : spec_(spec) {
+  clump_ = std::make_unique<ClumpTemplate>(spec.ribbon);
+  world_ = std::make_unique<PhysicsWorld>(spec.contact, spec.solver);
+  mill_ = std::make_unique<Mill>(spec.mill, *world_, 0.0);
+  releases_ = planReleases(spec.feeder, spec.mill, spec.ribbon, spec.seed);
+  awaitingImpact_.assign(releases_.size(), 0);
+  impacts_.reserve(releases_.size());
+  endTime_ = std::max(spec.min_duration,
+                      releases_.empty() ? 0.0 : releases_.back().time + spec.follow_time);
+}
+
+ClumpedMillScene::~ClumpedMillScene() {
+  for (auto& l : live_) world_->removeBody(l.body);
+}
+
+void ClumpedMillScene::releaseDueRibbons() {
+  // A ribbon due within this step is created at the step's start, where it is at its release
+  // pose; the record keeps the actual creation time (at most one step after the plan).
+  const double dt = world_->timeStep();
+  while (nextRelease_ < releases_.size() && releases_[nextRelease_].time < time_ + 0.5 * dt) {
+    RibbonRelease& r = releases_[nextRelease_++];
+    r.time = time_;
+    const MassProperties& mp = clump_->massProperties();
+    const Eigen::Matrix3d worldFromBody = r.orientation * clump_->ribbonFromBody();
+    const Eigen::Vector3d com = r.centre + r.orientation * mp.centre;
+    const Eigen::Quaterniond q(worldFromBody);
+    btTransform pose;
+    pose.setOrigin(btVector3(com.x(), com.y(), com.z()));
+    pose.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
+    const Eigen::Vector3d I = mp.principal_moments;
+    btRigidBody* body =
+        world_->addDynamic(clump_->shape(), mp.mass, btVector3(I.x(), I.y(), I.z()), pose,
+                           BodyInfo{nullptr, Material::Ribbon, BodyKind::Ribbon, r.index,
+                                    0.5 * spec_.ribbon.sphere_diameter});
+    body->setLinearVelocity(btVector3(r.velocity.x(), r.velocity.y(), r.velocity.z()));
+    live_.push_back(Live{r.index, body});
+    awaitingImpact_[r.index] = 1;
+    FirstImpact rec;
+    rec.ribbon = r.index;
+    rec.release_time = r.time;
+    rec.release_y = r.centre.y();
+    rec.yaw_deg = r.yaw_deg;
+    impacts_.push_back(rec);
+  }
+}
+
+void ClumpedMillScene::probeFirstImpacts(const std::vector<Eigen::Vector3d>& preStepVelocity) {
+  // The velocity "just before the contact" is the one the ribbon had entering this step:
+  // contacts are generated at touching (no speculative margin, see physics_world.cpp), so the
+  // step that first applies a contact impulse starts from the free-fall velocity.
+  const auto hits = scanRibbonContacts(*world_->bullet().getDispatcher(), awaitingImpact_);
+  for (const auto& h : hits) {
+    FirstImpact& rec = impacts_[h.ribbon];
+    rec.hit = true;
+    rec.time = time_;
+    rec.partner = h.partner;
+    rec.partner_index = h.partner_index;
+    rec.point = h.point;
+    rec.zone = h.point.z() > 0.0 ? Zone::Top : Zone::Bottom;
+    for (std::size_t k = 0; k < live_.size(); ++k) {
+      if (live_[k].id == h.ribbon) rec.velocity = preStepVelocity[k];
+    }
+    rec.speed = rec.velocity.norm();
+    rec.partner_speed = h.partner_velocity.norm();
+    awaitingImpact_[h.ribbon] = 0;
+  }
+}
+
+void ClumpedMillScene::retireRibbons() {
+  for (auto& l : live_) {
+    const int id = l.id;
+    if (awaitingImpact_[id] && time_ - impacts_[id].release_time > spec_.follow_time) {
+      awaitingImpact_[id] = 0;  // a miss: recorded with hit = false
+    }
+    const bool remove = spec_.mode == ImpactMode::FirstImpact && !awaitingImpact_[id];
+    if (remove) {
+      world_->removeBody(l.body);
+      l.body = nullptr;
+    }
+  }
+  std::erase_if(live_, [](const Live& l) { return l.body == nullptr; });
+}
+
+void ClumpedMillScene::checkHealth() {
+  const double R = spec_.mill.troughRadius();
+  const double halfL = 0.5 * spec_.mill.length();
+  const double m = spec_.escape_margin;
+  for (const auto& l : live_) {
+    const btVector3 p = l.body->getCenterOfMassPosition();
+    const btVector3 v = l.body->getLinearVelocity();
+    const bool finite = std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()) &&
+                        std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+    const bool inside = std::abs(p.x()) < halfL + m && std::abs(p.y()) < R + m && p.z() > -R - m &&
+                        p.z() < 2.0 * R + 0.5;
+    if (!finite || !inside) {
+      std::ostringstream msg;
+      msg << "ribbon " << l.id << (finite ? " escaped the mill" : " has a non-finite state")
+          << " at t = " << time_ << " s, centre (" << p.x() << ", " << p.y() << ", " << p.z()
+          << ") m";
+      status_ = RunStatus::Unstable;
+      statusMessage_ = msg.str();
+      return;
+    }
+  }
+}
+
+bool ClumpedMillScene::skipIdleTime() {
+  if (spec_.mode != ImpactMode::FirstImpact || !live_.empty() || done()) return false;
+  if (nextRelease_ >= releases_.size()) return false;
+  const double next = releases_[nextRelease_].time;
+  if (next <= time_) return false;
+  time_ = next;
+  mill_->placeBars(time_, world_->timeStep());
+  return true;
+}
+
+void ClumpedMillScene::step() {
+  if (done()) return;
+  const double dt = world_->timeStep();
+  releaseDueRibbons();
+  mill_->driveBars(time_);
+
+  std::vector<Eigen::Vector3d> preStepVelocity(live_.size());
+  for (std::size_t k = 0; k < live_.size(); ++k) {
+    const btVector3 v = live_[k].body->getLinearVelocity();
+    preStepVelocity[k] = Eigen::Vector3d(v.x(), v.y(), v.z());
+  }
+  world_->step();
+  time_ += dt;
+  ++steps_;
+  sphereSteps_ += static_cast<long long>(live_.size()) * clump_->bodyFrameCentres().size();
+
+  probeFirstImpacts(preStepVelocity);
+  retireRibbons();
+  checkHealth();
+  if (status_ == RunStatus::Running && nextRelease_ >= releases_.size()) {
+    const bool waiting =
+        std::any_of(awaitingImpact_.begin(), awaitingImpact_.end(), [](char c) { return c != 0; });
+    if (!waiting && time_ >= spec_.min_duration) status_ = RunStatus::Finished;
+  }
+}
+
+}  // namespace rm

@@ -1,0 +1,128 @@
+#include "clumped_mill/clumped_mill_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+#include "clumped_mill/kinematic_first_impact.hpp"
+#include "run/run_io.hpp"
+
+namespace rm {
+
+const char* statusName(RunStatus s) {
+  switch (s) {
+    case RunStatus::Running:
+      return "interrupted";
+    case RunStatus::Finished:
+      return "finished";
+    case RunStatus::Unstable:
+      return "unstable";
+  }
+  return "?";
+}
+
+namespace {
+ClumpedMillResult runKinematic(const ClumpedMillSpec& spec) {
+  const auto start = std::chrono::steady_clock::now();
+  KinematicOptions ko;
+  ko.follow_time = spec.follow_time;
+  ClumpedMillResult r;
+  r.impacts = kinematicFirstImpacts(
+      spec.mill, spec.ribbon, planReleases(spec.feeder, spec.mill, spec.ribbon, spec.seed), ko);
+  r.status = RunStatus::Finished;
+  r.summary = summarize(r.impacts);
+  for (const auto& i : r.impacts) r.simulated_time = std::max(r.simulated_time, i.time);
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return r;
+}
+}  // namespace
+
+ClumpedMillResult runClumpedMill(const ClumpedMillSpec& spec, const RunOptions& options) {
+  if (spec.mode == ImpactMode::Kinematic) return runKinematic(spec);
+  ClumpedMillScene scene(spec);
+  Progress progress("clumped_mill", scene.endTime(), options.progress);
+  if (options.observer) options.observer(scene);
+  while (!scene.done()) {
+    if (options.stopOnInterrupt && interruptRequested()) break;
+    scene.skipIdleTime();
+    scene.step();
+    if (options.observer) options.observer(scene);
+    if ((scene.steps() & 255) == 0) {
+      int hit = 0;
+      for (const auto& r : scene.impacts()) hit += r.hit ? 1 : 0;
+      progress.update(scene.time(), std::to_string(hit) + "/" +
+                                        std::to_string(spec.feeder.ribbon_count) +
+                                        " first impacts, " + std::to_string(scene.liveRibbons()) +
+                                        " ribbons in the mill");
+    }
+  }
+  ClumpedMillResult r;
+  r.status = scene.status();
+  r.message = scene.statusMessage();
+  if (r.status == RunStatus::Running) r.message = "interrupted by a signal";
+  r.impacts = scene.impacts();
+  r.summary = summarize(r.impacts);
+  r.simulated_time = scene.time();
+  r.wall_seconds = progress.wallSeconds();
+  r.steps = scene.steps();
+  r.sphere_steps = scene.sphereSteps();
+  progress.finish(scene.time(), std::string(statusName(r.status)));
+  return r;
+}
+
+std::string impactsCsv(const std::vector<FirstImpact>& impacts) {
+  std::ostringstream out;
+  out << "ribbon,release_time_s,release_y_m,yaw_deg,hit,time_s,partner,partner_index,zone,"
+         "x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,speed_m_s,partner_surface_speed_m_s\n";
+  char buf[512];
+  for (const auto& r : impacts) {
+    std::snprintf(buf, sizeof buf,
+                  "%d,%.6f,%.6f,%.3f,%d,%.6f,%s,%d,%s,%.6f,%.6f,%.6f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
+                  r.ribbon, r.release_time, r.release_y, r.yaw_deg, r.hit ? 1 : 0, r.time,
+                  partnerName(r.partner), r.partner_index, r.hit ? zoneName(r.zone) : "none",
+                  r.point.x(), r.point.y(), r.point.z(), r.velocity.x(), r.velocity.y(),
+                  r.velocity.z(), r.speed, r.partner_speed);
+    out << buf;
+  }
+  return out.str();
+}
+
+nlohmann::json clumpedMillSummaryJson(const ClumpedMillSpec& spec, const ClumpedMillResult& r) {
+  const ClumpedMillSummary& s = r.summary;
+  nlohmann::json j;
+  j["scene"] = "clumped_mill";
+  j["status"] = statusName(r.status);
+  if (!r.message.empty()) j["status_message"] = r.message;
+  j["mode"] = spec.mode == ImpactMode::Kept          ? "kept"
+              : spec.mode == ImpactMode::FirstImpact ? "first_impact"
+                                                     : "kinematic";
+  j["seed"] = spec.seed;
+  j["time_step_s"] = spec.solver.time_step;
+  j["steps"] = r.steps;
+  j["simulated_time_s"] = r.simulated_time;
+  j["wall_s"] = r.wall_seconds;
+  j["sphere_steps"] = r.sphere_steps;
+  j["sphere_steps_per_s"] = r.wall_seconds > 0 ? r.sphere_steps / r.wall_seconds : 0.0;
+  j["n_released"] = s.n_released;
+  j["n_hit"] = s.n_hit;
+  j["n_missed"] = s.n_missed;
+  j["n_top"] = s.n_top;
+  j["n_bottom"] = s.n_bottom;
+  j["top_fraction"] = s.top_fraction;
+  j["top_fraction_se"] = s.top_fraction_se;
+  j["mean_top_speed_m_s"] = s.mean_top_speed;
+  j["sd_top_speed_m_s"] = s.sd_top_speed;
+  j["mean_bottom_speed_m_s"] = s.mean_bottom_speed;
+  j["sd_bottom_speed_m_s"] = s.sd_bottom_speed;
+  j["first_partner_counts"] = {
+      {"bar", s.n_bar}, {"trough", s.n_trough}, {"wall", s.n_wall}, {"ribbon", s.n_ribbon}};
+  j["bar_speed_m_s"] = spec.mill.barSpeed();
+  j["paper_average_over_8_cases"] = {{"top_fraction", 0.30},
+                                     {"mean_top_speed_m_s", 2.54},
+                                     {"mean_bottom_speed_m_s", 4.0},
+                                     {"source", "Figs 9-10 and section 3.1"}};
+  return j;
+}
+
+}  // namespace rm

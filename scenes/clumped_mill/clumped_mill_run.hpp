@@ -1,0 +1,40 @@
+// Running the clumped-mill scene to completion and writing its outputs.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "clumped_mill/clumped_mill.hpp"
+
+namespace rm {
+
+struct RunOptions {
+  bool progress = true;  // progress lines on stderr
+  bool stopOnInterrupt = true;
+  // Called with the scene once before the first step and after every step; it may only read
+  // the scene (rendering, VTK output), so a run with or without it gives the same numbers.
+  std::function<void(const ClumpedMillScene&)> observer;
+};
+
+struct ClumpedMillResult {
+  RunStatus status = RunStatus::Running;  // Running here means interrupted
+  std::string message;
+  std::vector<FirstImpact> impacts;
+  ClumpedMillSummary summary;
+  double simulated_time = 0;  // s
+  double wall_seconds = 0;    // s
+  long long steps = 0;
+  long long sphere_steps = 0;
+};
+
+// Runs the scene until it finishes, goes unstable or is interrupted.
+ClumpedMillResult runClumpedMill(const ClumpedMillSpec& spec, const RunOptions& options);
+
+std::string impactsCsv(const std::vector<FirstImpact>& impacts);
+nlohmann::json clumpedMillSummaryJson(const ClumpedMillSpec& spec, const ClumpedMillResult& r);
+const char* statusName(RunStatus s);
+
+}  // namespace rm

@@ -1,0 +1,30 @@
+#include "core/stats.hpp"
+
+#include <cmath>
+
+namespace rm {
+
+double mean(const std::vector<double>& x) {
+  if (x.empty()) return 0.0;
+  double s = 0;
+  for (double v : x) s += v;
+  return s / static_cast<double>(x.size());
+}
+
+double sampleSd(const std::vector<double>& x) {
+  if (x.size() < 2) return 0.0;
+  const double m = mean(x);
+  double s = 0;
+  for (double v : x) s += (v - m) * (v - m);
+  return std::sqrt(s / static_cast<double>(x.size() - 1));
+}
+
+Proportion proportion(int k, int n) {
+  Proportion p;
+  if (n <= 0) return p;
+  p.value = static_cast<double>(k) / n;
+  p.standard_error = std::sqrt(p.value * (1.0 - p.value) / n);
+  return p;
+}
+
+}  // namespace rm

@@ -1,0 +1,318 @@
+#include "engine/bond.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <numeric>
+#include <stdexcept>
+
+#include <BulletDynamics/ConstraintSolver/btGeneric6DofSpring2Constraint.h>
+#include <btBulletDynamicsCommon.h>
+
+#include "core/config.hpp"
+#include "core/random.hpp"
+#include "engine/physics_world.hpp"
+
+namespace rm {
+namespace {
+
+// Bullet's six-spring constraint with access to its flags. With
+// BT_6DOF_FLAGS_USE_INFINITE_ERROR a spring row asks for an infinite relative velocity and
+// its impulse is clamped to the spring-damper impulse (k x + c v) dt, so the row delivers
+// exactly that impulse whatever the other rows do: an explicit spring-damper, solved with
+// the contacts. Without the flag the row aims at a finite velocity and is only bounded by
+// that impulse, so within the bound it holds the relative velocity like a rigid joint.
+class BondConstraint : public btGeneric6DofSpring2Constraint {
+ public:
+  using btGeneric6DofSpring2Constraint::btGeneric6DofSpring2Constraint;
+  void setExactSprings(bool on) {
+    if (on) {
+      m_flags |= BT_6DOF_FLAGS_USE_INFINITE_ERROR;
+    } else {
+      m_flags &= ~BT_6DOF_FLAGS_USE_INFINITE_ERROR;
+    }
+  }
+};
+
+Eigen::Vector3d toEigen(const btVector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+
+// Any right-handed basis with x along n.
+btMatrix3x3 basisAlong(const btVector3& n) {
+  btVector3 helper = std::fabs(n.z()) < 0.9 ? btVector3(0, 0, 1) : btVector3(1, 0, 0);
+  btVector3 y = helper.cross(n).normalized();
+  btVector3 z = n.cross(y);
+  return btMatrix3x3(n.x(), y.x(), z.x(), n.y(), y.y(), z.y(), n.z(), y.z(), z.z());
+}
+
+double standardNormal(Rng& rng) {
+  // Box-Muller from our portable uniform draws (std distributions differ between libraries).
+  const double u1 = 1.0 - rng.uniform();  // (0, 1]
+  const double u2 = rng.uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
+}
+
+// Mass (or moment of inertia) of a body along a direction as seen by a relative motion with
+// another: the reduced value, or the free body's own if the other is fixed.
+double reduced(double invA, double invB) {
+  return 1.0 / (invA + invB);
+}
+
+}  // namespace
+
+void BondSpec::registerParams(ParamSet& p, const std::string& prefix) {
+  p.real(prefix + ".youngs_modulus", &youngs_modulus, "Pa", "bond Young's modulus", 1e3, 1e12);
+  p.real(prefix + ".poisson_ratio", &poisson_ratio, "-", "bond Poisson ratio", 0.0, 0.499);
+  p.real(prefix + ".radius_multiplier", &radius_multiplier, "-",
+         "bond radius as a multiple of the smaller sphere radius", 0.01, 2.0);
+  p.flag(prefix + ".set_strengths_equal", &set_strengths_equal,
+         "shear and compressive strengths follow the tensile strength (the paper's choice)");
+  p.real(prefix + ".tensile_strength", &tensile_strength, "Pa",
+         "bond tensile strength (the paper's 'bond strength')", 1.0, 1e12);
+  p.then([this] {
+    if (set_strengths_equal) shear_strength = compressive_strength = tensile_strength;
+  });
+  p.real(prefix + ".shear_strength", &shear_strength, "Pa", "bond shear strength", 1.0, 1e12);
+  p.real(prefix + ".compressive_strength", &compressive_strength, "Pa", "bond compressive strength",
+         1.0, 1e12);
+  p.real(prefix + ".strength_cov", &strength_cov, "-",
+         "coefficient of variation of the bond strengths (normal, one draw per bond)", 0.0, 1.0);
+  p.real(prefix + ".damping_ratio", &damping_ratio, "-",
+         "viscous damping of each bond spring, fraction of the pair's critical damping", 0.0, 1.0);
+  p.flag(prefix + ".bonded_spheres_collide", &bonded_spheres_collide,
+         "contacts between bonded spheres act in parallel with the bond (default false)");
+  p.flag(prefix + ".exact_springs", &exact_springs,
+         "spring rows deliver exactly their spring impulse (false: Bullet's default rows)");
+}
+
+BondSection bondSection(const BondSpec& spec, double sphereRadius, double length) {
+  if (!(sphereRadius > 0) || !(length > 0)) {
+    throw std::invalid_argument("bond needs a positive sphere radius and length");
+  }
+  BondSection s;
+  s.radius = spec.radius_multiplier * sphereRadius;
+  s.length = length;
+  s.area = std::numbers::pi * s.radius * s.radius;
+  s.inertia = std::numbers::pi * std::pow(s.radius, 4) / 4.0;
+  s.polar = 2.0 * s.inertia;
+  const double E = spec.youngs_modulus;
+  const double G = spec.shearModulus();
+  s.k_normal = E * s.area / length;
+  s.k_shear = G * s.area / length;
+  s.k_bend = E * s.inertia / length;
+  s.k_twist = G * s.polar / length;
+  return s;
+}
+
+const char* breakModeName(BreakMode m) {
+  switch (m) {
+    case BreakMode::Tension:
+      return "tension";
+    case BreakMode::Shear:
+      return "shear";
+    case BreakMode::Compression:
+      return "compression";
+  }
+  return "?";
+}
+
+BondStress bondStress(const BondSection& s, const BondLoad& load) {
+  BondStress st;
+  const double bendingStress = load.bending * s.radius / s.inertia;
+  st.tensile = load.normal / s.area + bendingStress;
+  st.compressive = -load.normal / s.area + bendingStress;
+  st.shear = load.shear / s.area + load.torsion * s.radius / s.polar;
+  return st;
+}
+
+bool bondFails(const BondStress& stress, const BondStrength& strength, BreakMode* mode) {
+  const double ratios[3] = {stress.tensile / strength.tensile, stress.shear / strength.shear,
+                            stress.compressive / strength.compressive};
+  int worst = 0;
+  for (int k = 1; k < 3; ++k) {
+    if (ratios[k] > ratios[worst]) worst = k;
+  }
+  if (ratios[worst] <= 1.0) return false;
+  if (mode != nullptr) *mode = static_cast<BreakMode>(worst);
+  return true;
+}
+
+BondNetwork::BondNetwork(PhysicsWorld& world, const BondSpec& spec, std::uint64_t seed)
+    : world_(world), spec_(spec), seed_(seed), drawState_(seed) {
+  if (!(spec.youngs_modulus > 0) || !(spec.tensile_strength > 0) || !(spec.shear_strength > 0) ||
+      !(spec.compressive_strength > 0)) {
+    throw std::invalid_argument("bond modulus and strengths must be positive");
+  }
+}
+
+BondNetwork::~BondNetwork() {
+  for (auto& b : bonds_) {
+    if (b.constraint) world_.bullet().removeConstraint(b.constraint.get());
+  }
+}
+
+int BondNetwork::add(btRigidBody* a, int idA, double ra, btRigidBody* b, int idB, double rb) {
+  const btVector3 xa = a->getCenterOfMassPosition();
+  const btVector3 xb = b->getCenterOfMassPosition();
+  const btVector3 d = xb - xa;
+  const double length = d.length();
+  if (!(length > 0)) throw std::invalid_argument("bonded spheres at the same position");
+  const btVector3 n = d / length;
+
+  Bond bond;
+  bond.a = a;
+  bond.b = b;
+  bond.idA = idA;
+  bond.idB = idB;
+  bond.section = bondSection(spec_, std::min(ra, rb), length);
+
+  // Strengths: one normal draw per bond (in creation order, so a seed fixes them all),
+  // truncated at +-3 sd and kept above 5 % of the mean.
+  double factor = 1.0;
+  if (spec_.strength_cov > 0) {
+    Rng rng(drawState_);
+    drawState_ = rng.next();
+    const double z = std::clamp(standardNormal(rng), -3.0, 3.0);
+    factor = std::max(0.05, 1.0 + spec_.strength_cov * z);
+  }
+  bond.strength = {spec_.tensile_strength * factor, spec_.shear_strength * factor,
+                   spec_.compressive_strength * factor};
+
+  // Both frames at the contact point of the two spheres (the bond's midpoint for equal
+  // radii), x along the bond. Relative motion of the frames is then the bond's deformation:
+  // linear x stretch, y/z shear at the midpoint; angular x twist, y/z bending.
+  const btVector3 mid = xa + n * (length * ra / (ra + rb));
+  const btTransform bondPose(basisAlong(n), mid);
+  const btTransform inA = a->getCenterOfMassTransform().inverse() * bondPose;
+  const btTransform inB = b->getCenterOfMassTransform().inverse() * bondPose;
+  auto c = std::make_unique<BondConstraint>(*a, *b, inA, inB, RO_XYZ);
+  c->setExactSprings(spec_.exact_springs);
+  // Free on all six axes (lower > upper): the springs alone carry the load.
+  c->setLinearLowerLimit(btVector3(1, 1, 1));
+  c->setLinearUpperLimit(btVector3(-1, -1, -1));
+  c->setAngularLowerLimit(btVector3(1, 1, 1));
+  c->setAngularUpperLimit(btVector3(-1, -1, -1));
+
+  // Damping c = 2 zeta sqrt(k m) with m the pair's reduced mass (linear axes) or moment of
+  // inertia (angular axes; spheres are isotropic, so any axis).
+  const double invMa = a->getInvMass(), invMb = b->getInvMass();
+  const double invIa = a->getInvInertiaDiagLocal().x(), invIb = b->getInvInertiaDiagLocal().x();
+  const double mass = reduced(invMa, invMb);
+  const double moment = reduced(invIa, invIb);
+  const BondSection& s = bond.section;
+  const double k[6] = {s.k_normal, s.k_shear, s.k_shear, s.k_twist, s.k_bend, s.k_bend};
+  for (int i = 0; i < 6; ++i) {
+    const double m = i < 3 ? mass : moment;
+    c->enableSpring(i, true);
+    // Not "limited": Bullet would otherwise lower a stiffness it finds too high for the step.
+    c->setStiffness(i, k[i], false);
+    c->setDamping(i, 2.0 * spec_.damping_ratio * std::sqrt(k[i] * m), false);
+  }
+  c->setEquilibriumPoint();
+  bond.feedback = std::make_unique<btJointFeedback>();
+  c->setJointFeedback(bond.feedback.get());
+  c->enableFeedback(true);
+  // Bonded spheres do not collide: the bond carries their interaction (they are touching,
+  // and a contact in parallel would make the bond rigid in compression and add friction
+  // at the very point the shear spring acts). Collision returns when the bond breaks.
+  world_.bullet().addConstraint(c.get(), !spec_.bonded_spheres_collide);
+  bond.constraint = std::move(c);
+  bonds_.push_back(std::move(bond));
+  ++live_;
+  return static_cast<int>(bonds_.size()) - 1;
+}
+
+Eigen::Vector3d BondNetwork::midpoint(int i) const {
+  const Bond& b = bonds_[i];
+  btVector3 pa, pb;
+  if (b.constraint) {
+    pa = b.a->getCenterOfMassTransform() * b.constraint->getFrameOffsetA().getOrigin();
+    pb = b.b->getCenterOfMassTransform() * b.constraint->getFrameOffsetB().getOrigin();
+  } else {
+    pa = b.a->getCenterOfMassPosition();
+    pb = b.b->getCenterOfMassPosition();
+  }
+  return toEigen((pa + pb) * 0.5);
+}
+
+BondLoad BondNetwork::load(int i) const {
+  const Bond& b = bonds_[i];
+  BondLoad out;
+  if (!b.constraint) return out;
+  // Force and torque (about its centre of mass) that the bond applied to sphere a in the
+  // last step: the solver's row impulses / dt. Moved to the bond midpoint p:
+  // M_p = T_a - (p - x_a) x F_a. Then split along the current bond axis n (a to b): the force
+  // on a points towards b when the bond is stretched, so N = F_a . n is tension positive.
+  const btVector3 F = b.feedback->m_appliedForceBodyA;
+  const btVector3 T = b.feedback->m_appliedTorqueBodyA;
+  const btVector3 xa = b.a->getCenterOfMassPosition();
+  const btVector3 xb = b.b->getCenterOfMassPosition();
+  const btVector3 n = (xb - xa).normalized();
+  const Eigen::Vector3d mid = midpoint(i);
+  const btVector3 p(mid.x(), mid.y(), mid.z());
+  const btVector3 M = T - (p - xa).cross(F);
+  out.normal = F.dot(n);
+  out.shear = (F - out.normal * n).length();
+  const double twist = M.dot(n);
+  out.torsion = std::fabs(twist);
+  out.bending = (M - twist * n).length();
+  return out;
+}
+
+void BondNetwork::breakBond(int i) {
+  Bond& b = bonds_[i];
+  world_.bullet().removeConstraint(b.constraint.get());
+  b.constraint.reset();
+  b.feedback.reset();
+  --live_;
+}
+
+int BondNetwork::checkBreakage(double time) {
+  int count = 0;
+  for (int i = 0; i < size(); ++i) {
+    if (!bonds_[i].constraint) continue;
+    const BondLoad l = load(i);
+    const BondStress st = bondStress(bonds_[i].section, l);
+    BreakMode mode;
+    if (!bondFails(st, bonds_[i].strength, &mode)) continue;
+    BrokenBond r;
+    r.time = time;
+    r.bond = i;
+    r.a = bonds_[i].idA;
+    r.b = bonds_[i].idB;
+    r.mode = mode;
+    r.position = midpoint(i);
+    r.load = l;
+    r.stress = st;
+    broken_.push_back(r);
+    breakBond(i);
+    ++count;
+  }
+  return count;
+}
+
+std::vector<int> fragmentLabels(const BondNetwork& bonds, int nSpheres, int* count) {
+  std::vector<int> parent(nSpheres);
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&parent](int x) {
+    while (parent[x] != x) x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for (int i = 0; i < bonds.size(); ++i) {
+    if (!bonds.alive(i)) continue;
+    const int ra = find(bonds.sphereA(i)), rb = find(bonds.sphereB(i));
+    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
+  }
+  std::vector<int> label(nSpheres, -1), rootLabel(nSpheres, -1);
+  int n = 0;
+  for (int s = 0; s < nSpheres; ++s) {
+    const int r = find(s);
+    if (rootLabel[r] < 0) rootLabel[r] = n++;
+    label[s] = rootLabel[r];
+  }
+  if (count != nullptr) *count = n;
+  return label;
+}
+
+}  // namespace rm

@@ -1,0 +1,113 @@
+#include "engine/mill.hpp"
+
+#include <cmath>
+
+#include <btBulletDynamicsCommon.h>
+
+#include "core/config.hpp"
+#include "engine/physics_world.hpp"
+#include "engine/trough_shape.hpp"
+
+namespace rm {
+
+void MillSpec::registerParams(ParamSet& p, const std::string& prefix) {
+  p.real(prefix + ".bar_radius", &bar_radius, "m", "bar radius (20 mm bars)", 1e-3, 0.1);
+  p.real(prefix + ".bar_centre_radius", &bar_centre_radius, "m",
+         "radius of the bar centres about the mill axis", 0.02, 2.0);
+  p.real(prefix + ".bar_trough_gap", &bar_trough_gap, "m",
+         "clearance between bar and trough (0 clumped mill, 1 mm bonded mill)", 0.0, 0.05);
+  p.real(prefix + ".length_to_diameter", &length_to_diameter, "-",
+         "trough length over trough diameter", 0.2, 10.0);
+  p.integer(prefix + ".bar_count", &bar_count, "-", "number of bars", 1, 12);
+  p.real(prefix + ".speed_rpm", &speed_rpm, "rpm", "rotor speed", 1.0, 300.0);
+  p.integer(prefix + ".direction", &direction, "-",
+            "+1 counter-clockwise seen from +x (bar rises at +y), -1 clockwise", -1, 1);
+  p.real(prefix + ".initial_phase_deg", &initial_phase_deg, "deg",
+         "angle of bar 0 from +y towards +z at t = 0", -360.0, 360.0);
+}
+
+Mill::Mill(const MillSpec& spec, PhysicsWorld& world, double startTime)
+    : spec_(spec), world_(world) {
+  if (spec.direction == 0) throw std::invalid_argument("mill.direction must be +1 or -1");
+  const double R = spec.troughRadius();
+  const double L = spec.length();
+  const double wall = 0.02;  // m, wall thickness: thick walls, so nothing passes through
+
+  // Trough: the lower half cylinder, exact (trough_shape.hpp).
+  auto trough = std::make_unique<TroughShape>(R, L);
+  btTransform identity;
+  identity.setIdentity();
+  world.addStatic(trough.get(), identity, BodyInfo{nullptr, Material::Steel, BodyKind::Trough});
+  shapes_.push_back(std::move(trough));
+
+  // Side walls: y = +-R, from the axis plane up to z = R, plus a chute of the same walls above
+  // the mill so that ribbons thrown up by a bar stay in the domain (the real mill has its
+  // inlet there). Boxes, not planes: an infinite plane's AABB overlaps every body, so every
+  // sphere of every ribbon would be tested against it every step.
+  const double sideHeight = 2.0 * R;  // m, from z = 0 to z = 2R
+  auto side = std::make_unique<btBoxShape>(btVector3(0.5 * L + wall, 0.5 * wall, 0.5 * sideHeight));
+  side->setMargin(1e-4);  // margin lies inside the box; keep it mm-scale
+  for (int s : {-1, 1}) {
+    btTransform t;
+    t.setIdentity();
+    t.setOrigin(btVector3(0, s * (R + 0.5 * wall), 0.5 * sideHeight));
+    world.addStatic(side.get(), t, BodyInfo{nullptr, Material::Steel, BodyKind::SideWall, s > 0});
+  }
+  shapes_.push_back(std::move(side));
+
+  // End walls (the discs holding the bars are flush with them): x = +-L/2.
+  auto end = std::make_unique<btBoxShape>(btVector3(0.5 * wall, R + wall, 1.5 * R + wall));
+  end->setMargin(1e-4);
+  for (int s : {-1, 1}) {
+    btTransform t;
+    t.setIdentity();
+    t.setOrigin(btVector3(s * (0.5 * L + 0.5 * wall), 0, 0.5 * R));
+    world.addStatic(end.get(), t, BodyInfo{nullptr, Material::Steel, BodyKind::EndWall, s > 0});
+  }
+  shapes_.push_back(std::move(end));
+
+  // Bars: capsules along x (a segment swept by the bar radius), so the distance from a sphere
+  // to a bar is computed exactly (the capsule is all margin). The segment stops one bar
+  // radius short of each end wall so the capsule fits the mill.
+  auto bar = std::make_unique<btCapsuleShapeX>(spec.bar_radius, L - 2.0 * spec.bar_radius);
+  for (int i = 0; i < spec.bar_count; ++i) {
+    btTransform t;
+    t.setIdentity();
+    bars_.push_back(
+        world.addKinematic(bar.get(), t, BodyInfo{nullptr, Material::Steel, BodyKind::Bar, i}));
+  }
+  shapes_.push_back(std::move(bar));
+  placeBars(startTime, world.timeStep());
+}
+
+Mill::~Mill() = default;
+
+namespace {
+btTransform barPose(const MillSpec& spec, int i, double t) {
+  btTransform pose;
+  const Eigen::Vector2d c = spec.barCentre(i, t);
+  pose.setOrigin(btVector3(0, c.x(), c.y()));
+  pose.setRotation(btQuaternion(btVector3(1, 0, 0), spec.barAngle(i, t)));
+  return pose;
+}
+}  // namespace
+
+void Mill::placeBars(double t, double dt) {
+  for (int i = 0; i < spec_.bar_count; ++i) {
+    const btTransform pose = barPose(spec_, i, t);
+    bars_[i]->setWorldTransform(pose);
+    bars_[i]->setInterpolationWorldTransform(barPose(spec_, i, t - dt));
+    PhysicsWorld::setKinematicPose(bars_[i], pose);
+  }
+}
+
+void Mill::driveBars(double t) {
+  // The bars are rigidly held by the end discs, so each turns with the rotor: its pose is a
+  // rotation by the rotor angle about the mill axis. Bullet derives linear and angular
+  // velocity from the pose change over the step, so a contact point sees omega x r.
+  for (int i = 0; i < spec_.bar_count; ++i) {
+    PhysicsWorld::setKinematicPose(bars_[i], barPose(spec_, i, t));
+  }
+}
+
+}  // namespace rm

@@ -1,0 +1,178 @@
+#include "engine/physics_world.hpp"
+
+#include "engine/clump_collision.hpp"
+#include "engine/trough_shape.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace rm {
+namespace {
+
+const ContactPairSpec& pairOf(const btCollisionObject* a, const btCollisionObject* b) {
+  const BodyInfo& ia = bodyInfo(a);
+  const BodyInfo& ib = bodyInfo(b);
+  return ia.interactions->pair(ia.material, ib.material);
+}
+
+// Bullet's default rules multiply per-body coefficients (restitution e_a*e_b, friction
+// mu_a*mu_b). The paper gives values per material pair (Table 3), so the pair table decides.
+btScalar combinedRestitution(const btCollisionObject* a, const btCollisionObject* b) {
+  return pairOf(a, b).restitution;
+}
+btScalar combinedFriction(const btCollisionObject* a, const btCollisionObject* b) {
+  return pairOf(a, b).sliding_friction;
+}
+// Bullet limits the rolling-resistance torque to (coefficient * normal impulse), so its
+// coefficient is a length. EDEM's model is torque = mu_r * R * F_n with R the distance from the
+// contact to the centre of the rolling sphere; so Bullet's value is mu_r * R. For a contact
+// between two spheres we take the smaller radius.
+btScalar combinedRollingFriction(const btCollisionObject* a, const btCollisionObject* b) {
+  const double ra = bodyInfo(a).rolling_radius;
+  const double rb = bodyInfo(b).rolling_radius;
+  double r = std::max(ra, rb);
+  if (ra > 0 && rb > 0) r = std::min(ra, rb);
+  return pairOf(a, b).rolling_friction * r;
+}
+btScalar noSpinningFriction(const btCollisionObject*, const btCollisionObject*) {
+  return 0;
+}
+
+// Bullet's absolute thresholds, set for bodies of 0.45-0.9 mm in metre units. Each default is
+// meant for bodies of 0.1-10 m; measured effects at our scale are in the shared notes
+// (bullet-at-mm-scale) and re-measured by tests/test_contact_laws.cpp.
+void tuneForMillimetreBodies(btDiscreteDynamicsWorld& world) {
+  // Contact breaking/processing distance, and the AABB padding of every body. The default
+  // 0.02 m creates speculative contacts ~25 um before touching; the solver then removes the
+  // approach speed over that gap, the sphere arrives at ~0.01 m/s, below the restitution
+  // threshold, and no bounce happens at dt <= 1e-5. Scaled by 1/1000 (relative to each shape's
+  // size, CD_USE_RELATIVE_CONTACT_BREAKING_THRESHOLD), contacts start at touching, and the
+  // restitution law sees the true approach speed.
+  gContactBreakingThreshold = 2e-5;
+
+  btContactSolverInfo& info = world.getSolverInfo();
+  // Always use split impulse for penetration recovery (threshold 0 instead of -0.04 m, which
+  // no mm-scale overlap ever reaches). Baumgarte correction adds erp*depth/dt of velocity: it
+  // made e = 0.44 of a set 0.40, and a sphere struck by a kinematic bar (which is placed at its
+  // end-of-step pose, inside the sphere) left at 1.5x the bar speed instead of (1+e)x.
+  info.m_splitImpulse = 1;
+  info.m_splitImpulsePenetrationThreshold = 0;
+  // Approach speeds below this get no restitution (default 0.2 m/s, a sizeable fraction of
+  // our bar speeds). 0.2 mm/s keeps resting contacts quiet without touching real impacts.
+  info.m_restitutionVelocityThreshold = 2e-4;
+  // CCD is not enabled (motion per step is under a sphere radius at our time step; tested);
+  // if it is, its allowed penetration must be mm-scale too, not the default 40 mm.
+  world.getDispatchInfo().m_allowedCcdPenetration = 4e-5;
+}
+
+}  // namespace
+
+const BodyInfo& bodyInfo(const btCollisionObject* object) {
+  return *static_cast<const BodyInfo*>(object->getUserPointer());
+}
+
+PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec& solver,
+                           const btVector3& gravity)
+    : interactions_(interactions), solver_(solver) {
+  if (!(solver.time_step > 0)) throw std::invalid_argument("time step must be positive");
+  configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
+  dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
+  registerTroughAlgorithms(*dispatcher_);
+  if (solver.direct_clump_contacts) registerClumpAlgorithms(*dispatcher_, *configuration_);
+  if (solver.broadphase_half_extent > 0) {
+    const double h = solver.broadphase_half_extent;
+    broadphase_ = std::make_unique<btAxisSweep3>(btVector3(-h, -h, -h), btVector3(h, h, h));
+  } else {
+    broadphase_ = std::make_unique<btDbvtBroadphase>();
+  }
+  constraintSolver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
+  world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
+                                                     constraintSolver_.get(), configuration_.get());
+  world_->setGravity(gravity);
+  world_->getSolverInfo().m_numIterations = solver.iterations;
+  tuneForMillimetreBodies(*world_);
+  // Process-wide hooks (Bullet has no per-world ones); they are stateless and look up the pair
+  // table through each body's BodyInfo, so concurrent worlds are unaffected by each other.
+  gCalculateCombinedRestitutionCallback = &combinedRestitution;
+  gCalculateCombinedFrictionCallback = &combinedFriction;
+  gCalculateCombinedRollingFrictionCallback = &combinedRollingFriction;
+  gCalculateCombinedSpinningFrictionCallback = &noSpinningFriction;
+}
+
+PhysicsWorld::~PhysicsWorld() {
+  for (auto& body : bodies_) {
+    if (body) world_->removeRigidBody(body.get());
+  }
+}
+
+btRigidBody* PhysicsWorld::add(btCollisionShape* shape, double mass, const btVector3& inertia,
+                               const btTransform& pose, const BodyInfo& info, bool kinematic) {
+  infos_.push_back(info);
+  infos_.back().interactions = &interactions_;
+  // Only kinematic bodies get a motion state (it is how their poses are prescribed). Dynamic
+  // bodies are read through getWorldTransform(): with a variable step Bullet's motion states
+  // are extrapolated by one step, which is not the simulated state.
+  std::unique_ptr<btDefaultMotionState> motion;
+  if (kinematic) motion = std::make_unique<btDefaultMotionState>(pose);
+  btRigidBody::btRigidBodyConstructionInfo ci(mass, motion.get(), shape, inertia);
+  ci.m_startWorldTransform = pose;
+  // The per-body coefficients are unused (the pair table decides) but Bullet only adds
+  // rolling-friction rows when a body's own coefficient is non-zero.
+  ci.m_rollingFriction = 1.0;
+  auto body = std::make_unique<btRigidBody>(ci);
+  body->setUserPointer(&infos_.back());
+  // Sleeping thresholds are absolute speeds (0.8 m/s default): a sphere sliding at 0.5 m/s
+  // was put to sleep and stopped dead. Nothing in our scenes may sleep.
+  body->setActivationState(DISABLE_DEACTIVATION);
+  // Flagged before it enters the world, so the broadphase files it with the static objects
+  // (static-kinematic pairs are never tested).
+  if (kinematic) {
+    body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
+  }
+  btRigidBody* raw = body.get();
+  world_->addRigidBody(raw);
+  bodies_.push_back(std::move(body));
+  if (motion) motionStates_.push_back(std::move(motion));
+  return raw;
+}
+
+btRigidBody* PhysicsWorld::addStatic(btCollisionShape* shape, const btTransform& pose,
+                                     const BodyInfo& info) {
+  return add(shape, 0.0, btVector3(0, 0, 0), pose, info, false);
+}
+
+btRigidBody* PhysicsWorld::addKinematic(btCollisionShape* shape, const btTransform& pose,
+                                        const BodyInfo& info) {
+  return add(shape, 0.0, btVector3(0, 0, 0), pose, info, true);
+}
+
+btRigidBody* PhysicsWorld::addDynamic(btCollisionShape* shape, double mass,
+                                      const btVector3& principalInertia, const btTransform& pose,
+                                      const BodyInfo& info) {
+  if (!(mass > 0)) throw std::invalid_argument("dynamic body needs a positive mass");
+  return add(shape, mass, principalInertia, pose, info, false);
+}
+
+void PhysicsWorld::removeBody(btRigidBody* body) {
+  auto it = std::find_if(bodies_.begin(), bodies_.end(),
+                         [body](const auto& b) { return b.get() == body; });
+  if (it == bodies_.end()) throw std::logic_error("removeBody: not a body of this world");
+  world_->removeRigidBody(body);
+  btMotionState* motion = body->getMotionState();
+  bodies_.erase(it);
+  if (motion != nullptr) {
+    std::erase_if(motionStates_, [motion](const auto& m) { return m.get() == motion; });
+  }
+}
+
+void PhysicsWorld::setKinematicPose(btRigidBody* body, const btTransform& pose) {
+  body->getMotionState()->setWorldTransform(pose);
+}
+
+void PhysicsWorld::step() {
+  // maxSubSteps = 0: exactly one step of time_step, and bodies' world transforms are the
+  // simulated state (no interpolated motion states).
+  world_->stepSimulation(solver_.time_step, 0);
+}
+
+}  // namespace rm

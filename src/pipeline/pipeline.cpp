@@ -1,0 +1,434 @@
+#include "pipeline/pipeline.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <tuple>
+
+#include "core/csv_table.hpp"
+#include "run/run_io.hpp"
+
+namespace rm {
+namespace {
+
+std::string num(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
+// Stage 2: m_shear / m_impact per formula, from impact fragments or given fractions.
+void shearableStage(const PredictInputs& in, Prediction& p) {
+  if (!in.shearable.empty()) {
+    for (const auto& [formula, fraction] : readShearableCsv(in.shearable)) {
+      p.shearable[formula] = {fraction, in.shearable, -1, -1, false};
+    }
+  }
+  if (in.impact_fragments.empty()) return;
+  const ImpactFragments frags = readImpactFragmentsCsv(in.impact_fragments);
+  std::set<std::string> formulas;
+  for (const auto& [f, v] : frags.top) formulas.insert(f);
+  for (const auto& [f, v] : frags.bottom) formulas.insert(f);
+  for (const std::string& f : formulas) {
+    if (p.shearable.count(f)) {
+      throw DataError(in.impact_fragments + ": formula '" + f +
+                      "' also has a shearable fraction in " + in.shearable +
+                      "; give one source per formula");
+    }
+    static const std::vector<Fragment> none;
+    const auto& top = frags.top.count(f) ? frags.top.at(f) : none;
+    const auto& bottom = frags.bottom.count(f) ? frags.bottom.at(f) : none;
+    const ShearableSplit sTop = splitShearable(top, in.annulus_width);
+    const ShearableSplit sBottom = splitShearable(bottom, in.annulus_width);
+    ShearableResult r;
+    r.source = in.impact_fragments;
+    r.m_impact = sTop.m_impact + sBottom.m_impact;
+    r.m_shear = sTop.m_shear + sBottom.m_shear;
+    if (p.impact) {
+      // Weight each zone's shearable fraction by the share of ribbons that hit there, so the
+      // result does not depend on how many ribbons were dropped at each speed. (The paper
+      // dropped them in proportion, 10 at 2.75 m/s and 30 at 4 m/s, which weights by mass.)
+      const double w = p.impact->top_fraction;
+      if (w > 0 && top.empty()) {
+        throw DataError(in.impact_fragments + ": missing stage: formula '" + f +
+                        "' has no 'top' fragments but " + p.impact->source + " puts " +
+                        num(100 * w) + " % of first impacts at the top");
+      }
+      if (w < 1 && bottom.empty()) {
+        throw DataError(in.impact_fragments + ": missing stage: formula '" + f +
+                        "' has no 'bottom' fragments but " + p.impact->source + " puts " +
+                        num(100 * (1 - w)) + " % of first impacts at the bottom");
+      }
+      r.fraction =
+          (w > 0 ? w * sTop.fraction() : 0.0) + (w < 1 ? (1 - w) * sBottom.fraction() : 0.0);
+      r.weighted_by_impact_split = true;
+    } else {
+      r.fraction = r.m_shear / r.m_impact;
+    }
+    if (!(r.fraction > 0)) {
+      throw DataError(in.impact_fragments + ": formula '" + f + "': no fragment is at most " +
+                      num(1e3 * in.annulus_width) +
+                      " mm long, so nothing can be sheared and nothing is predicted");
+    }
+    p.shearable[f] = r;
+  }
+}
+
+// Stages 3 + 5: residence time, Eqs 5-7.
+void residenceStage(const PredictInputs& in, const std::map<std::string, ShearEvents>& events,
+                    Prediction& p) {
+  std::vector<PassingSeries> series;
+  std::string seriesFile = in.passing;
+  if (!in.passing.empty()) series = readPassingCsv(in.passing);
+  for (const auto& [name, e] : events) {
+    for (const auto& s : series) {
+      if (s.condition == name) {
+        throw DataError(in.shear_events + ": condition '" + name + "' also has passing data in " +
+                        in.passing + "; give one source per condition");
+      }
+    }
+    series.push_back(e.passing);
+  }
+  if (series.empty()) {
+    if (!in.conditions.empty()) {
+      p.notes.push_back(
+          "mill conditions given without shear-event passing (--passing): no "
+          "residence time");
+    }
+    return;
+  }
+  if (seriesFile.empty()) seriesFile = in.shear_events;
+  if (in.conditions.empty()) {
+    throw DataError(seriesFile + ": missing stage: the residence time needs the mill " +
+                    "conditions (t_shear and speed per condition, --conditions)");
+  }
+  std::map<std::string, const MillCondition*> byName;
+  for (const auto& c : p.conditions) byName[c.name] = &c;
+  for (const PassingSeries& s : series) {
+    const std::string& file = events.count(s.condition) ? in.shear_events : in.passing;
+    const auto it = byName.find(s.condition);
+    if (it == byName.end()) {
+      throw DataError(file + ":line " + std::to_string(s.line) + ", column 'condition': '" +
+                      s.condition + "' is not a condition of " + in.conditions);
+    }
+    const MillCondition& c = *it->second;
+    const MillCondition& applied = *byName.at(c.shear_conditions);
+    const auto sh = p.shearable.find(c.formula);
+    if (sh == p.shearable.end()) {
+      throw DataError(file + ":line " + std::to_string(s.line) +
+                      ": missing stage: no shearable fraction m_shear/m_impact for formula '" +
+                      c.formula + "' (give --shearable or --impact-fragments)");
+    }
+    ResidenceTimeInput r;
+    r.condition = c.name;
+    r.speed_rpm = c.speed_rpm;
+    r.bars = c.bars;
+    // t_shear of the conditions the cell applied: the paper judged B's own mill simulation
+    // unrepresentative and sheared B under A's conditions, so A's event duration stands for
+    // B's mill as well.
+    r.t_shear = applied.t_shear;
+    r.shearable_fraction = sh->second.fraction;
+    r.cumulative_passing = s.cumulative;
+    ResidenceResult res;
+    res.curve = residenceTime(r);
+    res.formula = c.formula;
+    res.shear_conditions = applied.name;
+    res.speed_rpm = c.speed_rpm;
+    res.bars = c.bars;
+    res.t_shear = applied.t_shear;
+    if (res.curve.events_to_all_passed == 0) {
+      p.notes.push_back(c.name + ": not all sheared mass passed 3.35 mm after " +
+                        std::to_string(s.cumulative.size()) + " events (" +
+                        num(100 * s.cumulative.back()) + " %)");
+    }
+    p.residence.push_back(std::move(res));
+  }
+  for (const auto& [f, sh] : p.shearable) {
+    if (sh.fraction < 1) {
+      p.notes.push_back("formula " + f + ": fraction_exited levels at m_shear/m_impact = " +
+                        num(sh.fraction) + "; the set-aside fragments (longer than the cell " +
+                        "annulus) would also exit in time, so the curves underestimate the " +
+                        "exit (paper 3.6)");
+    }
+  }
+  for (const auto& c : p.conditions) {
+    bool has = false;
+    for (const auto& r : p.residence) has = has || r.curve.condition == c.name;
+    if (!has) p.notes.push_back(c.name + ": no passing data, no residence time");
+  }
+}
+
+// Sub-sphere fines on simulated product fragments: the condition's shear-cell stress (the
+// mean peak stress of Table 8, as the paper's cell applied) and strain, once per shearing event
+// up to the event where all sheared mass had passed. That treats every fragment as sheared in
+// every event, an upper bound (the paper's own caveat on its shear-cell fines, 3.6).
+void applyFines(const PredictInputs& in, const Prediction& p, const std::string& name,
+                std::vector<Fragment>& product, ProductPsd& d) {
+  const ResidenceResult* r = nullptr;
+  for (const auto& x : p.residence) r = x.curve.condition == name ? &x : r;
+  if (!r) {
+    throw DataError(in.fines_model + ": missing stage: the fines model needs the stress, strain " +
+                    "and event count of condition '" + name + "' (--conditions and --passing " +
+                    "with that condition)");
+  }
+  const MillCondition* applied = nullptr;
+  for (const auto& c : p.conditions) applied = c.name == r->shear_conditions ? &c : applied;
+  d.fines_stress = applied->max_stress;
+  d.fines_strain = applied->strain;
+  d.fines_W = attritedFraction(*p.fines, d.fines_stress, d.fines_strain);
+  d.fines_events = r->curve.events_to_all_passed ? r->curve.events_to_all_passed
+                                                 : static_cast<int>(r->curve.points.size());
+  for (int k = 0; k < d.fines_events; ++k) {
+    product = applyAttrition(product, d.fines_W, p.fines->fines_size);
+  }
+}
+
+// Product PSD from measured sieve analyses or from product fragments sieved here.
+void psdStage(const PredictInputs& in, const std::map<std::string, ShearEvents>& events,
+              Prediction& p) {
+  const SieveStack stack = SieveStack::paperStack();
+  std::map<std::string, ProductPsd> psd;
+  if (!in.sieve.empty()) {
+    for (auto& [name, a] : readSieveCsv(in.sieve, stack)) {
+      psd[name] = {name, "sieve:" + in.sieve, a};
+    }
+  }
+  std::vector<std::tuple<std::string, std::string, std::vector<Fragment>>> fragmentSources;
+  if (!in.product_fragments.empty()) {
+    for (auto& [name, frags] : readProductFragmentsCsv(in.product_fragments)) {
+      fragmentSources.emplace_back(name, "fragments:" + in.product_fragments, frags);
+    }
+  }
+  for (const auto& [name, e] : events) {
+    fragmentSources.emplace_back(name, "shear_events:" + in.shear_events, e.product);
+  }
+  for (const auto& [name, source, frags] : fragmentSources) {
+    {
+      if (psd.count(name)) {
+        throw DataError(source.substr(source.find(':') + 1) + ": condition '" + name +
+                        "' also has a product PSD from " + psd[name].source +
+                        "; give one PSD source per condition");
+      }
+      ProductPsd d{name, source, {}};
+      std::vector<Fragment> product = frags;
+      if (p.fines) applyFines(in, p, name, product, d);
+      d.analysis = sieve(product, stack);
+      psd[name] = d;
+    }
+  }
+  std::set<std::string> known;
+  for (const auto& c : p.conditions) known.insert(c.name);
+  for (auto& [name, v] : psd) {
+    if (!p.conditions.empty() && !known.count(name)) {
+      p.notes.push_back("PSD '" + name + "' is not a condition of " + in.conditions +
+                        " (kept as given)");
+    }
+    p.psd.push_back(std::move(v));
+  }
+}
+
+}  // namespace
+
+PredictInputs paperInputs(const std::filesystem::path& paperDir) {
+  PredictInputs in;
+  in.impact = (paperDir / "impact_drop_tests.csv").string();
+  in.conditions = (paperDir / "table8_mill_conditions.csv").string();
+  in.passing = (paperDir / "table9_passing.csv").string();
+  in.shearable = (paperDir / "shearable_fraction.csv").string();
+  in.from_paper = true;
+  return in;
+}
+
+Prediction predict(const PredictInputs& in) {
+  if (in.passing.empty() && in.shear_events.empty() && in.sieve.empty() &&
+      in.product_fragments.empty()) {
+    throw DataError(
+        "nothing to predict: give shear-event passing (--passing, with --conditions and "
+        "--shearable or --impact-fragments) for the residence time, and/or --sieve or "
+        "--product-fragments for the product PSD; or --from-paper");
+  }
+  if (!(in.annulus_width > 0 && in.annulus_width <= 0.5)) {
+    throw DataError("--annulus-width " + num(in.annulus_width) +
+                    " m is outside (0, 0.5] m (it is in metres: the Ajax cell's 20 mm is 0.02)");
+  }
+  Prediction p;
+  p.inputs = in;
+  // Stage 1: impact split and speeds.
+  if (!in.impact.empty() && !in.impact_summary.empty()) {
+    throw DataError(in.impact_summary + ": two sources for the impact stage (also " + in.impact +
+                    "); give one");
+  }
+  if (!in.impact.empty()) p.impact = readImpactCsv(in.impact);
+  if (!in.impact_summary.empty()) p.impact = readClumpedMillSummary(in.impact_summary);
+  // Stage 3: mill conditions.
+  if (!in.conditions.empty()) p.conditions = readConditionsCsv(in.conditions);
+  if (!in.fines_model.empty()) {
+    if (in.product_fragments.empty() && in.shear_events.empty()) {
+      throw DataError(in.fines_model + ": the fines model applies to product fragments " +
+                      "(--product-fragments or --shear-events); measured sieve data already " +
+                      "holds its fines");
+    }
+    p.fines = readAttritionLaw(in.fines_model);
+    if (!p.fines->calibrated) {
+      p.notes.push_back("fines model " + in.fines_model +
+                        " is NOT CALIBRATED: the PSD below one DEM sphere is illustrative only");
+    }
+  }
+  std::map<std::string, ShearEvents> events;
+  if (!in.shear_events.empty()) events = readShearEventsCsv(in.shear_events);
+  shearableStage(in, p);
+  if (p.impact && in.impact_fragments.empty()) {
+    p.notes.push_back(
+        "impact stage reported only: it weights the impact fragments of each zone, "
+        "and none were given (the shearable fractions came as percentages)");
+  }
+  residenceStage(in, events, p);
+  psdStage(in, events, p);
+  return p;
+}
+
+std::string residenceTimeCsv(const Prediction& p) {
+  std::string out = "condition,events,t_res_s,fraction_exited\n";
+  for (const auto& r : p.residence) {
+    for (const auto& pt : r.curve.points) {
+      out += r.curve.condition + "," + std::to_string(pt.events) + "," + num(pt.t_res) + "," +
+             num(pt.fraction_exited) + "\n";
+    }
+  }
+  return out;
+}
+
+std::string psdCsv(const Prediction& p) {
+  std::string out =
+      "condition,class,lower_m,upper_m,midpoint_m,mass_kg,count,mass_fraction,"
+      "fraction_passing_lower\n";
+  for (const auto& d : p.psd) {
+    const SieveStack stack(d.analysis.apertures);
+    const auto frac = massFractions(d.analysis);
+    const auto passing = cumulativePassing(d.analysis);
+    for (std::size_t c = 0; c < stack.classes(); ++c) {
+      const double up = stack.upper(c), mid = stack.midpoint(c);
+      out += d.condition + "," + stack.label(c) + "," + num(stack.lower(c)) + "," +
+             (std::isfinite(up) ? num(up) : "") + "," + (std::isfinite(mid) ? num(mid) : "") + "," +
+             num(d.analysis.retained[c]) + "," + std::to_string(d.analysis.count[c]) + "," +
+             num(frac[c]) + "," + num(c < stack.meshes() ? passing[c] : 0.0) + "\n";
+    }
+  }
+  return out;
+}
+
+nlohmann::json predictionSummaryJson(const Prediction& p) {
+  using nlohmann::json;
+  json j;
+  j["scene"] = "predict";
+  j["status"] = "ok";
+  j["from_paper"] = p.inputs.from_paper;
+  auto path = [](const std::string& s) { return s.empty() ? json(nullptr) : json(s); };
+  j["inputs"] = {{"impact", path(p.inputs.impact)},
+                 {"impact_summary", path(p.inputs.impact_summary)},
+                 {"conditions", path(p.inputs.conditions)},
+                 {"passing", path(p.inputs.passing)},
+                 {"shear_events", path(p.inputs.shear_events)},
+                 {"shearable", path(p.inputs.shearable)},
+                 {"impact_fragments", path(p.inputs.impact_fragments)},
+                 {"product_fragments", path(p.inputs.product_fragments)},
+                 {"sieve", path(p.inputs.sieve)},
+                 {"fines_model", path(p.inputs.fines_model)},
+                 {"annulus_width_m", p.inputs.annulus_width}};
+  if (p.impact) {
+    j["impact"] = {{"top_fraction", p.impact->top_fraction},
+                   {"top_speed_m_s", p.impact->top_speed},
+                   {"bottom_speed_m_s", p.impact->bottom_speed},
+                   {"source", p.impact->source}};
+  } else {
+    j["impact"] = nullptr;
+  }
+  json sh = json::object();
+  for (const auto& [f, r] : p.shearable) {
+    json e = {{"fraction", r.fraction},
+              {"set_aside_fraction", 1.0 - r.fraction},
+              {"source", r.source},
+              {"weighted_by_impact_split", r.weighted_by_impact_split}};
+    if (r.m_impact >= 0) {
+      e["m_impact_kg"] = r.m_impact;
+      e["m_shear_kg"] = r.m_shear;
+    }
+    sh[f] = e;
+  }
+  j["shearable"] = sh;
+  json rt = json::object();
+  for (const auto& r : p.residence) {
+    json pts = json::array();
+    for (const auto& pt : r.curve.points) {
+      pts.push_back({{"events", pt.events},
+                     {"t_res_s", pt.t_res},
+                     {"x_shear", pt.x_shear},
+                     {"fraction_exited", pt.fraction_exited}});
+    }
+    rt[r.curve.condition] = {
+        {"formula", r.formula},
+        {"speed_rpm", r.speed_rpm},
+        {"bars", r.bars},
+        {"t_shear_s", r.t_shear},
+        {"t_shear_from", r.shear_conditions},
+        {"t_interval_s", r.curve.t_interval},
+        {"t_cycle_s", r.curve.t_cycle},
+        {"shearable_fraction", r.curve.shearable_fraction},
+        {"events_to_all_passed",
+         r.curve.events_to_all_passed ? json(r.curve.events_to_all_passed) : json(nullptr)},
+        {"t_res_all_passed_s", r.curve.events_to_all_passed
+                                   ? json(r.curve.events_to_all_passed * r.curve.t_cycle)
+                                   : json(nullptr)},
+        {"final_fraction_exited",
+         r.curve.points.empty() ? 0.0 : r.curve.points.back().fraction_exited},
+        {"points", pts}};
+  }
+  j["residence_time"] = rt;
+  json psd = json::object();
+  for (const auto& d : p.psd) {
+    psd[d.condition] = {{"source", d.source},
+                        {"total_kg", d.analysis.total()},
+                        {"fraction_above_3350um", fractionRetainedAbove(d.analysis, 3.35e-3)},
+                        {"fraction_above_1mm", fractionRetainedAbove(d.analysis, 1e-3)},
+                        {"fraction_below_250um", fractionPassing(d.analysis, 250e-6)}};
+  }
+  j["psd"] = psd;
+  if (p.fines) {
+    json applied = json::object();
+    for (const auto& d : p.psd) {
+      if (d.fines_events == 0) continue;
+      applied[d.condition] = {{"events", d.fines_events},
+                              {"W_per_event", d.fines_W},
+                              {"stress_Pa", d.fines_stress},
+                              {"strain", d.fines_strain}};
+    }
+    j["fines_model"] = {{"law", "W = min(1, K (sigma/sigma_ref)^a Gamma^b) per shearing event"},
+                        {"calibrated", p.fines->calibrated},
+                        {"calibration_source", p.fines->calibration_source},
+                        {"K", p.fines->K},
+                        {"stress_exponent", p.fines->stress_exponent},
+                        {"strain_exponent", p.fines->strain_exponent},
+                        {"stress_ref_Pa", p.fines->stress_ref},
+                        {"fines_size_m", p.fines->fines_size},
+                        {"source", p.fines->source},
+                        {"applied", applied}};
+  } else {
+    j["fines_model"] = nullptr;
+  }
+  j["equations"] = {
+      {"t_interval", "60 / (speed_rpm * bars)  (Eq. 7)"},
+      {"t_res", "N * (t_shear + t_interval)  (Eq. 6)"},
+      {"fraction_exited",
+       "(m_shear/m_impact) * sum_{k<=N} x_shear,k, x_shear,k = C_k - C_{k-1} the per-event "
+       "increment of Table 9's cumulative passing C (Eq. 5)"}};
+  j["notes"] = p.notes;
+  return j;
+}
+
+void writePrediction(const Prediction& p, const std::filesystem::path& outDir) {
+  if (!p.residence.empty()) writeFileAtomic(outDir / "residence_time.csv", residenceTimeCsv(p));
+  if (!p.psd.empty()) writeFileAtomic(outDir / "psd.csv", psdCsv(p));
+  writeFileAtomic(outDir / "summary.json", predictionSummaryJson(p).dump(2) + "\n");
+}
+
+}  // namespace rm

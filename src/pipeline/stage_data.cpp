@@ -1,0 +1,397 @@
+#include "pipeline/stage_data.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "core/config.hpp"
+#include "core/csv_table.hpp"
+#include "pipeline/shear_sequence.hpp"
+
+namespace rm {
+namespace {
+
+// Plausibility bounds. They are wide (they only catch values that cannot be meant in the
+// file's units); the hints name the usual mix-up.
+constexpr double kMaxSize = 0.5;    // m; a fragment or ribbon larger than this is a unit error
+constexpr double kMaxMass = 1.0e3;  // kg
+const char* kSizeHint = "sizes are in metres: 2 mm is 0.002";
+const char* kMassHint = "masses are in kg, > 0";
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+}  // namespace
+
+ImpactStage readImpactCsv(const std::string& path) {
+  const CsvTable t = CsvTable::read(path);
+  const std::size_t cZone = t.column("zone"), cFrac = t.column("fraction"),
+                    cSpeed = t.column("speed_m_s");
+  ImpactStage s;
+  s.source = path;
+  int topRow = -1, bottomRow = -1;
+  double bottomFraction = 0;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const std::string zone = lower(t.name(r, cZone));
+    const double f = t.real(r, cFrac, 0.0, 1.0, "a fraction in [0, 1], not a percentage");
+    const double v = t.real(r, cSpeed, 0.0, 50.0, "an impact speed in m/s");
+    if (zone == "top" && topRow < 0) {
+      topRow = static_cast<int>(r);
+      s.top_fraction = f;
+      s.top_speed = v;
+    } else if (zone == "bottom" && bottomRow < 0) {
+      bottomRow = static_cast<int>(r);
+      bottomFraction = f;
+      s.bottom_speed = v;
+    } else {
+      t.fail(r, cZone,
+             "'" + t.text(r, cZone) + "': zone must be 'top' or 'bottom', each given once");
+    }
+  }
+  if (topRow < 0 || bottomRow < 0) {
+    throw DataError(path + ": needs one row for zone 'top' and one for 'bottom'");
+  }
+  // Every ribbon hits first either at the top or at the bottom; the file's fractions are
+  // decimals, so 1e-6 allows their rounding and nothing else.
+  if (std::abs(s.top_fraction + bottomFraction - 1.0) > 1e-6) {
+    t.fail(static_cast<std::size_t>(std::max(topRow, bottomRow)), cFrac,
+           "top and bottom fractions add up to " + formatReal(s.top_fraction + bottomFraction) +
+               ", not 1");
+  }
+  return s;
+}
+
+ImpactStage readClumpedMillSummary(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw DataError(path + ": file not found or not readable");
+  nlohmann::json j;
+  try {
+    in >> j;
+  } catch (const std::exception& e) {
+    throw DataError(path + ": not valid JSON: " + e.what());
+  }
+  if (!j.is_object() || j.value("scene", "") != "clumped_mill") {
+    throw DataError(path + ": not a clumped_mill summary.json (no \"scene\": \"clumped_mill\")");
+  }
+  const std::string status = j.value("status", "");
+  if (status != "finished") {
+    throw DataError(path + ": the clumped_mill run's status is '" + status +
+                    "', not 'finished': its impact split is from an incomplete run");
+  }
+  ImpactStage s;
+  s.source = path;
+  try {
+    const int nTop = j.at("n_top").get<int>();
+    const int nBottom = j.at("n_bottom").get<int>();
+    if (nTop + nBottom == 0)
+      throw DataError(path + ": no ribbon hit anything (n_top = n_bottom = 0)");
+    s.top_fraction = j.at("top_fraction").get<double>();
+    s.top_speed = j.at("mean_top_speed_m_s").get<double>();
+    s.bottom_speed = j.at("mean_bottom_speed_m_s").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw DataError(path + ": " + e.what());
+  }
+  return s;
+}
+
+std::vector<MillCondition> readConditionsCsv(const std::string& path) {
+  const CsvTable t = CsvTable::read(path);
+  const std::size_t cName = t.column("condition"), cFormula = t.column("formula"),
+                    cRpm = t.column("speed_rpm"), cBars = t.column("bars"),
+                    cLen = t.column("ribbon_length_m"), cMax = t.column("max_stress_Pa"),
+                    cAvg = t.column("avg_stress_Pa"), cT = t.column("t_shear_s"),
+                    cStrain = t.column("strain");
+  const auto cAngle = t.optionalColumn("shear_angle_deg");
+  const auto cRef = t.optionalColumn("shear_conditions");
+  std::vector<MillCondition> out;
+  std::map<std::string, std::size_t> rowOf;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    MillCondition c;
+    c.name = t.name(r, cName);
+    if (rowOf.count(c.name)) {
+      t.fail(r, cName,
+             "condition '" + c.name + "' already given on line " +
+                 std::to_string(t.line(rowOf[c.name])));
+    }
+    rowOf[c.name] = r;
+    c.formula = t.name(r, cFormula);
+    c.speed_rpm = t.real(r, cRpm, 1e-3, 1000.0, "mill speed in rpm");
+    c.bars = t.integer(r, cBars, 1, 64);
+    c.ribbon_length = t.real(r, cLen, 1e-4, 1.0, "lengths are in metres: 50 mm is 0.05");
+    c.max_stress = t.real(r, cMax, 0.0, 1e9, "stress in Pa");
+    c.avg_stress = t.real(r, cAvg, 0.0, 1e9, "stress in Pa");
+    if (c.avg_stress > c.max_stress) {
+      t.fail(r, cAvg,
+             "average stress " + formatReal(c.avg_stress) + " Pa exceeds max stress " +
+                 formatReal(c.max_stress) + " Pa");
+    }
+    c.t_shear = t.real(r, cT, 0.0, 60.0, "a duration in s");
+    c.strain = t.real(r, cStrain, 0.0, 1e7);
+    if (cAngle && !t.text(r, *cAngle).empty()) t.real(r, *cAngle, 0.0, 36000.0, "degrees");
+    c.shear_conditions = (cRef && !t.text(r, *cRef).empty()) ? t.text(r, *cRef) : c.name;
+    out.push_back(c);
+  }
+  for (std::size_t r = 0; r < out.size(); ++r) {
+    if (!rowOf.count(out[r].shear_conditions)) {
+      t.fail(r, *cRef,
+             "refers to condition '" + out[r].shear_conditions + "', which is not in this file");
+    }
+  }
+  if (out.empty()) throw DataError(path + ": no conditions (only a header)");
+  return out;
+}
+
+std::vector<PassingSeries> readPassingCsv(const std::string& path) {
+  const CsvTable t = CsvTable::read(path);
+  const std::size_t cName = t.column("condition"), cEvent = t.column("event"),
+                    cPct = t.column("cumulative_passing_pct");
+  std::vector<PassingSeries> out;
+  std::map<std::string, std::size_t> index;
+  std::vector<std::size_t> lastRow;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const std::string& name = t.name(r, cName);
+    auto it = index.find(name);
+    if (it == index.end()) {
+      it = index.emplace(name, out.size()).first;
+      out.push_back({name, {}, t.line(r)});
+      lastRow.push_back(r);
+    }
+    PassingSeries& s = out[it->second];
+    const int event = t.integer(r, cEvent, 1, 100000);
+    if (event != static_cast<int>(s.cumulative.size()) + 1) {
+      t.fail(r, cEvent,
+             "event " + std::to_string(event) + " for '" + name + "': expected event " +
+                 std::to_string(s.cumulative.size() + 1) +
+                 " (events are numbered 1, 2, ... in order, each once)");
+    }
+    const double pct =
+        t.real(r, cPct, 0.0, 100.0, "a percentage of the sheared mass; over 100 % is impossible");
+    if (!s.cumulative.empty() && pct < 100.0 * s.cumulative.back()) {
+      t.fail(r, cPct,
+             formatReal(pct) + " % is below the previous event's " +
+                 formatReal(100.0 * s.cumulative.back()) +
+                 " %: passing is cumulative (what has passed stays passed)");
+    }
+    s.cumulative.push_back(pct / 100.0);
+    lastRow[it->second] = r;
+  }
+  if (out.empty()) throw DataError(path + ": no passing data (only a header)");
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    // Fractions written as percentages (0.42 for 42 %) would all be <= 1 %: no real series
+    // stays at or under 1 % passing to its last event while the rest of a test goes on.
+    if (out[i].cumulative.back() <= 0.01 && out[i].cumulative.back() > 0) {
+      t.fail(lastRow[i], cPct,
+             "'" + out[i].condition + "' never passes more than 1 %: fractions given where " +
+                 "percentages are expected?");
+    }
+  }
+  return out;
+}
+
+std::map<std::string, double> readShearableCsv(const std::string& path) {
+  const CsvTable t = CsvTable::read(path);
+  const std::size_t cF = t.column("formula"), cPct = t.column("shearable_pct");
+  std::map<std::string, double> out;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const std::string& f = t.name(r, cF);
+    if (out.count(f)) t.fail(r, cF, "formula '" + f + "' given twice");
+    const double pct = t.real(r, cPct, 0.0, 100.0, "a percentage of the impact product mass");
+    if (!(pct > 0)) t.fail(r, cPct, "0 %: nothing could be sheared, so nothing is predicted");
+    if (pct <= 1.0) {
+      t.fail(r, cPct, formatReal(pct) + " %: a fraction given where a percentage is expected?");
+    }
+    out[f] = pct / 100.0;
+  }
+  if (out.empty()) throw DataError(path + ": no rows (only a header)");
+  return out;
+}
+
+namespace {
+
+Fragment readFragment(const CsvTable& t, std::size_t r, std::size_t cMass, std::size_t cSize,
+                      std::optional<std::size_t> cLong) {
+  Fragment f;
+  f.mass = t.real(r, cMass, 0.0, kMaxMass, kMassHint);
+  if (!(f.mass > 0)) t.fail(r, cMass, "a fragment needs a mass > 0 kg");
+  f.sieve_size = t.real(r, cSize, 0.0, kMaxSize, kSizeHint);
+  if (cLong) {
+    f.longest = t.real(r, *cLong, 0.0, kMaxSize, kSizeHint);
+    if (f.longest < f.sieve_size) {
+      t.fail(r, *cLong,
+             "longest dimension " + formatReal(f.longest) + " m is below the sieve size " +
+                 formatReal(f.sieve_size) + " m (the sieve size is the second-largest " +
+                 "dimension): columns swapped?");
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
+ImpactFragments readImpactFragmentsCsv(const std::string& path) {
+  const CsvTable t = CsvTable::read(path);
+  const std::size_t cF = t.column("formula"), cZone = t.column("zone"), cMass = t.column("mass_kg"),
+                    cSize = t.column("sieve_size_m"), cLong = t.column("longest_m");
+  ImpactFragments out;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const std::string& formula = t.name(r, cF);
+    const std::string zone = lower(t.name(r, cZone));
+    if (zone != "top" && zone != "bottom") {
+      t.fail(r, cZone, "'" + t.text(r, cZone) + "': zone must be 'top' or 'bottom'");
+    }
+    (zone == "top" ? out.top : out.bottom)[formula].push_back(
+        readFragment(t, r, cMass, cSize, cLong));
+  }
+  if (t.rows() == 0) throw DataError(path + ": no fragments (only a header)");
+  return out;
+}
+
+std::map<std::string, std::vector<Fragment>> readProductFragmentsCsv(const std::string& path) {
+  const CsvTable t = CsvTable::read(path);
+  const std::size_t cName = t.column("condition"), cMass = t.column("mass_kg"),
+                    cSize = t.column("sieve_size_m");
+  std::map<std::string, std::vector<Fragment>> out;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    out[t.name(r, cName)].push_back(readFragment(t, r, cMass, cSize, std::nullopt));
+  }
+  if (out.empty()) throw DataError(path + ": no fragments (only a header)");
+  return out;
+}
+
+std::map<std::string, ShearEvents> readShearEventsCsv(const std::string& path) {
+  const CsvTable t = CsvTable::read(path);
+  const std::size_t cName = t.column("condition"), cEvent = t.column("event"),
+                    cMass = t.column("mass_kg"), cSize = t.column("sieve_size_m");
+  struct Partial {
+    std::vector<std::vector<Fragment>> events;
+    std::vector<std::size_t> firstRow;  // per event
+  };
+  std::map<std::string, Partial> parts;
+  std::vector<std::string> order;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const std::string& name = t.name(r, cName);
+    if (!parts.count(name)) order.push_back(name);
+    Partial& p = parts[name];
+    const int event = t.integer(r, cEvent, 1, 100000);
+    const int current = static_cast<int>(p.events.size());
+    if (event == current + 1) {
+      p.events.emplace_back();
+      p.firstRow.push_back(r);
+    } else if (event != current) {
+      t.fail(r, cEvent,
+             "event " + std::to_string(event) + " for '" + name + "' after event " +
+                 std::to_string(current) + ": events are numbered 1, 2, ... in order");
+    }
+    p.events.back().push_back(readFragment(t, r, cMass, cSize, std::nullopt));
+  }
+  if (order.empty()) throw DataError(path + ": no fragments (only a header)");
+  std::map<std::string, ShearEvents> out;
+  for (const std::string& name : order) {
+    const Partial& p = parts[name];
+    ShearSequence seq;
+    try {
+      // Masses read from text carry ~1e-10 relative round-off at 10 significant digits; 1e-6
+      // of the sheared mass still catches a lost or doubled fragment of any real size.
+      seq = sieveBetweenEvents(p.events, kOutletSieve, 1e-6);
+    } catch (const std::invalid_argument& e) {
+      // Name the first line of the event the message is about.
+      const std::string what = e.what();
+      std::size_t row = p.firstRow.back();
+      for (std::size_t k = 0; k < p.events.size(); ++k) {
+        if (what.rfind("event " + std::to_string(k + 1) + " ", 0) == 0) row = p.firstRow[k];
+      }
+      t.fail(row, cEvent, "'" + name + "': " + what);
+    }
+    ShearEvents ev;
+    ev.passing = {name, seq.cumulative, t.line(p.firstRow.front())};
+    ev.product = std::move(seq.product);
+    ev.m_shear = seq.m_shear;
+    out[name] = std::move(ev);
+  }
+  return out;
+}
+
+std::map<std::string, SieveAnalysis> readSieveCsv(const std::string& path,
+                                                  const SieveStack& stack) {
+  const CsvTable t = CsvTable::read(path);
+  const std::size_t cName = t.column("condition"), cMesh = t.column("mesh_m"),
+                    cMass = t.column("mass_kg");
+  struct Partial {
+    SieveAnalysis a;
+    std::vector<int> seenLine;  // per class, 0 = not given
+    double feed = -1;
+    std::size_t feedRow = 0, lastRow = 0;
+  };
+  std::map<std::string, Partial> parts;
+  std::string meshList;
+  for (double m : stack.apertures()) meshList += formatReal(m) + ", ";
+  meshList += "pan, feed";
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    const std::string& name = t.name(r, cName);
+    Partial& p = parts[name];
+    if (p.seenLine.empty()) {
+      p.a.apertures = stack.apertures();
+      p.a.retained.assign(stack.classes(), 0.0);
+      p.a.count.assign(stack.classes(), 0);
+      p.seenLine.assign(stack.classes(), 0);
+    }
+    p.lastRow = r;
+    const double mass = t.real(r, cMass, 0.0, kMaxMass, "masses are in kg, >= 0");
+    const std::string mesh = lower(t.name(r, cMesh));
+    if (mesh == "feed") {
+      if (p.feed >= 0) t.fail(r, cMesh, "'feed' given twice for '" + name + "'");
+      p.feed = mass;
+      p.feedRow = r;
+      continue;
+    }
+    std::size_t cls = stack.meshes();  // pan
+    if (mesh != "pan") {
+      const double aperture = t.real(r, cMesh, 0.0, 1e9);
+      try {
+        cls = stack.meshIndex(aperture);
+      } catch (const std::invalid_argument&) {
+        t.fail(r, cMesh,
+               formatReal(aperture) + " is not a mesh of the stack (" + meshList +
+                   "); apertures are in metres" + (aperture >= 1.0 ? ": a size in um or mm?" : ""));
+      }
+    }
+    if (p.seenLine[cls]) {
+      t.fail(r, cMesh,
+             "mesh given twice for '" + name + "' (first on line " +
+                 std::to_string(p.seenLine[cls]) + ")");
+    }
+    p.seenLine[cls] = t.line(r);
+    p.a.retained[cls] = mass;
+  }
+  std::map<std::string, SieveAnalysis> out;
+  for (auto& [name, p] : parts) {
+    for (std::size_t c = 0; c < stack.classes(); ++c) {
+      if (!p.seenLine[c]) {
+        t.failRow(p.lastRow, "sieve analysis of '" + name + "' has no row for mesh " +
+                                 (c == stack.meshes() ? std::string("pan")
+                                                      : formatReal(stack.apertures()[c])) +
+                                 " (give 0 for an empty mesh)");
+      }
+    }
+    const double total = p.a.total();
+    if (!(total > 0)) t.failRow(p.lastRow, "sieve analysis of '" + name + "' holds no mass");
+    // Sieving loses a little dust; ASTM C136 rejects an analysis whose retained masses differ
+    // from the feed by more than 0.3 % of it. More than that means the masses do not add up.
+    if (p.feed >= 0 && std::abs(total - p.feed) > 0.003 * p.feed) {
+      t.fail(p.feedRow, cMass,
+             "the retained masses of '" + name + "' add up to " + formatReal(total) +
+                 " kg, not the feed " + formatReal(p.feed) + " kg (more than 0.3 % apart)");
+    }
+    out[name] = p.a;
+  }
+  if (out.empty()) throw DataError(path + ": no sieve data (only a header)");
+  return out;
+}
+
+}  // namespace rm
