@@ -17,6 +17,7 @@ add_library(ribbonmill STATIC
   engine/clump.cpp
   engine/clump_collision.cpp
   engine/feeder.cpp
+  engine/formula.cpp
   engine/materials.cpp
   engine/mill.cpp
   engine/physics_world.cpp

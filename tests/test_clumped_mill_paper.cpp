@@ -38,7 +38,7 @@ std::vector<CaseResult> runEightCases(ImpactMode mode, ReleasePosition position,
       for (double rpm : {50.0, 65.0}) {
         ClumpedMillSpec spec;
         spec.formula = f;
-        spec.ribbon.density = f == Formula::A ? kFormulaADensity : kFormulaBDensity;
+        spec.ribbon.density = formulaProperties(f).density;
         spec.ribbon.spheres_long = n;
         spec.mill.speed_rpm = rpm;
         spec.feeder.ribbon_count = ribbons;
@@ -68,9 +68,9 @@ Averages average(const std::vector<CaseResult>& cases, const char* label) {
   std::printf("%-28s case              top %%   top m/s  bottom m/s\n", label);
   for (const auto& c : cases) {
     const auto& s = c.summary;
-    std::printf("%-28s %s %3d mm %2.0f rpm   %5.1f    %.3f    %.3f\n", "",
-                c.formula == Formula::A ? "A" : "B", c.spheres_long == 28 ? 50 : 100, c.rpm,
-                100 * s.top_fraction, s.mean_top_speed, s.mean_bottom_speed);
+    std::printf("%-28s %s %3d mm %2.0f rpm   %5.1f    %.3f    %.3f\n", "", formulaName(c.formula),
+                c.spheres_long == 28 ? 50 : 100, c.rpm, 100 * s.top_fraction, s.mean_top_speed,
+                s.mean_bottom_speed);
     a.top += s.top_fraction / cases.size();
     a.topSpeed += s.mean_top_speed / cases.size();
     a.bottomSpeed += s.mean_bottom_speed / cases.size();

@@ -22,22 +22,13 @@ double BendTestSpec::autoTimeStep() const {
 }
 
 void BendTestSpec::applyFormulaDefaults() {
-  // Paper 2.2 (sizes), Table 2 (densities), Tables 6/7 (the calibrated bonds).
-  if (formula == Formula::A) {
-    ribbon.sphere_radius = 0.9e-3;
-    ribbon.width = 20e-3;
-    ribbon.density = kFormulaADensity;
-    bond.youngs_modulus = 60e6;
-    bond.tensile_strength = 2.9e6;
-  } else {
-    ribbon.sphere_radius = 0.45e-3;
-    ribbon.width = 26e-3;
-    ribbon.density = kFormulaBDensity;
-    bond.youngs_modulus = 300e6;
-    bond.tensile_strength = 4.5e6;
-  }
-  ribbon.length = 50e-3;
-  bond.shear_strength = bond.compressive_strength = bond.tensile_strength;
+  const FormulaProperties& f = formulaProperties(formula);
+  ribbon.sphere_radius = f.bonded_sphere_radius;
+  ribbon.width = f.bend_width;
+  ribbon.length = f.bend_length;
+  ribbon.density = f.density;
+  bond.youngs_modulus = f.bond_youngs_modulus;
+  bond.tensile_strength = bond.shear_strength = bond.compressive_strength = f.bond_strength;
 }
 
 void BendTestSpec::registerParams(ParamSet& p) {
@@ -393,7 +384,7 @@ nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResul
   j["scene"] = "bend_test";
   j["status"] = bendStatusName(r.status);
   if (!r.message.empty()) j["status_message"] = r.message;
-  j["formula"] = spec.formula == Formula::A ? "A" : "B";
+  j["formula"] = formulaName(spec.formula);
   j["seed"] = spec.seed;
   j["peak_force_N"] = r.peak_force;
   j["displacement_at_peak_m"] = r.displacement_at_peak;

@@ -18,9 +18,9 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "clumped_mill/clumped_mill.hpp"  // Formula
 #include "engine/bond.hpp"
 #include "engine/bonded_ribbon.hpp"
+#include "engine/formula.hpp"
 #include "engine/materials.hpp"
 #include "engine/physics_world.hpp"
 

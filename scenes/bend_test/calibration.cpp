@@ -130,7 +130,7 @@ std::string chosenBondYaml(const CalibrationSpec& c, const CalibrationResult& r)
   const CalibrationTrial& t = r.trials[r.chosen];
   std::ostringstream out;
   out << "# Bond calibrated by `calibrate` to a breakage force of " << formatReal(c.target())
-      << " N (formula " << (c.bend.formula == Formula::A ? "A" : "B") << "): simulated "
+      << " N (formula " << formulaName(c.bend.formula) << "): simulated "
       << formatReal(t.peak_force) << " N.\n";
   out << "bond:\n";
   out << "  youngs_modulus: " << formatReal(t.youngs_modulus) << "  # Pa\n";
@@ -152,7 +152,7 @@ std::string chosenBondYaml(const CalibrationSpec& c, const CalibrationResult& r)
 nlohmann::json calibrationSummaryJson(const CalibrationSpec& c, const CalibrationResult& r) {
   nlohmann::json j;
   j["scene"] = "calibrate";
-  j["formula"] = c.bend.formula == Formula::A ? "A" : "B";
+  j["formula"] = formulaName(c.bend.formula);
   j["target_force_N"] = c.target();
   j["tolerance"] = c.tolerance;
   j["rows_simulated"] = c.rows;

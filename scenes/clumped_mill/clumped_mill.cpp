@@ -14,7 +14,7 @@ namespace rm {
 void ClumpedMillSpec::registerParams(ParamSet& p) {
   p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
            "ribbon formula; sets ribbon.density to Table 2's value (A 4000, B 7000 kg/m^3)");
-  p.then([this] { ribbon.density = formula == Formula::A ? kFormulaADensity : kFormulaBDensity; });
+  p.then([this] { ribbon.density = formulaProperties(formula).density; });
   p.real("ribbon.density", &ribbon.density, "kg/m^3", "ribbon density", 100.0, 30000.0);
   p.real("ribbon.sphere_diameter", &ribbon.sphere_diameter, "m", "clump sphere diameter", 1e-4,
          0.05);

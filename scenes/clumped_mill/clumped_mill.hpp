@@ -15,6 +15,7 @@
 #include "clumped_mill/first_impact.hpp"
 #include "engine/clump.hpp"
 #include "engine/feeder.hpp"
+#include "engine/formula.hpp"
 #include "engine/materials.hpp"
 #include "engine/mill.hpp"
 #include "engine/physics_world.hpp"
@@ -22,8 +23,6 @@
 namespace rm {
 
 class ParamSet;
-
-enum class Formula { A, B };
 
 enum class ImpactMode {
   Kept,         // ribbons stay in the mill after their first impact (the paper's set-up)

@@ -41,9 +41,7 @@ struct InteractionSpec {
   void registerParams(ParamSet& params, const std::string& prefix);
 };
 
-// Table 2 densities of the two formulas.
-inline constexpr double kFormulaADensity = 4000.0;  // kg/m^3
-inline constexpr double kFormulaBDensity = 7000.0;  // kg/m^3
-inline constexpr double kSteelDensity = 7800.0;     // kg/m^3
+// Table 2 (the formulas' densities are in formula.hpp).
+inline constexpr double kSteelDensity = 7800.0;  // kg/m^3
 
 }  // namespace rm
