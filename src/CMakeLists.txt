@@ -13,6 +13,7 @@ add_library(ribbonmill STATIC
   run/run_io.cpp
   run/scene_cli.cpp
   engine/bond.cpp
+  engine/bond_kernel.cpp
   engine/bonded_ribbon.cpp
   engine/clump.cpp
   engine/clump_collision.cpp

@@ -11,6 +11,7 @@
 
 #include "core/config.hpp"
 #include "core/random.hpp"
+#include "engine/bond_kernel.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -62,6 +63,10 @@ double reduced(double invA, double invB) {
 }  // namespace
 
 void BondSpec::registerParams(ParamSet& p, const std::string& prefix) {
+  p.choice(prefix + ".backend", &backend,
+           {{"kernel", BondBackend::Kernel}, {"constraint", BondBackend::Constraint}},
+           "bonds as explicit forces of a batched kernel (default), or as Bullet six-spring "
+           "constraints (the reference)");
   p.real(prefix + ".youngs_modulus", &youngs_modulus, "Pa", "bond Young's modulus", 1e3, 1e12);
   p.real(prefix + ".poisson_ratio", &poisson_ratio, "-", "bond Poisson ratio", 0.0, 0.499);
   p.real(prefix + ".radius_multiplier", &radius_multiplier, "-",
@@ -83,7 +88,8 @@ void BondSpec::registerParams(ParamSet& p, const std::string& prefix) {
   p.flag(prefix + ".bonded_spheres_collide", &bonded_spheres_collide,
          "contacts between bonded spheres act in parallel with the bond (default false)");
   p.flag(prefix + ".exact_springs", &exact_springs,
-         "spring rows deliver exactly their spring impulse (false: Bullet's default rows)");
+         "constraint backend: spring rows deliver exactly their spring impulse (false: Bullet's "
+         "default rows)");
 }
 
 BondSection bondSection(const BondSpec& spec, double sphereRadius, double length) {
@@ -144,12 +150,19 @@ BondNetwork::BondNetwork(PhysicsWorld& world, const BondSpec& spec, std::uint64_
       !(spec.compressive_strength > 0)) {
     throw std::invalid_argument("bond modulus and strengths must be positive");
   }
+  if (spec.backend == BondBackend::Kernel) kernel_ = std::make_unique<BondKernel>(world);
 }
 
 BondNetwork::~BondNetwork() {
-  for (auto& b : bonds_) {
+  for (int i = 0; i < size(); ++i) {
+    Bond& b = bonds_[i];
     if (b.constraint) world_.bullet().removeConstraint(b.constraint.get());
+    if (kernel_ && kernel_->alive(i)) world_.setPairCollides(b.a, b.b, true);
   }
+}
+
+bool BondNetwork::alive(int i) const {
+  return kernel_ ? kernel_->alive(i) : bonds_[i].constraint != nullptr;
 }
 
 int BondNetwork::add(btRigidBody* a, int idA, double ra, btRigidBody* b, int idB, double rb) {
@@ -178,11 +191,20 @@ int BondNetwork::add(btRigidBody* a, int idA, double ra, btRigidBody* b, int idB
   }
   bond.strength = {spec_.tensile_strength * factor, spec_.shear_strength * factor,
                    spec_.compressive_strength * factor};
+  const btVector3 mid = xa + n * (length * ra / (ra + rb));
+
+  if (kernel_) {
+    kernel_->add(a, b, toEigen(mid), toEigen(n), bond.section, bond.strength, spec_.damping_ratio);
+    // Bonded spheres do not collide (as below): filtered in the broadphase.
+    if (!spec_.bonded_spheres_collide) world_.setPairCollides(a, b, false);
+    bonds_.push_back(std::move(bond));
+    ++live_;
+    return static_cast<int>(bonds_.size()) - 1;
+  }
 
   // Both frames at the contact point of the two spheres (the bond's midpoint for equal
   // radii), x along the bond. Relative motion of the frames is then the bond's deformation:
   // linear x stretch, y/z shear at the midpoint; angular x twist, y/z bending.
-  const btVector3 mid = xa + n * (length * ra / (ra + rb));
   const btTransform bondPose(basisAlong(n), mid);
   const btTransform inA = a->getCenterOfMassTransform().inverse() * bondPose;
   const btTransform inB = b->getCenterOfMassTransform().inverse() * bondPose;
@@ -224,6 +246,7 @@ int BondNetwork::add(btRigidBody* a, int idA, double ra, btRigidBody* b, int idB
 }
 
 Eigen::Vector3d BondNetwork::midpoint(int i) const {
+  if (kernel_) return kernel_->midpoint(i);
   const Bond& b = bonds_[i];
   btVector3 pa, pb;
   if (b.constraint) {
@@ -237,6 +260,7 @@ Eigen::Vector3d BondNetwork::midpoint(int i) const {
 }
 
 BondLoad BondNetwork::load(int i) const {
+  if (kernel_) return kernel_->load(i);
   const Bond& b = bonds_[i];
   BondLoad out;
   if (!b.constraint) return out;
@@ -269,6 +293,16 @@ void BondNetwork::breakBond(int i) {
 }
 
 int BondNetwork::checkBreakage(double time) {
+  if (kernel_) {
+    std::vector<BrokenBond> newly = kernel_->takeBroken();
+    for (BrokenBond& r : newly) {
+      r.a = bonds_[r.bond].idA;
+      r.b = bonds_[r.bond].idB;
+      broken_.push_back(r);
+    }
+    live_ -= static_cast<int>(newly.size());
+    return static_cast<int>(newly.size());
+  }
   int count = 0;
   for (int i = 0; i < size(); ++i) {
     if (!bonds_[i].constraint) continue;

@@ -5,12 +5,17 @@
 //   k_n = E A / L (axial), k_t = G A / L (each shear direction),
 //   k_b = E I / L (each bending direction), k_tw = G J / L (torsion),
 //   A = pi R_b^2, I = pi R_b^4 / 4, J = 2 I, G = E / (2 (1 + nu)).
-// In Bullet a bond is a btGeneric6DofSpring2Constraint whose two frames sit at the bond's
-// midpoint with x along the bond, all six axes free and sprung with these stiffnesses.
+// Two backends compute the same law (bond.backend):
+// - kernel (default): explicit forces from the two spheres' relative motion, in one batched
+//   pass over all bonds before each step, with the stress check in the same pass
+//   (bond_kernel.hpp). Bonded pairs are filtered in the broadphase until their bond breaks.
+// - constraint: a btGeneric6DofSpring2Constraint whose two frames sit at the bond's midpoint
+//   with x along the bond, all six axes free and sprung with these stiffnesses. Bullet's own
+//   breaking threshold is an impulse per solver row and cannot express a stress criterion, so
+//   after every step the network reads each bond's force and moment (joint feedback). Kept
+//   as the reference the kernel is tested against; about 6x slower.
 //
-// Bullet's own breaking threshold is an impulse per solver row and cannot express a stress
-// criterion, so after every step the network reads each bond's force and moment (joint
-// feedback) and breaks it by the maximum-stress rule:
+// Both break a bond by the maximum-stress rule:
 //   tension:     N/A + |M_b| R_b / I  > tensile strength     (N > 0 in tension)
 //   shear:       |F_t|/A + |M_t| R_b / J > shear strength
 //   compression: -N/A + |M_b| R_b / I > compressive strength
@@ -29,28 +34,32 @@ struct btJointFeedback;
 
 namespace rm {
 
+class BondKernel;
 class ParamSet;
 class PhysicsWorld;
 
+enum class BondBackend : int { Kernel, Constraint };
+
 struct BondSpec {
-  double youngs_modulus = 60e6;         // Pa (formula A calibration, paper Table 6)
-  double poisson_ratio = 0.25;          // - (SPEC: bond Poisson ratio 0.25)
-  double radius_multiplier = 1.0;       // -, R_b = multiplier * smaller sphere radius
-  double tensile_strength = 2.9e6;      // Pa
-  double shear_strength = 2.9e6;        // Pa
-  double compressive_strength = 2.9e6;  // Pa
+  BondBackend backend = BondBackend::Kernel;  // see above
+  double youngs_modulus = 60e6;               // Pa (formula A calibration, paper Table 6)
+  double poisson_ratio = 0.25;                // - (SPEC: bond Poisson ratio 0.25)
+  double radius_multiplier = 1.0;             // -, R_b = multiplier * smaller sphere radius
+  double tensile_strength = 2.9e6;            // Pa
+  double shear_strength = 2.9e6;              // Pa
+  double compressive_strength = 2.9e6;        // Pa
   double strength_cov = 0.0;    // -, coefficient of variation of a normal distribution of each
                                 // bond's strengths (one draw per bond scales all three), truncated
                                 // at +-3 sd and at 5 % of the mean; 0: every bond the same
   double damping_ratio = 0.05;  // -, viscous damping of each spring as a fraction of the critical
                                 // damping of the two-sphere pair on that axis. Only to calm the
                                 // bond-scale rattle; the quasi-static bend test does not need it.
-  bool exact_springs = true;    // true: each spring row always delivers exactly its spring-damper
-                                // impulse (Bullet's BT_6DOF_FLAGS_USE_INFINITE_ERROR). false:
-                                // Bullet's default, a finite target velocity with the impulse
-                                // only bounded by the spring's, which lets the row act as a rigid
-                                // velocity lock below that bound and makes the bonds too stiff
-                                // (kept to measure it; see notes/bonds-and-bend-test.md)
+  bool exact_springs =
+      true;  // constraint backend only. true: each spring row always delivers exactly its
+             // spring-damper impulse (Bullet's BT_6DOF_FLAGS_USE_INFINITE_ERROR). false: Bullet's
+             // default, a finite target velocity with the impulse only bounded by the spring's,
+             // which lets the row act as a rigid velocity lock below that bound and makes the bonds
+             // too stiff (kept to measure it; see notes/bonds-and-bend-test.md)
   bool bonded_spheres_collide = false;  // false: Bullet ignores contacts between two bonded
                                         // spheres while the bond lives (the bond is the whole
                                         // interaction). true: their contact acts in parallel
@@ -109,7 +118,8 @@ struct BrokenBond {
   BondStress stress;
 };
 
-// All bonds of a scene. Owns its Bullet constraints; the world must outlive it.
+// All bonds of a scene, with either backend. Owns its Bullet constraints or its kernel; the
+// world must outlive it.
 class BondNetwork {
  public:
   BondNetwork(PhysicsWorld& world, const BondSpec& spec, std::uint64_t seed);
@@ -121,18 +131,21 @@ class BondNetwork {
   // radii ra, rb at their current poses. Returns the bond index.
   int add(btRigidBody* a, int idA, double ra, btRigidBody* b, int idB, double rb);
 
-  // After each world step: reads every live bond's force and moment, breaks the ones that
-  // fail, records them. Returns the number broken in this call.
+  // After each world step. Constraint backend: reads every live bond's force and moment,
+  // breaks the ones that fail and records them at `time`. Kernel backend: the bonds already
+  // broke in the kernel's pass before the step (recorded at the start of that step); this
+  // publishes them to broken(). Returns the number broken since the last call.
   int checkBreakage(double time);
 
   int size() const { return static_cast<int>(bonds_.size()); }
   int liveCount() const { return live_; }
-  bool alive(int i) const { return bonds_[i].constraint != nullptr; }
+  bool alive(int i) const;
   int sphereA(int i) const { return bonds_[i].idA; }
   int sphereB(int i) const { return bonds_[i].idB; }
   const BondSection& section(int i) const { return bonds_[i].section; }
   const BondStrength& strength(int i) const { return bonds_[i].strength; }
-  // Load carried in the last step (from joint feedback), and the bond frame's midpoint.
+  // Load carried in the last step (from joint feedback, or the kernel's last pass), and the
+  // bond frame's midpoint.
   BondLoad load(int i) const;
   Eigen::Vector3d midpoint(int i) const;
   const std::vector<BrokenBond>& broken() const { return broken_; }
@@ -152,6 +165,7 @@ class BondNetwork {
 
   PhysicsWorld& world_;
   BondSpec spec_;
+  std::unique_ptr<BondKernel> kernel_;  // kernel backend only
   std::uint64_t seed_;
   std::uint64_t drawState_;
   std::vector<Bond> bonds_;

@@ -67,6 +67,14 @@ void tuneForMillimetreBodies(btDiscreteDynamicsWorld& world) {
 
 }  // namespace
 
+bool PhysicsWorld::PairFilter::needBroadphaseCollision(btBroadphaseProxy* p0,
+                                                       btBroadphaseProxy* p1) const {
+  const bool groups = (p0->m_collisionFilterGroup & p1->m_collisionFilterMask) != 0 &&
+                      (p1->m_collisionFilterGroup & p0->m_collisionFilterMask) != 0;
+  if (!groups) return false;
+  return excluded.empty() || !excluded.contains(key(p0->m_clientObject, p1->m_clientObject));
+}
+
 const BodyInfo& bodyInfo(const btCollisionObject* object) {
   return *static_cast<const BodyInfo*>(object->getUserPointer());
 }
@@ -88,6 +96,7 @@ PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec
   constraintSolver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
   world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
                                                      constraintSolver_.get(), configuration_.get());
+  broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(&pairFilter_);
   world_->setGravity(gravity);
   world_->getSolverInfo().m_numIterations = solver.iterations;
   tuneForMillimetreBodies(*world_);
@@ -124,6 +133,11 @@ btRigidBody* PhysicsWorld::add(btCollisionShape* shape, double mass, const btVec
   // Sleeping thresholds are absolute speeds (0.8 m/s default): a sphere sliding at 0.5 m/s
   // was put to sleep and stopped dead. Nothing in our scenes may sleep.
   body->setActivationState(DISABLE_DEACTIVATION);
+  // A sphere's inertia is isotropic, so its gyroscopic torque w x (I w) is zero: Bullet's
+  // implicit gyroscopic update (on by default) only costs time there.
+  if (info.kind == BodyKind::Sphere) {
+    body->setFlags(body->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
+  }
   // Flagged before it enters the world, so the broadphase files it with the static objects
   // (static-kinematic pairs are never tested).
   if (kinematic) {
@@ -158,6 +172,10 @@ void PhysicsWorld::removeBody(btRigidBody* body) {
                          [body](const auto& b) { return b.get() == body; });
   if (it == bodies_.end()) throw std::logic_error("removeBody: not a body of this world");
   world_->removeRigidBody(body);
+  if (!pairFilter_.excluded.empty()) {
+    std::erase_if(pairFilter_.excluded,
+                  [body](const PairFilter::Key& k) { return k.first == body || k.second == body; });
+  }
   btMotionState* motion = body->getMotionState();
   bodies_.erase(it);
   if (motion != nullptr) {
@@ -170,9 +188,53 @@ void PhysicsWorld::setKinematicPose(btRigidBody* body, const btTransform& pose) 
 }
 
 void PhysicsWorld::step() {
+  for (const Hook& h : preHooks_) h.fn(solver_.time_step);
   // maxSubSteps = 0: exactly one step of time_step, and bodies' world transforms are the
   // simulated state (no interpolated motion states).
   world_->stepSimulation(solver_.time_step, 0);
+  time_ += solver_.time_step;
+  for (const Hook& h : postHooks_) h.fn(solver_.time_step);
+}
+
+int PhysicsWorld::addPreStepHook(StepHook hook) {
+  preHooks_.push_back({nextHookId_, std::move(hook)});
+  return nextHookId_++;
+}
+
+int PhysicsWorld::addPostStepHook(StepHook hook) {
+  postHooks_.push_back({nextHookId_, std::move(hook)});
+  return nextHookId_++;
+}
+
+void PhysicsWorld::removeHook(int id) {
+  std::erase_if(preHooks_, [id](const Hook& h) { return h.id == id; });
+  std::erase_if(postHooks_, [id](const Hook& h) { return h.id == id; });
+}
+
+void PhysicsWorld::setPairCollides(const btCollisionObject* a, const btCollisionObject* b,
+                                   bool collides) {
+  const PairFilter::Key k = PairFilter::key(a, b);
+  btBroadphaseProxy* pa = const_cast<btCollisionObject*>(a)->getBroadphaseHandle();
+  btBroadphaseProxy* pb = const_cast<btCollisionObject*>(b)->getBroadphaseHandle();
+  btOverlappingPairCache* cache = broadphase_->getOverlappingPairCache();
+  if (!collides) {
+    if (!pairFilter_.excluded.insert(k).second) return;
+    // The broadphase only offers a pair when its AABBs start to overlap; one already in the
+    // cache (bodies created touching) is removed here, with its contact manifold.
+    if (pa != nullptr && pb != nullptr) cache->removeOverlappingPair(pa, pb, dispatcher_.get());
+    return;
+  }
+  if (pairFilter_.excluded.erase(k) == 0) return;
+  // Nor does it offer again a pair that already overlaps: add it now if the AABBs overlap
+  // (the broadphase removes it as usual once they separate).
+  if (pa != nullptr && pb != nullptr &&
+      TestAabbAgainstAabb2(pa->m_aabbMin, pa->m_aabbMax, pb->m_aabbMin, pb->m_aabbMax)) {
+    cache->addOverlappingPair(pa, pb);
+  }
+}
+
+bool PhysicsWorld::pairCollides(const btCollisionObject* a, const btCollisionObject* b) const {
+  return !pairFilter_.excluded.contains(PairFilter::key(a, b));
 }
 
 }  // namespace rm

@@ -5,8 +5,12 @@
 // coefficients. Everything above this file works in SI units and never touches a threshold.
 #pragma once
 
+#include <cstdint>
 #include <deque>
+#include <functional>
 #include <memory>
+#include <unordered_set>
+#include <utility>
 #include <vector>
 
 #include <btBulletDynamicsCommon.h>
@@ -67,9 +71,26 @@ class PhysicsWorld {
   // Pose a kinematic body will have at the end of the next step.
   static void setKinematicPose(btRigidBody* body, const btTransform& pose);
 
-  // Advances exactly one fixed step of timeStep() (no interpolation, no sub-stepping).
+  // Advances exactly one fixed step of timeStep() (no interpolation, no sub-stepping):
+  // pre-step hooks (in the order added) -> Bullet's step -> post-step hooks.
   void step();
 
+  // Hooks around each step, e.g. explicit bond forces applied before it. Forces and torques a
+  // pre-step hook applies are integrated by Bullet in that step, before its contact solver
+  // (btSequentialImpulseConstraintSolver turns each body's total force into an external
+  // impulse the contact rows see) and are cleared after it. The returned id removes the hook.
+  using StepHook = std::function<void(double dt)>;
+  int addPreStepHook(StepHook hook);
+  int addPostStepHook(StepHook hook);
+  void removeHook(int id);
+
+  // Whether Bullet tests two bodies for contact (default: yes). Off, the pair is filtered in
+  // the broadphase (an overlap filter: it never enters the pair cache, no per-step cost);
+  // turned on again, the pair enters the cache at once if the two AABBs overlap.
+  void setPairCollides(const btCollisionObject* a, const btCollisionObject* b, bool collides);
+  bool pairCollides(const btCollisionObject* a, const btCollisionObject* b) const;
+
+  double time() const { return time_; }  // s, simulated time: steps taken * timeStep()
   double timeStep() const { return solver_.time_step; }
   btDiscreteDynamicsWorld& bullet() { return *world_; }
   const btDiscreteDynamicsWorld& bullet() const { return *world_; }
@@ -79,8 +100,31 @@ class PhysicsWorld {
   btRigidBody* add(btCollisionShape* shape, double mass, const btVector3& inertia,
                    const btTransform& pose, const BodyInfo& info, bool kinematic);
 
+  // Bullet's default group/mask test, and no pair in `excluded`.
+  struct PairFilter : btOverlapFilterCallback {
+    using Key = std::pair<const void*, const void*>;  // smaller address first
+    struct KeyHash {
+      std::size_t operator()(const Key& k) const {
+        const auto a = reinterpret_cast<std::uintptr_t>(k.first);
+        const auto b = reinterpret_cast<std::uintptr_t>(k.second);
+        return std::hash<std::uintptr_t>()(a * 0x9E3779B97F4A7C15ull ^ b);
+      }
+    };
+    std::unordered_set<Key, KeyHash> excluded;
+    static Key key(const void* a, const void* b) { return a < b ? Key(a, b) : Key(b, a); }
+    bool needBroadphaseCollision(btBroadphaseProxy* p0, btBroadphaseProxy* p1) const override;
+  };
+  struct Hook {
+    int id;
+    StepHook fn;
+  };
+
   InteractionSpec interactions_;
   SolverSpec solver_;
+  double time_ = 0;
+  int nextHookId_ = 0;
+  std::vector<Hook> preHooks_, postHooks_;
+  PairFilter pairFilter_;
   std::unique_ptr<btDefaultCollisionConfiguration> configuration_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;
   std::unique_ptr<btBroadphaseInterface> broadphase_;

@@ -1,0 +1,238 @@
+#include "engine/bond_kernel.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <btBulletDynamicsCommon.h>
+
+#include "engine/bond.hpp"
+#include "engine/physics_world.hpp"
+
+namespace rm {
+namespace {
+
+Eigen::Vector3d toEigen(const btVector3& v) {
+  return {v.x(), v.y(), v.z()};
+}
+btVector3 toBullet(const Eigen::Vector3d& v) {
+  return {v.x(), v.y(), v.z()};
+}
+Eigen::Matrix3d toEigen(const btMatrix3x3& m) {
+  Eigen::Matrix3d r;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
+  }
+  return r;
+}
+
+// Rotation vector (axis * angle) of a rotation matrix. The bonds' relative rotations are
+// small (a bend-test bond turns by < 0.1 rad before it breaks), so the common case uses the
+// series theta/sin(theta) = 1 + s^2/6 + 3 s^4/40 (s = sin theta; next term 5 s^6/112, under
+// 5e-8 for s < 0.1) instead of an atan2 per bond and step.
+Eigen::Vector3d rotationVector(const Eigen::Matrix3d& R) {
+  const Eigen::Vector3d vee(0.5 * (R(2, 1) - R(1, 2)), 0.5 * (R(0, 2) - R(2, 0)),
+                            0.5 * (R(1, 0) - R(0, 1)));  // sin(theta) * axis
+  const double c = 0.5 * (R.trace() - 1.0);              // cos(theta)
+  const double s2 = vee.squaredNorm();
+  if (s2 < 1e-2 && c > 0) return vee * (1.0 + s2 / 6.0 + 0.075 * s2 * s2);
+  const double s = std::sqrt(s2);
+  if (s < 1e-300) return Eigen::Vector3d::Zero();  // theta = pi with no axis: not a bond state
+  return vee * (std::atan2(s, c) / s);
+}
+
+double reduced(double invA, double invB) {
+  return 1.0 / (invA + invB);
+}
+
+}  // namespace
+
+BondKernel::BondKernel(PhysicsWorld& world) : world_(world) {
+  hook_ = world_.addPreStepHook([this](double) { apply(); });
+}
+
+BondKernel::~BondKernel() {
+  world_.removeHook(hook_);
+}
+
+int BondKernel::bodyIndex(btRigidBody* body) {
+  // Bodies are few per kernel and added once; a linear search from the back finds a ribbon's
+  // neighbours at once (bonds are made in grid order).
+  for (int i = static_cast<int>(bodies_.size()) - 1; i >= 0; --i) {
+    if (bodies_[i] == body) return i;
+  }
+  bodies_.push_back(body);
+  bodyBonded_.push_back(0);
+  const int n = static_cast<int>(bodies_.size());
+  x_.conservativeResize(3, n);
+  v_.conservativeResize(3, n);
+  w_.conservativeResize(3, n);
+  force_.conservativeResize(3, n);
+  torque_.conservativeResize(3, n);
+  R_.emplace_back(Eigen::Matrix3d::Identity());
+  return n - 1;
+}
+
+int BondKernel::add(btRigidBody* a, btRigidBody* b, const Eigen::Vector3d& midpoint,
+                    const Eigen::Vector3d& axis, const BondSection& section,
+                    const BondStrength& strength, double dampingRatio) {
+  const int ia = bodyIndex(a), ib = bodyIndex(b);
+  if (ia == ib) throw std::invalid_argument("a bond needs two bodies");
+  const Eigen::Matrix3d Ra = toEigen(a->getCenterOfMassTransform().getBasis());
+  const Eigen::Matrix3d Rb = toEigen(b->getCenterOfMassTransform().getBasis());
+  const Eigen::Vector3d xa = toEigen(a->getCenterOfMassPosition());
+  const Eigen::Vector3d xb = toEigen(b->getCenterOfMassPosition());
+  // Bond frame in the world: x along the axis, any right-handed y, z.
+  const Eigen::Vector3d n = axis.normalized();
+  const Eigen::Vector3d helper =
+      std::fabs(n.z()) < 0.9 ? Eigen::Vector3d::UnitZ() : Eigen::Vector3d::UnitX();
+  const Eigen::Vector3d y = helper.cross(n).normalized();
+  Eigen::Matrix3d E;
+  E.col(0) = n;
+  E.col(1) = y;
+  E.col(2) = n.cross(y);
+
+  const int i = size();
+  a_.push_back(ia);
+  b_.push_back(ib);
+  ra_.conservativeResize(3, i + 1);
+  rb_.conservativeResize(3, i + 1);
+  ra_.col(i) = Ra.transpose() * (midpoint - xa);
+  rb_.col(i) = Rb.transpose() * (midpoint - xb);
+  Qa_.push_back(Ra.transpose() * E);
+  const Eigen::Matrix3d dR0 = Rb.transpose() * Ra;
+  identityStart_.push_back(dR0.isIdentity(1e-14) ? 1 : 0);
+  dR0_.push_back(dR0);
+
+  // Damping c = 2 zeta sqrt(k m): m the pair's reduced mass on the linear axes, its reduced
+  // moment of inertia on the angular ones (spheres are isotropic, so any axis).
+  const double mass = reduced(a->getInvMass(), b->getInvMass());
+  const double moment = reduced(a->getInvInertiaDiagLocal().x(), b->getInvInertiaDiagLocal().x());
+  k_.conservativeResize(4, i + 1);
+  c_.conservativeResize(4, i + 1);
+  k_.col(i) << section.k_normal, section.k_shear, section.k_twist, section.k_bend;
+  c_.col(i) << 2 * dampingRatio * std::sqrt(section.k_normal * mass),
+      2 * dampingRatio * std::sqrt(section.k_shear * mass),
+      2 * dampingRatio * std::sqrt(section.k_twist * moment),
+      2 * dampingRatio * std::sqrt(section.k_bend * moment);
+  section_.conservativeResize(4, i + 1);
+  section_.col(i) << section.radius, section.area, section.inertia, section.polar;
+  strength_.conservativeResize(3, i + 1);
+  strength_.col(i) << strength.tensile, strength.shear, strength.compressive;
+  load_.conservativeResize(4, i + 1);
+  load_.col(i).setZero();
+  alive_.push_back(1);
+  bodyBonded_[ia] = bodyBonded_[ib] = 1;
+  return i;
+}
+
+BondLoad BondKernel::load(int i) const {
+  BondLoad l;
+  l.normal = load_(0, i);
+  l.shear = load_(1, i);
+  l.bending = load_(2, i);
+  l.torsion = load_(3, i);
+  return l;
+}
+
+Eigen::Vector3d BondKernel::midpoint(int i) const {
+  const btRigidBody* a = bodies_[a_[i]];
+  const btRigidBody* b = bodies_[b_[i]];
+  const Eigen::Vector3d pa = toEigen(a->getCenterOfMassTransform() * toBullet(ra_.col(i)));
+  const Eigen::Vector3d pb = toEigen(b->getCenterOfMassTransform() * toBullet(rb_.col(i)));
+  return 0.5 * (pa + pb);
+}
+
+std::vector<BrokenBond> BondKernel::takeBroken() {
+  std::vector<BrokenBond> out;
+  out.swap(broken_);
+  return out;
+}
+
+void BondKernel::apply() {
+  // Gather the state of every body that carries a live bond.
+  const int nb = static_cast<int>(bodies_.size());
+  for (int j = 0; j < nb; ++j) {
+    if (!bodyBonded_[j]) continue;
+    const btRigidBody* body = bodies_[j];
+    const btTransform& t = body->getCenterOfMassTransform();
+    x_.col(j) = toEigen(t.getOrigin());
+    R_[j] = toEigen(t.getBasis());
+    v_.col(j) = toEigen(body->getLinearVelocity());
+    w_.col(j) = toEigen(body->getAngularVelocity());
+  }
+  force_.setZero();
+  torque_.setZero();
+
+  const int n = size();
+  for (int i = 0; i < n; ++i) {
+    if (!alive_[i]) continue;
+    const int ia = a_[i], ib = b_[i];
+    const Eigen::Matrix3d& Ra = R_[ia];
+    const Eigen::Matrix3d& Rb = R_[ib];
+    const Eigen::Vector3d la = Ra * ra_.col(i);  // centre of a to its frame origin, world
+    const Eigen::Vector3d lb = Rb * rb_.col(i);
+    const Eigen::Vector3d pa = x_.col(ia) + la, pb = x_.col(ib) + lb;
+    const Eigen::Vector3d va = v_.col(ia) + w_.col(ia).cross(la);
+    const Eigen::Vector3d vb = v_.col(ib) + w_.col(ib).cross(lb);
+    // Everything in bond frame a: E_a = R_a Q_a.
+    const Eigen::Matrix3d Ea = Ra * Qa_[i];
+    const Eigen::Vector3d d = Ea.transpose() * (pb - pa);
+    const Eigen::Vector3d dv = Ea.transpose() * (vb - va);
+    const Eigen::Vector3d dw = Ea.transpose() * (w_.col(ib) - w_.col(ia));
+    // Relative rotation of frame b to frame a, in body a's frame: R_a^T R_b (R_b0^T R_a0).
+    Eigen::Matrix3d rel = Ra.transpose() * Rb;
+    if (!identityStart_[i]) rel = rel * dR0_[i];
+    const Eigen::Vector3d theta = Qa_[i].transpose() * rotationVector(rel);
+
+    const Eigen::Vector3d F(-k_(0, i) * d.x() - c_(0, i) * dv.x(),
+                            -k_(1, i) * d.y() - c_(1, i) * dv.y(),
+                            -k_(1, i) * d.z() - c_(1, i) * dv.z());
+    const Eigen::Vector3d M(-k_(2, i) * theta.x() - c_(2, i) * dw.x(),
+                            -k_(3, i) * theta.y() - c_(3, i) * dw.y(),
+                            -k_(3, i) * theta.z() - c_(3, i) * dw.z());
+
+    // Load on the bond, as BondNetwork reports it (bond.hpp): normal = force on a along the
+    // bond, tension positive (a stretched bond pulls a towards b: -F_x > 0).
+    BondLoad l;
+    l.normal = -F.x();
+    l.shear = std::hypot(F.y(), F.z());
+    l.torsion = std::fabs(M.x());
+    l.bending = std::hypot(M.y(), M.z());
+    load_.col(i) << l.normal, l.shear, l.bending, l.torsion;
+    BondSection s;
+    s.radius = section_(0, i);
+    s.area = section_(1, i);
+    s.inertia = section_(2, i);
+    s.polar = section_(3, i);
+    const BondStress st = bondStress(s, l);
+    BreakMode mode;
+    if (bondFails(st, {strength_(0, i), strength_(1, i), strength_(2, i)}, &mode)) {
+      // Breaks before it acts: a bond never carries a load its strength does not allow.
+      alive_[i] = 0;
+      BrokenBond r;
+      r.time = world_.time();
+      r.bond = i;
+      r.mode = mode;
+      r.position = 0.5 * (pa + pb);
+      r.load = l;
+      r.stress = st;
+      broken_.push_back(r);
+      world_.setPairCollides(bodies_[ia], bodies_[ib], true);
+      continue;
+    }
+
+    const Eigen::Vector3d Fw = Ea * F, Mw = Ea * M;  // on b; minus these on a
+    force_.col(ib) += Fw;
+    force_.col(ia) -= Fw;
+    torque_.col(ib) += Mw + lb.cross(Fw);
+    torque_.col(ia) -= Mw + la.cross(Fw);
+  }
+
+  for (int j = 0; j < nb; ++j) {
+    if (!bodyBonded_[j]) continue;
+    bodies_[j]->applyCentralForce(toBullet(force_.col(j)));
+    bodies_[j]->applyTorque(toBullet(torque_.col(j)));
+  }
+}
+
+}  // namespace rm

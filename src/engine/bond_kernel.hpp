@@ -1,0 +1,100 @@
+// Explicit beam bonds, computed in one batched pass over all bonds before each world step.
+//
+// The law is that of BondNetwork's constraint bonds (bond.hpp), written out as forces instead
+// of solver rows. Each bond has a frame fixed in each sphere, both at the bond's midpoint
+// with x along the bond when it was made. In frame A (the one fixed in sphere a):
+//   d     = p_b - p_a, the separation of the two frame origins (x stretch, y/z shear),
+//   theta = the rotation vector of frame b relative to frame a (x twist, y/z bending),
+// and the bond pulls them back with
+//   F = -(k_n d_x, k_t d_y, k_t d_z) - c_lin (relative velocity of the two origins),
+//   M = -(k_tw theta_x, k_b theta_y, k_b theta_z) - c_ang (relative angular velocity),
+// F and M acting on sphere b at p_b, -F and -M on sphere a at p_a. Damping is a fraction of
+// the critical damping of the pair on each axis, as for the constraint bonds.
+//
+// Time integration is Bullet's (symplectic Euler: v += F/m dt, then x += v dt): the forces
+// computed here from the start-of-step state are applied to the bodies and Bullet integrates
+// them with the contacts in the same step. So the explicit limit is the same as for the
+// constraint bonds with exact springs: dt < 2/omega_max (bend_test.hpp).
+//
+// The stress check runs in the same pass: a bond whose load exceeds its strength breaks
+// before its force is applied, and the world starts testing its two spheres for contact.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Dense>
+
+class btRigidBody;
+
+namespace rm {
+
+class PhysicsWorld;
+
+struct BondLoad;
+struct BondSection;
+struct BondStrength;
+struct BrokenBond;
+
+class BondKernel {
+ public:
+  // Registers its pre-step hook with the world; the world must outlive the kernel.
+  explicit BondKernel(PhysicsWorld& world);
+  ~BondKernel();
+  BondKernel(const BondKernel&) = delete;
+  BondKernel& operator=(const BondKernel&) = delete;
+
+  // A bond between bodies a and b at their current poses, its frame at `midpoint` with x
+  // along `axis`; damping ratio zeta of each axis's critical damping. Returns its index.
+  int add(btRigidBody* a, btRigidBody* b, const Eigen::Vector3d& midpoint,
+          const Eigen::Vector3d& axis, const BondSection& section, const BondStrength& strength,
+          double dampingRatio);
+
+  int size() const { return static_cast<int>(alive_.size()); }
+  bool alive(int i) const { return alive_[i] != 0; }
+  // Load of the last pass (before it broke, for a broken bond), at the bond's midpoint.
+  BondLoad load(int i) const;
+  // Midpoint of the two frame origins now.
+  Eigen::Vector3d midpoint(int i) const;
+
+  // Bonds broken since the last call, in the order they broke (their time is the world time
+  // at the start of the step in which they broke).
+  std::vector<BrokenBond> takeBroken();
+
+  // The pass: loads of all live bonds from the current state, stress check and breakage,
+  // forces and torques applied to the bodies. Called by the world before each step.
+  void apply();
+
+ private:
+  int bodyIndex(btRigidBody* body);
+
+  PhysicsWorld& world_;
+  int hook_ = -1;
+
+  // Bodies, and their state gathered at the start of each pass.
+  std::vector<btRigidBody*> bodies_;
+  Eigen::Matrix3Xd x_, v_, w_;            // m, m/s, rad/s
+  std::vector<Eigen::Matrix3d> R_;        // body rotation
+  Eigen::Matrix3Xd force_, torque_;       // N, N m accumulated in the pass
+  std::vector<std::uint8_t> bodyBonded_;  // 1 if a live bond acts on it
+
+  // Bonds, structure of arrays. Frames: in body a's frame, the origin offset ra_ and the
+  // bond frame's axes Qa_ (columns); in body b's frame, the origin offset rb_. dR0_ is
+  // R_b0^T R_a0, the bodies' relative rotation when bonded (identity for equally oriented
+  // spheres, which skips its product).
+  std::vector<int> a_, b_;
+  Eigen::Matrix3Xd ra_, rb_;
+  std::vector<Eigen::Matrix3d> Qa_, dR0_;
+  std::vector<std::uint8_t> identityStart_;
+  // Stiffness (N/m, N m/rad) and damping (N s/m, N m s/rad): normal, shear, twist, bend.
+  Eigen::Array4Xd k_, c_;
+  // Section (radius, area, inertia, polar) and strengths (tensile, shear, compressive).
+  Eigen::Array4Xd section_;
+  Eigen::Array3Xd strength_;
+  std::vector<std::uint8_t> alive_;
+  // Last load: normal (tension positive), |shear|, |bending|, |torsion|.
+  Eigen::Array4Xd load_;
+  std::vector<BrokenBond> broken_;
+};
+
+}  // namespace rm
