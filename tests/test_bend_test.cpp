@@ -6,7 +6,9 @@
 // whole ribbon's force is the strip's times n_w / rows; PeakForceFormulaA checks that
 // sharing between one and three rows. Whole ribbons run from the documented commands
 // (notes/bonds-and-bend-test.md).
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -121,14 +123,68 @@ TEST(BendTest, PeakForceFormulaBFollowsBeamEstimate) {
       r.peak_force, whole, fullRows(Formula::B), beam, 1e3 * r.effective_span);
 }
 
-// The paper's simulated B value, 1.06 N, is 30 % under the beam estimate for its own
-// parameters. We do not reproduce it (see notes/bonds-and-bend-test.md); this comparison is
-// kept, disabled, so the disagreement stays visible: run with --gtest_also_run_disabled_tests.
-TEST(BendTest, DISABLED_PeakForceFormulaBMatchesPaper) {
-  const BendTestResult r = run(strip(Formula::B, 1));
+// The paper's simulated B value is 1.06 N (Table 7, E 300 MPa, 4.5 MPa); its own Table 7 gives
+// 0.23-0.24 N per MPa of strength while the beam relation n_w pi R_b^3 / L gives 0.33-0.34 for
+// its stated B ribbon (notes/bonds-and-bend-test.md), and its A sits on that relation. Our
+// bonds follow beam statics, so our B peak is expected above the paper's by the ratio of the
+// beam estimate to 1.06 N: between the nominal span's (25 mm, 1.49 N, +41 %) and the span
+// between the reactions' (24.2 mm, 1.55 N, +46 %), with the large-deflection softening and
+// rate effects measured on A (within 3 % either way) around it: +37 % to +50 %. The deviation
+// is asserted, not hidden: if the model moved towards the paper's 1.06 N, this would fail.
+TEST(BendTest, PeakForceFormulaBDeviatesFromPaperAsTheBeamRelationPredicts) {
+  const BendTestSpec s = strip(Formula::B, 1);
+  const BendTestResult r = run(s);
   const double whole = r.peak_force * fullRows(Formula::B);
-  EXPECT_NEAR(whole, paperSimulatedPeak(Formula::B), 0.15 * paperSimulatedPeak(Formula::B));
+  const double paper = paperSimulatedPeak(Formula::B);
+  const double deviation = whole / paper - 1.0;
+  EXPECT_GT(deviation, 0.37);
+  EXPECT_LT(deviation, 0.50);
+  std::printf("B: %.3f N for the whole ribbon, paper %.2f N: %+.1f %%\n", whole, paper,
+              100 * deviation);
 }
+
+// The kernel bonds against the constraint bonds they replace, on one-row strips of A and B
+// (the whole ribbons are in bench/bench_bend_test.cpp): the same law, integrated alike, so
+// the peaks and elastic slopes agree within 2 % (the agreement asked of the two backends) and
+// the same bonds break, in the same modes. The kernel computes the linear deformation and
+// relative rotation slightly differently (a rotation vector rather than Bullet's Euler
+// angles, forces at each sphere's frame origin) and breaks a bond one step earlier (before
+// it acts rather than after): differences of second order in the bond's rotation and of one
+// step of loading (5e-5 of the run).
+class BackendAgreement : public ::testing::TestWithParam<Formula> {};
+
+TEST_P(BackendAgreement, PeakSlopeAndBrokenBonds) {
+  BendTestSpec s = strip(GetParam(), 1);
+  s.bond.backend = BondBackend::Kernel;
+  const BendTestResult k = run(s);
+  s.bond.backend = BondBackend::Constraint;
+  const BendTestResult c = run(s);
+  EXPECT_NEAR(k.peak_force, c.peak_force, 0.02 * c.peak_force);
+  EXPECT_NEAR(k.elastic_slope, c.elastic_slope, 0.02 * c.elastic_slope);
+  ASSERT_EQ(k.broken.size(), c.broken.size());
+  ASSERT_GT(k.broken.size(), 0u);
+  auto xs = [](const BendTestResult& r) {
+    std::vector<double> x;
+    for (const BrokenBond& b : r.broken) x.push_back(b.position.x());
+    std::sort(x.begin(), x.end());
+    return x;
+  };
+  const std::vector<double> xk = xs(k), xc = xs(c);
+  int modesK[3] = {0, 0, 0}, modesC[3] = {0, 0, 0};
+  for (std::size_t i = 0; i < k.broken.size(); ++i) {
+    ++modesK[static_cast<int>(k.broken[i].mode)];
+    ++modesC[static_cast<int>(c.broken[i].mode)];
+    // Location: the same bond, i.e. within half a sphere spacing.
+    EXPECT_NEAR(xk[i], xc[i], s.ribbon.sphere_radius) << "broken bond " << i;
+  }
+  for (int m = 0; m < 3; ++m) EXPECT_EQ(modesK[m], modesC[m]) << breakModeName(BreakMode(m));
+  std::printf("%s: kernel peak %.4f N, slope %.2f N/m; constraint %.4f N, %.2f N/m; %zu broken\n",
+              formulaName(GetParam()), k.peak_force, k.elastic_slope, c.peak_force, c.elastic_slope,
+              k.broken.size());
+}
+
+INSTANTIATE_TEST_SUITE_P(Formulas, BackendAgreement, ::testing::Values(Formula::A, Formula::B),
+                         [](const auto& info) { return std::string(formulaName(info.param)); });
 
 }  // namespace
 }  // namespace rm

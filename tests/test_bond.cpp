@@ -1,9 +1,12 @@
 // Bonds on one, two and ten spheres against the beam-bond formulas and the exact statics of
-// the discrete chain, at several time steps.
+// the discrete chain, at several time steps, for both bond backends (the kernel and the
+// constraint bonds it replaces).
 #include <cmath>
 #include <functional>
 #include <memory>
 #include <numbers>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include <btBulletDynamicsCommon.h>
@@ -24,9 +27,15 @@ namespace {
 constexpr double kRadius = 0.9e-3;   // m
 constexpr double kDensity = 4000.0;  // kg/m^3
 const double kSteps[] = {1e-6, 2e-6, 4e-6};
+const BondBackend kBackends[] = {BondBackend::Kernel, BondBackend::Constraint};
 
-BondSpec formulaABond() {
+std::string backendName(BondBackend b) {
+  return b == BondBackend::Kernel ? "kernel" : "constraint";
+}
+
+BondSpec formulaABond(BondBackend backend = BondBackend::Kernel) {
   BondSpec s;
+  s.backend = backend;
   s.youngs_modulus = 60e6;
   s.poisson_ratio = 0.25;
   s.tensile_strength = s.shear_strength = s.compressive_strength = 1e12;  // unbreakable
@@ -142,15 +151,25 @@ TEST(BondStress, MaximumStressRule) {
 // from each centre): axial u = F/k_n; transverse force at the centre gives shear F at the
 // midpoint and moment F r, so w = F/k_t + F r^2/k_b and the sphere turns by F r/k_b;
 // torque T about the axis turns it by T/k_tw; torque M about y turns it by M/k_b.
-class SingleBond : public ::testing::TestWithParam<double> {};
+using BackendAndStep = std::tuple<BondBackend, double>;
+std::string backendAndStepName(const ::testing::TestParamInfo<BackendAndStep>& info) {
+  return backendName(std::get<0>(info.param)) + "_" +
+         std::to_string(static_cast<int>(std::lround(std::get<1>(info.param) * 1e6))) + "us";
+}
+std::string backendOnlyName(const ::testing::TestParamInfo<BondBackend>& info) {
+  return backendName(info.param);
+}
+
+class SingleBond : public ::testing::TestWithParam<BackendAndStep> {};
 
 TEST_P(SingleBond, StiffnessesAndFeedback) {
-  const double dt = GetParam();
-  const BondSection s = bondSection(formulaABond(), kRadius, 2 * kRadius);
+  const auto [backend, dt] = GetParam();
+  const BondSpec spec = formulaABond(backend);
+  const BondSection s = bondSection(spec, kRadius, 2 * kRadius);
   const double rampT = 2e-3, holdT = 2e-3;
   const double tol = 0.01;  // 1 %: small-deformation statics; strains here are ~1e-3
   {
-    Chain c(2, true, dt, formulaABond());
+    Chain c(2, true, dt, spec);
     const double F = 0.05;  // N
     const double u = staticResponse(
         c, [&](double a) { c.spheres[1]->applyCentralForce(btVector3(F * a, 0, 0)); },
@@ -159,7 +178,7 @@ TEST_P(SingleBond, StiffnessesAndFeedback) {
     EXPECT_NEAR(c.bonds->load(0).normal, F, 0.02 * F) << "feedback tension";
   }
   {
-    Chain c(2, true, dt, formulaABond());
+    Chain c(2, true, dt, spec);
     const double F = 0.01;
     const double w = staticResponse(
         c, [&](double a) { c.spheres[1]->applyCentralForce(btVector3(0, 0, F * a)); },
@@ -171,7 +190,7 @@ TEST_P(SingleBond, StiffnessesAndFeedback) {
     EXPECT_NEAR(l.bending, F * kRadius, 0.02 * F * kRadius);
   }
   {
-    Chain c(2, true, dt, formulaABond());
+    Chain c(2, true, dt, spec);
     const double T = 2e-5;  // N m
     const double phi = staticResponse(
         c, [&](double a) { c.spheres[1]->applyTorque(btVector3(T * a, 0, 0)); },
@@ -180,7 +199,7 @@ TEST_P(SingleBond, StiffnessesAndFeedback) {
     EXPECT_NEAR(c.bonds->load(0).torsion, T, 0.02 * T);
   }
   {
-    Chain c(2, true, dt, formulaABond());
+    Chain c(2, true, dt, spec);
     const double M = 2e-5;
     const double phi = staticResponse(
         c, [&](double a) { c.spheres[1]->applyTorque(btVector3(0, M * a, 0)); },
@@ -190,7 +209,10 @@ TEST_P(SingleBond, StiffnessesAndFeedback) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(TimeSteps, SingleBond, ::testing::ValuesIn(kSteps));
+INSTANTIATE_TEST_SUITE_P(Backends, SingleBond,
+                         ::testing::Combine(::testing::ValuesIn(kBackends),
+                                            ::testing::ValuesIn(kSteps)),
+                         backendAndStepName);
 
 // A straight chain of 11 spheres (10 bonds) clamped at sphere 0, transverse tip load P on the
 // last centre. Exact statics of this discrete chain: bond j (midpoint at distance d_j from the
@@ -198,13 +220,13 @@ INSTANTIATE_TEST_SUITE_P(TimeSteps, SingleBond, ::testing::ValuesIn(kSteps));
 // shears by P/k_t, so the tip deflects by w = P (sum_j d_j^2)/k_b + N P/k_t and turns by
 // P (sum_j d_j)/k_b. (The continuous cantilever, P l^3/(3 EI), differs from the first sum by
 // the midpoint rule's l L^2/12 and by the shear term.)
-class ClampedChain : public ::testing::TestWithParam<double> {};
+class ClampedChain : public ::testing::TestWithParam<BackendAndStep> {};
 
 TEST_P(ClampedChain, TipDeflectionMatchesDiscreteStatics) {
-  const double dt = GetParam();
+  const auto [backend, dt] = GetParam();
   const int nBonds = 10;
-  Chain c(nBonds + 1, true, dt, formulaABond());
-  const BondSection s = bondSection(formulaABond(), kRadius, 2 * kRadius);
+  Chain c(nBonds + 1, true, dt, formulaABond(backend));
+  const BondSection s = bondSection(formulaABond(backend), kRadius, 2 * kRadius);
   const double P = 1e-3;  // N: tip deflection ~0.15 mm over 18 mm, rotation 0.01 rad
   double sumD = 0, sumD2 = 0;
   for (int j = 1; j <= nBonds; ++j) {
@@ -236,14 +258,19 @@ TEST_P(ClampedChain, TipDeflectionMatchesDiscreteStatics) {
   EXPECT_NEAR(w, P * l * l * l / (3 * EI), 0.03 * w);
 }
 
-INSTANTIATE_TEST_SUITE_P(TimeSteps, ClampedChain, ::testing::ValuesIn(kSteps));
+INSTANTIATE_TEST_SUITE_P(Backends, ClampedChain,
+                         ::testing::Combine(::testing::ValuesIn(kBackends),
+                                            ::testing::ValuesIn(kSteps)),
+                         backendAndStepName);
 
 // Two-sphere cantilever under a slowly rising tip load: at the midpoint the shear is P and
 // the moment P r, so the tensile stress P r R_b/I = 4 P/(pi r^2) (R_b = r) reaches the
 // strength first (the shear stress is a quarter of it): P* = sigma pi r^2 / 4.
-TEST(BondBreakage, TwoSphereCantileverBreaksAtPredictedLoad) {
+class BondBreakage : public ::testing::TestWithParam<BondBackend> {};
+
+TEST_P(BondBreakage, TwoSphereCantileverBreaksAtPredictedLoad) {
   for (double dt : kSteps) {
-    BondSpec spec = formulaABond();
+    BondSpec spec = formulaABond(GetParam());
     spec.tensile_strength = spec.shear_strength = spec.compressive_strength = 2.9e6;
     Chain c(2, true, dt, spec);
     const double Pstar = spec.tensile_strength * std::numbers::pi * kRadius * kRadius / 4;
@@ -264,8 +291,8 @@ TEST(BondBreakage, TwoSphereCantileverBreaksAtPredictedLoad) {
   }
 }
 
-TEST(BondBreakage, AxialPullBreaksInTensionAndPushInCompression) {
-  BondSpec spec = formulaABond();
+TEST_P(BondBreakage, AxialPullBreaksInTensionAndPushInCompression) {
+  BondSpec spec = formulaABond(GetParam());
   spec.tensile_strength = spec.shear_strength = spec.compressive_strength = 2.9e6;
   for (double sign : {1.0, -1.0}) {
     Chain c(2, true, 2e-6, spec);
@@ -285,8 +312,8 @@ TEST(BondBreakage, AxialPullBreaksInTensionAndPushInCompression) {
 
 // Same seed: the same strengths and the same trajectory to the last bit; another seed: other
 // strengths.
-TEST(BondNetwork, SameSeedSameResult) {
-  BondSpec spec = formulaABond();
+TEST_P(BondBreakage, SameSeedSameResult) {
+  BondSpec spec = formulaABond(GetParam());
   spec.tensile_strength = spec.shear_strength = spec.compressive_strength = 2.9e6;
   spec.strength_cov = 0.25;
   auto run = [&](std::uint64_t seed, std::vector<double>* strengths) {
@@ -312,8 +339,8 @@ TEST(BondNetwork, SameSeedSameResult) {
   EXPECT_GT(mean, 0);
 }
 
-TEST(Fragments, ComponentsOverLiveBonds) {
-  BondSpec spec = formulaABond();
+TEST_P(BondBreakage, FragmentsAreComponentsOverLiveBonds) {
+  BondSpec spec = formulaABond(GetParam());
   spec.tensile_strength = spec.shear_strength = spec.compressive_strength = 2.9e6;
   Chain c(5, false, 2e-6, spec);
   int n = 0;
@@ -330,6 +357,48 @@ TEST(Fragments, ComponentsOverLiveBonds) {
   EXPECT_GE(n, 2);
   EXPECT_EQ(label[0], 0);
 }
+
+// Bonded spheres do not collide while bonded; once the bond breaks, their contact holds them
+// apart. Two free spheres are pushed together with a force that breaks the bond in
+// compression (at F* = sigma A, an overlap of sigma/E = 4.8 % of 2r) and then keeps pushing
+// at 2 F*: without a contact they would pass through each other; with it the split impulse
+// removes the overlap within a few steps, and 2,000 steps later the centres are 2r apart to
+// 1 % of r.
+TEST_P(BondBreakage, BrokenPairCollides) {
+  BondSpec spec = formulaABond(GetParam());
+  spec.tensile_strength = spec.shear_strength = spec.compressive_strength = 2.9e6;
+  Chain c(2, false, 2e-6, spec);
+  auto manifolds = [&c] {
+    int n = 0;
+    btDispatcher* d = c.world->bullet().getDispatcher();
+    for (int m = 0; m < d->getNumManifolds(); ++m) {
+      if (d->getManifoldByIndexInternal(m)->getNumContacts() > 0) ++n;
+    }
+    return n;
+  };
+  const double Fstar = 2.9e6 * std::numbers::pi * kRadius * kRadius;
+  double gap = 0;
+  for (int k = 0; k < 5000; ++k) {
+    const double F = 2.0 * Fstar * std::min(1.0, k / 2500.0);
+    c.spheres[0]->applyCentralForce(btVector3(F, 0, 0));
+    c.spheres[1]->applyCentralForce(btVector3(-F, 0, 0));
+    c.world->step();
+    c.bonds->checkBreakage(c.world->time());
+    if (c.bonds->liveCount() == 1) {
+      EXPECT_EQ(manifolds(), 0) << "bonded spheres in contact, step " << k;
+    } else {
+      gap = (c.spheres[1]->getCenterOfMassPosition() - c.spheres[0]->getCenterOfMassPosition())
+                .length() -
+            2 * kRadius;
+    }
+  }
+  ASSERT_EQ(c.bonds->broken().size(), 1u);
+  EXPECT_EQ(c.bonds->broken()[0].mode, BreakMode::Compression);
+  EXPECT_GT(manifolds(), 0);
+  EXPECT_GT(gap, -0.01 * kRadius);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, BondBreakage, ::testing::ValuesIn(kBackends), backendOnlyName);
 
 }  // namespace
 }  // namespace rm
