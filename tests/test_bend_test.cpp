@@ -184,7 +184,7 @@ TEST_P(BackendAgreement, PeakSlopeAndBrokenBonds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Formulas, BackendAgreement, ::testing::Values(Formula::A, Formula::B),
-                         [](const auto& info) { return std::string(formulaName(info.param)); });
+                         [](const auto& p) { return std::string(formulaName(p.param)); });
 
 }  // namespace
 }  // namespace rm

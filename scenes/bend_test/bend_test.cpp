@@ -83,7 +83,7 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   if (spec.ribbon.spheresLong() * 2 * r < spec.support.span + 2 * r) {
     throw std::invalid_argument("ribbon.length: the ribbon must be longer than support.span");
   }
-  dt_ = spec.timeStep();
+  dt_ = spec.contactTimeStep();
   SolverSpec solver = spec.solver;
   solver.time_step = dt_;
   // Exact-AABB broadphase over a box holding the test (the default one pairs every two
@@ -319,7 +319,8 @@ BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& optio
   r.fragments = scene.ribbon().fragmentCount();
   r.spheres = scene.ribbon().sphereCount();
   r.effective_span = 2 * scene.effectiveHalfSpan();
-  r.time_step = scene.dt();
+  r.time_step = spec.timeStep();
+  r.contact_time_step = scene.dt();
   r.steps = scene.steps();
   r.wall_seconds = progress.wallSeconds();
   r.cpu_seconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
@@ -401,6 +402,9 @@ nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResul
   j["spheres_long"] = spec.ribbon.spheresLong();
   j["spheres_wide"] = spec.ribbon.spheresWide();
   j["time_step_s"] = r.time_step;
+  j["contact_time_step_s"] = r.contact_time_step;
+  j["bond_backend"] = spec.bond.backend == BondBackend::Kernel ? "kernel" : "constraint";
+  j["bond_substeps"] = spec.bond.substeps;
   j["steps"] = r.steps;
   j["wall_s"] = r.wall_seconds;
   j["sphere_steps_per_s"] = r.sphere_steps_per_second;

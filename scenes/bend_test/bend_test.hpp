@@ -70,7 +70,10 @@ struct BendTestSpec {
   // about 1.7 sqrt(k_n/m), and a sphere with four bonds sees up to about twice that; the
   // explicit limit dt < 2/omega is then ~0.6 sqrt(m/k_n). 0.2 leaves a factor of three.
   double autoTimeStep() const;
+  // The bond step (solver.time_step, or automatic), and the world's (contact) step: the bond
+  // step times bond.substeps (1: the same; kernel bonds only, bond_kernel.hpp).
   double timeStep() const { return solver.time_step > 0 ? solver.time_step : autoTimeStep(); }
+  double contactTimeStep() const { return timeStep() * bond.substeps; }
   void applyFormulaDefaults();
   void registerParams(ParamSet& params);
 };
@@ -156,8 +159,9 @@ struct BendTestResult {
   int bonds_total = 0;
   int fragments = 0;
   int spheres = 0;
-  double effective_span = 0;  // m
-  double time_step = 0;       // s
+  double effective_span = 0;     // m
+  double time_step = 0;          // s, bond step
+  double contact_time_step = 0;  // s, world (contact) step: time_step * bond.substeps
   long long steps = 0;
   double wall_seconds = 0;
   double cpu_seconds = 0;              // process CPU time of the run (the machine may be shared)

@@ -85,6 +85,8 @@ void BondSpec::registerParams(ParamSet& p, const std::string& prefix) {
          "coefficient of variation of the bond strengths (normal, one draw per bond)", 0.0, 1.0);
   p.real(prefix + ".damping_ratio", &damping_ratio, "-",
          "viscous damping of each bond spring, fraction of the pair's critical damping", 0.0, 1.0);
+  p.integer(prefix + ".substeps", &substeps, "-",
+            "kernel backend: bond sub-steps per world (contact) step", 1, 1000);
   p.flag(prefix + ".bonded_spheres_collide", &bonded_spheres_collide,
          "contacts between bonded spheres act in parallel with the bond (default false)");
   p.flag(prefix + ".exact_springs", &exact_springs,
@@ -150,7 +152,11 @@ BondNetwork::BondNetwork(PhysicsWorld& world, const BondSpec& spec, std::uint64_
       !(spec.compressive_strength > 0)) {
     throw std::invalid_argument("bond modulus and strengths must be positive");
   }
-  if (spec.backend == BondBackend::Kernel) kernel_ = std::make_unique<BondKernel>(world);
+  if (spec.backend == BondBackend::Kernel) {
+    kernel_ = std::make_unique<BondKernel>(world, spec.substeps);
+  } else if (spec.substeps != 1) {
+    throw std::invalid_argument("bond.substeps > 1 needs bond.backend: kernel");
+  }
 }
 
 BondNetwork::~BondNetwork() {

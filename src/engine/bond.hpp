@@ -64,8 +64,10 @@ struct BondSpec {
                                         // spheres while the bond lives (the bond is the whole
                                         // interaction). true: their contact acts in parallel
                                         // (kept to measure its effect on stiffness)
-  bool set_strengths_equal = true;      // shear and compressive strengths follow the tensile one
-                                        // (the paper sets all three to the "bond strength")
+  int substeps = 1;  // kernel backend: bond steps per world step (bond_kernel.hpp); 1: the
+                     // bonds step with the world
+  bool set_strengths_equal = true;  // shear and compressive strengths follow the tensile one
+                                    // (the paper sets all three to the "bond strength")
 
   double shearModulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
   void registerParams(ParamSet& params, const std::string& prefix);

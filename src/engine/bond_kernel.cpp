@@ -46,12 +46,15 @@ double reduced(double invA, double invB) {
 
 }  // namespace
 
-BondKernel::BondKernel(PhysicsWorld& world) : world_(world) {
-  hook_ = world_.addPreStepHook([this](double) { apply(); });
+BondKernel::BondKernel(PhysicsWorld& world, int substeps) : world_(world), substeps_(substeps) {
+  if (substeps < 1) throw std::invalid_argument("bond sub-steps must be at least 1");
+  preHook_ = world_.addPreStepHook([this](double dt) { beforeStep(dt); });
+  if (substeps_ > 1) postHook_ = world_.addPostStepHook([this](double dt) { afterStep(dt); });
 }
 
 BondKernel::~BondKernel() {
-  world_.removeHook(hook_);
+  world_.removeHook(preHook_);
+  if (postHook_ >= 0) world_.removeHook(postHook_);
 }
 
 int BondKernel::bodyIndex(btRigidBody* body) {
@@ -69,6 +72,19 @@ int BondKernel::bodyIndex(btRigidBody* body) {
   force_.conservativeResize(3, n);
   torque_.conservativeResize(3, n);
   R_.emplace_back(Eigen::Matrix3d::Identity());
+  const btVector3 invI = body->getInvInertiaDiagLocal();
+  if (substeps_ > 1 && (invI.x() != invI.y() || invI.x() != invI.z())) {
+    throw std::invalid_argument("bond sub-stepping needs bodies with isotropic inertia");
+  }
+  invMass_.conservativeResize(n);
+  invInertia_.conservativeResize(n);
+  invMass_(n - 1) = body->getInvMass();
+  invInertia_(n - 1) = invI.x();
+  q_.emplace_back(Eigen::Quaterniond::Identity());
+  qEnd_.emplace_back(Eigen::Quaterniond::Identity());
+  for (Eigen::Matrix3Xd* m : {&offset_, &wEnd_, &vStart_, &wStart_, &userForce_, &userTorque_}) {
+    m->conservativeResize(3, n);
+  }
   return n - 1;
 }
 
@@ -148,8 +164,7 @@ std::vector<BrokenBond> BondKernel::takeBroken() {
   return out;
 }
 
-void BondKernel::apply() {
-  // Gather the state of every body that carries a live bond.
+void BondKernel::gather() {
   const int nb = static_cast<int>(bodies_.size());
   for (int j = 0; j < nb; ++j) {
     if (!bodyBonded_[j]) continue;
@@ -160,9 +175,11 @@ void BondKernel::apply() {
     v_.col(j) = toEigen(body->getLinearVelocity());
     w_.col(j) = toEigen(body->getAngularVelocity());
   }
+}
+
+void BondKernel::forces(double time) {
   force_.setZero();
   torque_.setZero();
-
   const int n = size();
   for (int i = 0; i < n; ++i) {
     if (!alive_[i]) continue;
@@ -193,24 +210,36 @@ void BondKernel::apply() {
 
     // Load on the bond, as BondNetwork reports it (bond.hpp): normal = force on a along the
     // bond, tension positive (a stretched bond pulls a towards b: -F_x > 0).
-    BondLoad l;
-    l.normal = -F.x();
-    l.shear = std::hypot(F.y(), F.z());
-    l.torsion = std::fabs(M.x());
-    l.bending = std::hypot(M.y(), M.z());
-    load_.col(i) << l.normal, l.shear, l.bending, l.torsion;
-    BondSection s;
-    s.radius = section_(0, i);
-    s.area = section_(1, i);
-    s.inertia = section_(2, i);
-    s.polar = section_(3, i);
-    const BondStress st = bondStress(s, l);
-    BreakMode mode;
-    if (bondFails(st, {strength_(0, i), strength_(1, i), strength_(2, i)}, &mode)) {
+    const double normal = -F.x();
+    const double shear = std::sqrt(F.y() * F.y() + F.z() * F.z());
+    const double torsion = std::fabs(M.x());
+    const double bending = std::sqrt(M.y() * M.y() + M.z() * M.z());
+    load_.col(i) << normal, shear, bending, torsion;
+    // The maximum-stress rule of bondStress() and bondFails(), written out so the pass
+    // makes no calls: stress / strength in tension, shear and compression.
+    const double bendingStress = bending * section_(0, i) / section_(2, i);
+    const double tensile = normal / section_(1, i) + bendingStress;
+    const double compressive = -normal / section_(1, i) + bendingStress;
+    const double shearStress = shear / section_(1, i) + torsion * section_(0, i) / section_(3, i);
+    if (tensile > strength_(0, i) || shearStress > strength_(1, i) ||
+        compressive > strength_(2, i)) {
+      BondLoad l;
+      l.normal = normal;
+      l.shear = shear;
+      l.bending = bending;
+      l.torsion = torsion;
+      BondSection s;
+      s.radius = section_(0, i);
+      s.area = section_(1, i);
+      s.inertia = section_(2, i);
+      s.polar = section_(3, i);
+      const BondStress st = bondStress(s, l);
+      BreakMode mode = BreakMode::Tension;
+      bondFails(st, {strength_(0, i), strength_(1, i), strength_(2, i)}, &mode);
       // Breaks before it acts: a bond never carries a load its strength does not allow.
       alive_[i] = 0;
       BrokenBond r;
-      r.time = world_.time();
+      r.time = time;
       r.bond = i;
       r.mode = mode;
       r.position = 0.5 * (pa + pb);
@@ -227,11 +256,81 @@ void BondKernel::apply() {
     torque_.col(ib) += Mw + lb.cross(Fw);
     torque_.col(ia) -= Mw + la.cross(Fw);
   }
+}
 
+void BondKernel::beforeStep(double Dt) {
+  gather();
+  const int nb = static_cast<int>(bodies_.size());
+  if (substeps_ == 1) {
+    forces(world_.time());
+    for (int j = 0; j < nb; ++j) {
+      if (!bodyBonded_[j]) continue;
+      bodies_[j]->applyCentralForce(toBullet(force_.col(j)));
+      bodies_[j]->applyTorque(toBullet(torque_.col(j)));
+    }
+    return;
+  }
+
+  // Sub-cycling (see the header): symplectic Euler of the bonded bodies under bond forces and
+  // the forces already applied to them (constant over the step), from the state at t.
+  const double dt = Dt / substeps_;
   for (int j = 0; j < nb; ++j) {
     if (!bodyBonded_[j]) continue;
-    bodies_[j]->applyCentralForce(toBullet(force_.col(j)));
-    bodies_[j]->applyTorque(toBullet(torque_.col(j)));
+    btRigidBody* body = bodies_[j];
+    const btQuaternion q = body->getOrientation();
+    q_[j] = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+    vStart_.col(j) = v_.col(j);
+    wStart_.col(j) = w_.col(j);
+    userForce_.col(j) = toEigen(body->getTotalForce());
+    userTorque_.col(j) = toEigen(body->getTotalTorque());
+  }
+  const Eigen::Matrix3Xd x0 = x_;
+  for (int s = 0; s < substeps_; ++s) {
+    forces(world_.time() + s * dt);
+    for (int j = 0; j < nb; ++j) {
+      if (!bodyBonded_[j] || invMass_(j) == 0) continue;
+      v_.col(j) += (dt * invMass_(j)) * (force_.col(j) + userForce_.col(j));
+      w_.col(j) += (dt * invInertia_(j)) * (torque_.col(j) + userTorque_.col(j));
+      x_.col(j) += dt * v_.col(j);
+      // q += dt/2 (0, w) q, renormalised: the rotation per sub-step is ~1e-5 rad, so this
+      // first-order exponential is exact to ~1e-10 rad a step.
+      const Eigen::Vector3d h = 0.5 * dt * w_.col(j);
+      Eigen::Quaterniond& q = q_[j];
+      const Eigen::Quaterniond dq(-h.dot(q.vec()), 0, 0, 0);
+      Eigen::Quaterniond next;
+      next.w() = q.w() + dq.w();
+      next.vec() = q.vec() + q.w() * h + h.cross(q.vec());
+      q = next.normalized();
+      R_[j] = q.toRotationMatrix();
+    }
+  }
+  // Bullet gets the force and torque that take v0 to v_f over Dt (replacing the ones already
+  // applied, which the sub-steps used), and the correction for after its step.
+  for (int j = 0; j < nb; ++j) {
+    if (!bodyBonded_[j] || invMass_(j) == 0) continue;
+    btRigidBody* body = bodies_[j];
+    body->clearForces();
+    body->applyCentralForce(toBullet((v_.col(j) - vStart_.col(j)) / (Dt * invMass_(j))));
+    body->applyTorque(toBullet((w_.col(j) - wStart_.col(j)) / (Dt * invInertia_(j))));
+    offset_.col(j) = x_.col(j) - x0.col(j) - Dt * v_.col(j);
+    wEnd_.col(j) = w_.col(j);
+    qEnd_[j] = q_[j];
+  }
+}
+
+void BondKernel::afterStep(double Dt) {
+  // x = x_f + (v' - v_f) Dt = Bullet's x' + offset; q = exp((w' - w_f) Dt) q_f.
+  const int nb = static_cast<int>(bodies_.size());
+  for (int j = 0; j < nb; ++j) {
+    if (!bodyBonded_[j] || invMass_(j) == 0) continue;
+    btRigidBody* body = bodies_[j];
+    const btVector3 x = body->getCenterOfMassPosition() + toBullet(offset_.col(j));
+    const Eigen::Vector3d dphi = Dt * (toEigen(body->getAngularVelocity()) - wEnd_.col(j));
+    const double angle = dphi.norm();
+    Eigen::Quaterniond q = qEnd_[j];
+    if (angle > 0) q = Eigen::Quaterniond(Eigen::AngleAxisd(angle, dphi / angle)) * q;
+    q.normalize();
+    body->setCenterOfMassTransform(btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), x));
   }
 }
 

@@ -11,10 +11,21 @@
 // F and M acting on sphere b at p_b, -F and -M on sphere a at p_a. Damping is a fraction of
 // the critical damping of the pair on each axis, as for the constraint bonds.
 //
-// Time integration is Bullet's (symplectic Euler: v += F/m dt, then x += v dt): the forces
-// computed here from the start-of-step state are applied to the bodies and Bullet integrates
-// them with the contacts in the same step. So the explicit limit is the same as for the
-// constraint bonds with exact springs: dt < 2/omega_max (bend_test.hpp).
+// Time integration, one sub-step (substeps = 1): Bullet's own (symplectic Euler: v += F/m dt,
+// then x += v dt). The forces computed from the start-of-step state are applied to the bodies
+// and Bullet integrates them with the contacts in the same step. So the explicit limit is
+// that of the constraint bonds with exact springs: dt < 2/omega_max (bend_test.hpp).
+//
+// Several sub-steps (multiple time stepping, as LAMMPS's rRESPA sub-cycles stiff forces):
+// the world's step Dt is the contact step, and inside it the bonded bodies are advanced
+// through `substeps` steps of dt = Dt/substeps under the bond forces (and any force already
+// applied to them) alone, by the same symplectic Euler, from (x0, v0) to (x_f, v_f). Bullet
+// then gets the force m (v_f - v0)/Dt, so its contact solver sees the end-of-step velocity
+// v_f, and returns v' = v_f + (gravity and contact impulses)/m and x' = x0 + v' Dt. After the
+// step the kernel moves each body by x_f - x0 - v_f Dt (the part of the sub-cycled path that
+// is not a straight line at v_f), so x = x_f + (v' - v_f) Dt; and likewise for orientations.
+// Without contacts this is exactly the sub-cycled trajectory; contacts act once per Dt, seen
+// through the end-of-step velocity. The bonded bodies must be spheres (isotropic inertia).
 //
 // The stress check runs in the same pass: a bond whose load exceeds its strength breaks
 // before its force is applied, and the world starts testing its two spheres for contact.
@@ -24,6 +35,7 @@
 #include <vector>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 class btRigidBody;
 
@@ -38,8 +50,9 @@ struct BrokenBond;
 
 class BondKernel {
  public:
-  // Registers its pre-step hook with the world; the world must outlive the kernel.
-  explicit BondKernel(PhysicsWorld& world);
+  // Registers its hooks with the world; the world must outlive the kernel. `substeps` bond
+  // steps per world step (>= 1).
+  BondKernel(PhysicsWorld& world, int substeps);
   ~BondKernel();
   BondKernel(const BondKernel&) = delete;
   BondKernel& operator=(const BondKernel&) = delete;
@@ -61,15 +74,20 @@ class BondKernel {
   // at the start of the step in which they broke).
   std::vector<BrokenBond> takeBroken();
 
-  // The pass: loads of all live bonds from the current state, stress check and breakage,
-  // forces and torques applied to the bodies. Called by the world before each step.
-  void apply();
+  int substeps() const { return substeps_; }
 
  private:
   int bodyIndex(btRigidBody* body);
+  void gather();
+  // The pass: loads of all live bonds from the state in x_, R_, v_, w_, stress check and
+  // breakage (stamped `time`), forces and torques into force_, torque_.
+  void forces(double time);
+  void beforeStep(double dt);  // pre-step hook
+  void afterStep(double dt);   // post-step hook (sub-cycling only)
 
   PhysicsWorld& world_;
-  int hook_ = -1;
+  int substeps_ = 1;
+  int preHook_ = -1, postHook_ = -1;
 
   // Bodies, and their state gathered at the start of each pass.
   std::vector<btRigidBody*> bodies_;
@@ -77,6 +95,11 @@ class BondKernel {
   std::vector<Eigen::Matrix3d> R_;        // body rotation
   Eigen::Matrix3Xd force_, torque_;       // N, N m accumulated in the pass
   std::vector<std::uint8_t> bodyBonded_;  // 1 if a live bond acts on it
+  // Sub-cycling: inverse mass and (isotropic) inverse inertia, orientation, and what the
+  // post-step correction needs: end-of-cycle position offset and orientation, angular velocity.
+  Eigen::ArrayXd invMass_, invInertia_;
+  std::vector<Eigen::Quaterniond> q_, qEnd_;
+  Eigen::Matrix3Xd offset_, wEnd_, vStart_, wStart_, userForce_, userTorque_;
 
   // Bonds, structure of arrays. Frames: in body a's frame, the origin offset ra_ and the
   // bond frame's axes Qa_ (columns); in body b's frame, the origin offset rb_. dR0_ is

@@ -89,7 +89,10 @@ PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec
   if (solver.direct_clump_contacts) registerClumpAlgorithms(*dispatcher_, *configuration_);
   if (solver.broadphase_half_extent > 0) {
     const double h = solver.broadphase_half_extent;
-    broadphase_ = std::make_unique<btAxisSweep3>(btVector3(-h, -h, -h), btVector3(h, h, h));
+    // No ray-cast accelerator (a dynamic tree Bullet would otherwise update on every AABB
+    // change, 2-3 % of a bonded step): nothing here casts rays.
+    broadphase_ = std::make_unique<btAxisSweep3>(btVector3(-h, -h, -h), btVector3(h, h, h), 16384,
+                                                 nullptr, true);
   } else {
     broadphase_ = std::make_unique<btDbvtBroadphase>();
   }
