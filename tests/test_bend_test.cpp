@@ -83,6 +83,7 @@ TEST(BendTest, PeakForceFormulaA) {
   EXPECT_NEAR(whole, paperSimulatedPeak(Formula::A), 0.15 * paperSimulatedPeak(Formula::A));
   EXPECT_GT(three.broken.size(), 0u);
   EXPECT_GE(three.fragments, 2);
+  EXPECT_TRUE(three.quasi_static);
   std::printf(
       "A: peak %.3f N per row (1 row), %.3f N per row (3 rows) -> %.3f N for %d rows; "
       "paper 2.98 N\n",
@@ -102,6 +103,25 @@ TEST(BendTest, SpeedAndTimeStepIndependence) {
   EXPECT_NEAR(pSlow, p0, 0.05 * p0);
   EXPECT_NEAR(pFine, p0, 0.05 * p0);
   std::printf("peak %.4f N; half speed %.4f N; half dt %.4f N\n", p0, pSlow, pFine);
+}
+
+// A blade at 0.3 m/s: the impulse that brings the two middle spheres of each row to the
+// blade's speed, averaged over one 5 um sample, is 2 m v^2 / 5 um = 0.44 N per row, above the
+// quasi-static bending peak (0.27 N per row), and it comes within two first bending periods
+// of touching (3.6 mm of travel at this speed, beyond the quasi-static peak at 2.8 mm). The
+// run must not report that spike as its bending peak: it is flagged not quasi-static.
+TEST(BendTest, FastBladeTransientIsNotTakenForThePeak) {
+  BendTestSpec s = strip(Formula::A, 1);
+  s.blade.speed = 0.3;
+  BendRunOptions o;
+  o.progress = false;
+  o.stopOnInterrupt = false;
+  const BendTestResult r = runBendTest(s, o);
+  EXPECT_FALSE(r.quasi_static);
+  EXPECT_GT(r.contact_transient, 0.44 * 0.5);
+  EXPECT_LT(r.peak_force, r.contact_transient);
+  std::printf("0.3 m/s: transient %.3f N, peak after it %.3f N\n", r.contact_transient,
+              r.peak_force);
 }
 
 // Formula B with the paper's calibrated bond (E 300 MPa, 4.5 MPa). Our bonded chain follows

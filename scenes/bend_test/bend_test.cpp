@@ -21,6 +21,16 @@ double BendTestSpec::autoTimeStep() const {
   return time_step_factor * std::sqrt(ribbon.sphereMass() / s.k_normal);
 }
 
+double BendTestSpec::firstBendingPeriod() const {
+  const double k = eulerBernoulliSlope(*this, support.span);
+  int between = 0;
+  for (const Eigen::Vector3d& c : BondedRibbon::gridCentres(ribbon)) {
+    if (std::fabs(c.x()) < 0.5 * support.span) ++between;
+  }
+  const double mEff = 17.0 / 35.0 * between * ribbon.sphereMass();
+  return 2 * std::numbers::pi * std::sqrt(mEff / k);
+}
+
 void BendTestSpec::applyFormulaDefaults() {
   const FormulaProperties& f = formulaProperties(formula);
   ribbon.sphere_radius = f.bonded_sphere_radius;
@@ -58,6 +68,12 @@ void BendTestSpec::registerParams(ParamSet& p) {
   p.real("run.drop_fraction", &drop_fraction, "-",
          "the run ends when bonds have broken and the force is below this fraction of the peak",
          0.0, 1.0);
+  p.real("run.transient_periods", &transient_periods, "-",
+         "first bending periods after touching whose forces are the contact transient, not the "
+         "peak",
+         0.0, 100.0);
+  p.real("run.max_transient_fraction", &max_transient_fraction, "-",
+         "a transient above this fraction of the peak marks the run not quasi-static", 0.0, 10.0);
   p.real("run.sample_interval", &sample_interval, "m", "blade travel per force sample", 1e-8, 1e-3);
   p.real("run.frame_interval", &frame_interval, "m",
          "blade travel per side-view frame (0: no frames)", 0.0, 0.05);
@@ -219,13 +235,14 @@ void BendTestScene::sample() {
   samples_.push_back(s);
   accForce_ = accSupport_ = accDisp_ = 0;
   accCount_ = 0;
-  peak_ = std::max(peak_, s.force);
+  // The bending peak is only looked for after the first contact's transient.
+  if (s.displacement >= spec_.transientTravel()) peak_ = std::max(peak_, s.force);
   checkEnd();
 }
 
 void BendTestScene::checkEnd() {
   const ForceSample& s = samples_.back();
-  if (s.bonds_broken > 0 && s.force < spec_.drop_fraction * peak_) {
+  if (s.bonds_broken > 0 && peak_ > 0 && s.force < spec_.drop_fraction * peak_) {
     status_ = BendStatus::Finished;
     statusMessage_ = "force dropped after breakage";
   } else if (s.displacement > spec_.max_displacement) {
@@ -305,7 +322,13 @@ BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& optio
   if (r.status == BendStatus::Running) r.message = "interrupted by a signal";
   r.samples = scene.samples();
   r.broken = scene.ribbon().bonds().broken();
+  const double window = spec.transientTravel();
   for (const ForceSample& s : r.samples) {
+    if (s.displacement < window) {
+      r.contact_transient = std::max(r.contact_transient, s.force);
+      if (s.bonds_broken > 0) r.quasi_static = false;
+      continue;
+    }
     if (s.force > r.peak_force) {
       r.peak_force = s.force;
       r.displacement_at_peak = s.displacement;
@@ -313,6 +336,13 @@ BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& optio
     if (s.bonds_broken > 0 && r.first_break_displacement < 0) {
       r.first_break_displacement = s.displacement;
     }
+  }
+  if (r.contact_transient > spec.max_transient_fraction * r.peak_force) r.quasi_static = false;
+  if (!r.quasi_static && r.status == BendStatus::Finished) {
+    r.message += "; not quasi-static: the first contact's transient (" +
+                 std::to_string(r.contact_transient) +
+                 " N) exceeds run.max_transient_fraction of the peak or broke bonds (lower "
+                 "blade.speed)";
   }
   r.elastic_slope = elasticSlope(r.samples, r.peak_force, 0.1, 0.5);
   r.bonds_total = scene.ribbon().bonds().size();
@@ -389,6 +419,9 @@ nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResul
   j["seed"] = spec.seed;
   j["peak_force_N"] = r.peak_force;
   j["displacement_at_peak_m"] = r.displacement_at_peak;
+  j["contact_transient_N"] = r.contact_transient;
+  j["transient_travel_m"] = spec.transientTravel();
+  j["quasi_static"] = r.quasi_static;
   j["elastic_slope_N_per_m"] = r.elastic_slope;
   j["first_break_displacement_m"] = r.first_break_displacement;
   int modes[3] = {0, 0, 0};

@@ -55,15 +55,22 @@ struct BendTestSpec {
   BondSpec bond;
   BendSupportSpec support;
   BladeSpec blade;
-  InteractionSpec contact;         // Table 3; supports and blade are steel (ribbon_steel pair)
-  SolverSpec solver{0.0, 10};      // time_step 0: automatic, see autoTimeStep()
-  double time_step_factor = 0.2;   // -, automatic dt = factor * sqrt(m / k_n)
-  double max_displacement = 5e-3;  // m of blade travel after touching: the run ends here
-  double drop_fraction = 0.4;      // -, the run ends once bonds have broken and the force has
-                                   // fallen below this fraction of the peak (the sudden drop)
-  double sample_interval = 5e-6;   // m of blade travel per force sample (CSV row)
-  double frame_interval = 0.1e-3;  // m of blade travel per side-view frame (0: none)
-  std::uint64_t seed = 1;          // bond strength draws
+  InteractionSpec contact;              // Table 3; supports and blade are steel (ribbon_steel pair)
+  SolverSpec solver{0.0, 10};           // time_step 0: automatic, see autoTimeStep()
+  double time_step_factor = 0.2;        // -, automatic dt = factor * sqrt(m / k_n)
+  double max_displacement = 5e-3;       // m of blade travel after touching: the run ends here
+  double drop_fraction = 0.4;           // -, the run ends once bonds have broken and the force has
+                                        // fallen below this fraction of the peak (the sudden drop)
+  double transient_periods = 2.0;       // -, the first contact's transient: the blade travel during
+                                        // this many first bending periods after touching. Forces
+                                        // there are the impact, not bending: they are reported as
+                                        // the transient and never taken as the peak.
+  double max_transient_fraction = 0.5;  // -, a run whose transient exceeds this fraction of
+                                        // the bending peak, or breaks a bond, is not
+                                        // quasi-static: its summary says so
+  double sample_interval = 5e-6;        // m of blade travel per force sample (CSV row)
+  double frame_interval = 0.1e-3;       // m of blade travel per side-view frame (0: none)
+  std::uint64_t seed = 1;               // bond strength draws
 
   // Stable explicit step for the bond springs: the stiffest mode of a bonded pair has
   // omega ~ sqrt(7 k_t/m) (the shear spring at the contact point also turns the spheres),
@@ -74,6 +81,12 @@ struct BendTestSpec {
   // step times bond.substeps (1: the same; kernel bonds only, bond_kernel.hpp).
   double timeStep() const { return solver.time_step > 0 ? solver.time_step : autoTimeStep(); }
   double contactTimeStep() const { return timeStep() * bond.substeps; }
+  // First bending period of the ribbon on its supports: 2 pi sqrt(m_eff / k), k the
+  // Euler-Bernoulli stiffness over support.span and m_eff = 17/35 of the mass between the
+  // supports (Rayleigh's one-mode estimate for a central load). A: ~6 ms, B: ~4 ms.
+  double firstBendingPeriod() const;
+  // Blade travel after touching within which forces are the contact transient.
+  double transientTravel() const { return transient_periods * firstBendingPeriod() * blade.speed; }
   void applyFormulaDefaults();
   void registerParams(ParamSet& params);
 };
@@ -152,9 +165,12 @@ struct BendTestResult {
   std::string message;
   std::vector<ForceSample> samples;
   std::vector<BrokenBond> broken;
-  double peak_force = 0;                 // N
-  double displacement_at_peak = 0;       // m
-  double elastic_slope = 0;              // N/m, fit over 10-50 % of the peak before any break
+  double peak_force = 0;            // N, after the transient window
+  double contact_transient = 0;     // N, largest force within the transient window
+  bool quasi_static = true;         // transient under max_transient_fraction of the peak, and no
+                                    // bond broken within the window
+  double displacement_at_peak = 0;  // m
+  double elastic_slope = 0;         // N/m, fit over 10-50 % of the peak before any break
   double first_break_displacement = -1;  // m (-1: none)
   int bonds_total = 0;
   int fragments = 0;
