@@ -1,36 +1,119 @@
-// Bend-test throughput: sphere-steps per second of the whole formula-A ribbon (11 x 28
-// spheres, 577 bonds) over a fixed number of steps, and a whole one-row test.
-// Run: build/bench/bench_bend_test --benchmark_counters_tabular=true
+// Bend-test throughput: sphere-steps per CPU second of the whole formula-A ribbon (11 x 28
+// spheres, 577 bonds) and the whole formula-B ribbon (29 x 56 spheres, 3,193 bonds) over a
+// fixed number of steps from the start of the test, with the kernel bonds and the constraint
+// bonds side by side; Bullet's own ceiling (the A ribbon's spheres on a floor, no bonds); and
+// a whole one-row A test.
+//   build/bench/bench_bend_test --benchmark_counters_tabular=true
+//   build/bench/bench_bend_test --benchmark_filter=RibbonA   # the A pair only
+#include <memory>
+#include <vector>
+
 #include <benchmark/benchmark.h>
+#include <btBulletDynamicsCommon.h>
 
 #include "bend_test/bend_test.hpp"
+#include "engine/bonded_ribbon.hpp"
+#include "engine/physics_world.hpp"
 
 namespace {
 
-void BM_BendTestRibbonA_Steps(benchmark::State& state) {
-  rm::BendTestSpec spec;  // formula A defaults: 50 x 20 mm, r 0.9 mm, auto dt 2.4 us
+rm::BendTestSpec wholeRibbon(rm::Formula f, rm::BondBackend backend) {
+  rm::BendTestSpec spec;
+  spec.formula = f;
+  spec.applyFormulaDefaults();
+  spec.bond.backend = backend;
   spec.frame_interval = 0;
-  const int steps = static_cast<int>(state.range(0));
+  return spec;
+}
+
+// Args: formula (0 A, 1 B), backend (0 kernel, 1 constraint), steps.
+void BM_BendTestRibbon_Steps(benchmark::State& state) {
+  const rm::Formula f = state.range(0) == 0 ? rm::Formula::A : rm::Formula::B;
+  const auto backend = state.range(1) == 0 ? rm::BondBackend::Kernel : rm::BondBackend::Constraint;
+  const rm::BendTestSpec spec = wholeRibbon(f, backend);
+  const int steps = static_cast<int>(state.range(2));
   long long sphereSteps = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    rm::BendTestScene scene(spec);
+    auto scene = std::make_unique<rm::BendTestScene>(spec);
     state.ResumeTiming();
-    for (int i = 0; i < steps; ++i) scene.step();
-    sphereSteps += static_cast<long long>(steps) * scene.ribbon().sphereCount();
-    benchmark::DoNotOptimize(scene.peakForce());
+    for (int i = 0; i < steps; ++i) scene->step();
+    sphereSteps += static_cast<long long>(steps) * scene->ribbon().sphereCount();
+    benchmark::DoNotOptimize(scene->peakForce());
+    state.PauseTiming();
+    scene.reset();
+    state.ResumeTiming();
+  }
+  // Google Benchmark divides a rate counter by the CPU time.
+  state.counters["sphere_steps_per_s"] =
+      benchmark::Counter(static_cast<double>(sphereSteps), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BendTestRibbon_Steps)
+    ->ArgNames({"B", "constraint", "steps"})
+    ->Args({0, 0, 4000})
+    ->Args({0, 1, 4000})
+    ->Args({1, 0, 1000})
+    ->Args({1, 1, 1000})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+// Bullet's ceiling for this scene: the A ribbon's 308 spheres as separate bodies resting on a
+// floor, no bonds, neighbours filtered as bonded pairs are, at the A bond step (2.4 us).
+// Whatever a bond kernel adds comes on top of this.
+void BM_BulletCeilingA_Steps(benchmark::State& state) {
+  const int steps = static_cast<int>(state.range(0));
+  rm::BendTestSpec spec;  // formula A
+  long long sphereSteps = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    rm::InteractionSpec contact;
+    rm::SolverSpec solver;
+    solver.time_step = spec.timeStep();
+    solver.broadphase_half_extent = 0.1;
+    auto world = std::make_unique<rm::PhysicsWorld>(contact, solver);
+    btStaticPlaneShape floorShape(btVector3(0, 0, 1), 0);
+    rm::BodyInfo steel;
+    world->addStatic(&floorShape, btTransform::getIdentity(), steel);
+    btSphereShape sphere(spec.ribbon.sphere_radius);
+    rm::BodyInfo info;
+    info.material = rm::Material::Ribbon;
+    info.kind = rm::BodyKind::Sphere;
+    info.rolling_radius = spec.ribbon.sphere_radius;
+    const double m = spec.ribbon.sphereMass();
+    const double I = 0.4 * m * spec.ribbon.sphere_radius * spec.ribbon.sphere_radius;
+    std::vector<btRigidBody*> bodies;
+    const int nw = spec.ribbon.spheresWide();
+    const auto centres = rm::BondedRibbon::gridCentres(spec.ribbon);
+    for (const Eigen::Vector3d& c : centres) {
+      bodies.push_back(
+          world->addDynamic(&sphere, m, btVector3(I, I, I),
+                            btTransform(btQuaternion::getIdentity(),
+                                        btVector3(c.x(), c.y(), spec.ribbon.sphere_radius)),
+                            info));
+    }
+    for (int i = 0; i < static_cast<int>(bodies.size()); ++i) {
+      if ((i + 1) % nw != 0) world->setPairCollides(bodies[i], bodies[i + 1], false);
+      if (i + nw < static_cast<int>(bodies.size())) {
+        world->setPairCollides(bodies[i], bodies[i + nw], false);
+      }
+    }
+    state.ResumeTiming();
+    for (int i = 0; i < steps; ++i) world->step();
+    sphereSteps += static_cast<long long>(steps) * static_cast<long long>(bodies.size());
+    state.PauseTiming();
+    world.reset();
+    state.ResumeTiming();
   }
   state.counters["sphere_steps_per_s"] =
       benchmark::Counter(static_cast<double>(sphereSteps), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_BendTestRibbonA_Steps)->Arg(2000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_BulletCeilingA_Steps)->Arg(4000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // A whole test of a one-row A strip to the drop (the CI validation case).
 void BM_BendTestStripA_Whole(benchmark::State& state) {
   rm::BendTestSpec spec;
   spec.ribbon.width = 1.8e-3;
   spec.ribbon.length = 28.8e-3;
-  spec.blade.speed = 0.02;
   spec.frame_interval = 0;
   rm::BendRunOptions o;
   o.progress = false;

@@ -27,8 +27,11 @@ struct CalibrationSpec {
   int modulus_count = 1;       // -, moduli tried: bond.youngs_modulus * modulus_ratio^k
   double modulus_ratio = 2.0;  // -
   int max_trials = 6;          // - per modulus
-  int rows = 1;        // sphere rows of the strip simulated (0: the whole width); the force is
-                       // scaled by n_w / rows (every row is loaded alike; tests/test_bend_test.cpp)
+  int rows = 0;        // sphere rows of the strip simulated (0: the whole width, the default
+                       // now that a whole A test takes ~13 s); > 0: a strip, its force scaled
+                       // by n_w / rows (every row is loaded alike; tests/test_bend_test.cpp).
+                       // One row is within 0.3 % of the whole width for A (2.946 against
+                       // 2.953 N, notes/bonds-and-bend-test.md).
   int replicates = 0;  // - ribbons run with the chosen bond and different seeds (with
                        // bond.strength_cov > 0) to compare the spread with Table 5
 
