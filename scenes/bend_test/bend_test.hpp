@@ -75,7 +75,11 @@ struct BendTestSpec {
   // Stable explicit step for the bond springs: the stiffest mode of a bonded pair has
   // omega ~ sqrt(7 k_t/m) (the shear spring at the contact point also turns the spheres),
   // about 1.7 sqrt(k_n/m), and a sphere with four bonds sees up to about twice that; the
-  // explicit limit dt < 2/omega is then ~0.6 sqrt(m/k_n). 0.2 leaves a factor of three.
+  // explicit limit dt < 2/omega is then ~0.6 sqrt(m/k_n). Measured (kernel bonds): a ribbon
+  // three rows wide is fine at 0.6 and breaks wrongly at 0.7, a one-row strip goes unstable
+  // between 0.8 and 0.9. 0.2 leaves a factor of three. The peak is converged in dt with
+  // frictionless contacts; with friction 0.5 Bullet's stick improves at smaller steps and
+  // the peak rises (A strip: +1.1 % at 0.1, +3.2 % at 0.05; notes/bond-kernel.md).
   double autoTimeStep() const;
   // The bond step (solver.time_step, or automatic), and the world's (contact) step: the bond
   // step times bond.substeps (1: the same; kernel bonds only, bond_kernel.hpp).
