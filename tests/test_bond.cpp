@@ -263,6 +263,54 @@ INSTANTIATE_TEST_SUITE_P(Backends, ClampedChain,
                                             ::testing::ValuesIn(kSteps)),
                          backendAndStepName);
 
+// Sub-cycled kernel bonds (bond.substeps): without contacts the sub-cycled trajectory is the
+// kernel's own symplectic Euler at the bond step, so the same closed forms hold at a world
+// step 2 and 4 times the bond step (4 us), to the same 2 % as above, and a bond breaks at the
+// same load. At 16 us a single step would be past the pair's explicit limit
+// (2 / sqrt(7 k_t/m) = 14 us): that case only passes if the bonds are really sub-cycled.
+class SubSteppedKernel : public ::testing::TestWithParam<int> {};
+
+TEST_P(SubSteppedKernel, ClampedChainAndCantileverBreak) {
+  const int n = GetParam();
+  const double bondStep = 4e-6;
+  BondSpec spec = formulaABond(BondBackend::Kernel);
+  spec.substeps = n;
+  {
+    const int nBonds = 10;
+    Chain c(nBonds + 1, true, n * bondStep, spec);
+    const BondSection s = bondSection(spec, kRadius, 2 * kRadius);
+    const double P = 1e-3;
+    double sumD2 = 0;
+    for (int j = 1; j <= nBonds; ++j) {
+      const double d = (nBonds - j + 0.5) * 2 * kRadius;
+      sumD2 += d * d;
+    }
+    const double wExact = P * sumD2 / s.k_bend + nBonds * P / s.k_shear;
+    btRigidBody* tip = c.spheres.back();
+    const double w = staticResponse(
+        c, [&](double a) { tip->applyCentralForce(btVector3(0, 0, P * a)); },
+        [&] { return tip->getCenterOfMassPosition().z(); }, 35e-3, 35e-3);
+    EXPECT_NEAR(w, wExact, 0.02 * wExact) << "substeps " << n;
+  }
+  {
+    spec.tensile_strength = spec.shear_strength = spec.compressive_strength = 2.9e6;
+    Chain c(2, true, n * bondStep, spec);
+    const double Pstar = spec.tensile_strength * std::numbers::pi * kRadius * kRadius / 4;
+    const double rate = Pstar / 5e-3;
+    double t = 0, Pbreak = -1;
+    while (t < 10e-3 && c.bonds->liveCount() > 0) {
+      c.spheres[1]->applyCentralForce(btVector3(0, 0, rate * t));
+      c.world->step();
+      t += c.dt();
+      if (c.bonds->checkBreakage(t) > 0) Pbreak = rate * (t - c.dt());
+    }
+    // 2 % as for one sub-step; the load is held constant over a world step (n bond steps).
+    EXPECT_NEAR(Pbreak, Pstar, 0.02 * Pstar) << "substeps " << n;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Substeps, SubSteppedKernel, ::testing::Values(2, 4));
+
 // Two-sphere cantilever under a slowly rising tip load: at the midpoint the shear is P and
 // the moment P r, so the tensile stress P r R_b/I = 4 P/(pi r^2) (R_b = r) reaches the
 // strength first (the shear stress is a quarter of it): P* = sigma pi r^2 / 4.
