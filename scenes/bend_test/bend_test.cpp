@@ -105,6 +105,8 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   // Exact-AABB broadphase over a box holding the test (the default one pairs every two
   // spheres of the ribbon; physics_world.hpp).
   solver.broadphase_half_extent = std::max(0.1, spec.ribbon.length);
+  // Nothing in the test moves more than a micrometre a step: AABBs of the current poses.
+  solver.swept_aabbs = false;
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
 
   // Supports: capsules along y (a capsule is a segment plus a radius, so contacts with

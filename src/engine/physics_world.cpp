@@ -65,6 +65,32 @@ void tuneForMillimetreBodies(btDiscreteDynamicsWorld& world) {
   world.getDispatchInfo().m_allowedCcdPenetration = 4e-5;
 }
 
+// Bullet's world, with the one-step-ahead pose prediction optional (SolverSpec::swept_aabbs).
+class DynamicsWorld : public btDiscreteDynamicsWorld {
+ public:
+  DynamicsWorld(btDispatcher* d, btBroadphaseInterface* b, btConstraintSolver* s,
+                btCollisionConfiguration* c, bool predict)
+      : btDiscreteDynamicsWorld(d, b, s, c), predict_(predict) {}
+
+ protected:
+  void predictUnconstraintMotion(btScalar timeStep) override {
+    if (predict_) {
+      btDiscreteDynamicsWorld::predictUnconstraintMotion(timeStep);
+      return;
+    }
+    // What the base does except predicting the pose (its damping; velocities are integrated
+    // in the constraint solver). The interpolation pose stays the current one, which
+    // integrateTransforms sets after each step.
+    for (int i = 0; i < m_nonStaticRigidBodies.size(); i++) {
+      btRigidBody* body = m_nonStaticRigidBodies[i];
+      if (!body->isStaticOrKinematicObject()) body->applyDamping(timeStep);
+    }
+  }
+
+ private:
+  bool predict_;
+};
+
 }  // namespace
 
 bool PhysicsWorld::PairFilter::needBroadphaseCollision(btBroadphaseProxy* p0,
@@ -97,8 +123,11 @@ PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec
     broadphase_ = std::make_unique<btDbvtBroadphase>();
   }
   constraintSolver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
-  world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(),
-                                                     constraintSolver_.get(), configuration_.get());
+  world_ =
+      std::make_unique<DynamicsWorld>(dispatcher_.get(), broadphase_.get(), constraintSolver_.get(),
+                                      configuration_.get(), solver.swept_aabbs);
+  // Without the prediction the swept AABB would be the current one twice.
+  if (!solver.swept_aabbs) world_->getDispatchInfo().m_useContinuous = false;
   broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(&pairFilter_);
   world_->setGravity(gravity);
   world_->getSolverInfo().m_numIterations = solver.iterations;

@@ -47,6 +47,12 @@ struct SolverSpec {
   // (btAxisSweep3) over the cube [-h, h]^3, for compact scenes (16-bit quantisation: 2h/65536
   // per level, 3 um for h = 0.1 m; at most 16384 bodies; bodies outside still work, slowly).
   double broadphase_half_extent = 0;
+  // true: Bullet's default, every body's AABB also covers its pose predicted one step ahead
+  // (an extra orientation integration per body and step, 6-8 % of a bonded bend-test step).
+  // false: AABBs of the current pose only. Contacts are unchanged: AABBs are still padded by
+  // the contact threshold, so no pair within it is missed; a pair may enter the broadphase
+  // one step later. Only the prediction's other user, CCD, needs it (not enabled).
+  bool swept_aabbs = true;
 };
 
 class PhysicsWorld {
