@@ -58,7 +58,8 @@ BENCHMARK(BM_BendTestRibbon_Steps)
     ->Iterations(1);
 
 // Bullet's ceiling for this scene: the A ribbon's 308 spheres as separate bodies resting on a
-// floor, no bonds, neighbours filtered as bonded pairs are, at the A bond step (2.4 us).
+// floor, no bonds, neighbours filtered as bonded pairs are, at the A bond step (2.4 us), with
+// the bend test's solver settings.
 // Whatever a bond kernel adds comes on top of this.
 void BM_BulletCeilingA_Steps(benchmark::State& state) {
   const int steps = static_cast<int>(state.range(0));
@@ -70,6 +71,7 @@ void BM_BulletCeilingA_Steps(benchmark::State& state) {
     rm::SolverSpec solver;
     solver.time_step = spec.timeStep();
     solver.broadphase_half_extent = 0.1;
+    solver.swept_aabbs = false;  // as the bend test
     auto world = std::make_unique<rm::PhysicsWorld>(contact, solver);
     btStaticPlaneShape floorShape(btVector3(0, 0, 1), 0);
     rm::BodyInfo steel;
