@@ -2,7 +2,11 @@
 // (formula A/B x 50/100 mm x 50/65 rpm):
 //   about 30 % of ribbons first hit at the top (band: 30 +- 10 points), 100 mm ribbons more
 //   often than 50 mm ones, mean top impact speed 2.54 m/s (+- 0.3), mean bottom impact speed
-//   about 4 m/s (+- 0.5).
+//   about 4 m/s.
+// The bottom speed is held against free fall, not against the paper: a ribbon that meets
+// nothing on the way down reaches the trough at sqrt(v0^2 + 2 g dh). From a release just above
+// the bars (the one that gives the paper's top speed) that is 3.68 m/s, so the paper's 4 m/s is
+// an asserted deviation (README, "Comparison with the paper").
 // The paper's own scatter sets these bands: each of its cases had 50 ribbons, a binomial
 // standard error of 6-7 points on a 30 % split, and its text gives the average only.
 //
@@ -12,6 +16,7 @@
 // ribbons, through the kinematic first-impact computation (which test_clumped_mill.cpp shows
 // gives the DEM's first impacts ribbon by ribbon). A mode whose honest split is outside the
 // paper's band asserts what the kinematics give and is reported as a deviation (README).
+#include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -27,6 +32,8 @@ struct CaseResult {
   int spheres_long;
   double rpm;
   ClumpedMillSummary summary;
+  ClumpedMillSpec spec;
+  std::vector<FirstImpact> impacts;
 };
 
 std::vector<CaseResult> runEightCases(ImpactMode mode, ReleasePosition position,
@@ -51,7 +58,7 @@ std::vector<CaseResult> runEightCases(ImpactMode mode, ReleasePosition position,
         const auto r = runClumpedMill(spec, o);
         EXPECT_EQ(r.status, RunStatus::Finished) << r.message;
         EXPECT_EQ(r.summary.n_missed, 0);
-        out.push_back({f, n, rpm, r.summary});
+        out.push_back({f, n, rpm, r.summary, spec, r.impacts});
       }
     }
   }
@@ -90,9 +97,43 @@ Averages average(const std::vector<CaseResult>& cases, const char* label) {
 
 void expectSpeedsAndLengthTrend(const Averages& a) {
   EXPECT_NEAR(a.topSpeed, 2.54, 0.3);
-  EXPECT_NEAR(a.bottomSpeed, 4.0, 0.5);
+  // Deviation from the paper's "about 4 m/s": free fall from just above the bars to the
+  // trough bottom (2R + 1 mm = 0.371 m at 2.5 m/s) gives 3.68 m/s, and bottom impacts on a
+  // bar below the axis are slower still. The paper's 2.54 m/s top speed and 4 m/s bottom
+  // speed cannot both come from one release height.
+  const double freeFallToBottom = std::sqrt(2.5 * 2.5 + 2 * 9.81 * 0.371);
+  EXPECT_LT(a.bottomSpeed, freeFallToBottom + 2 * 9.81 * 1e-4);
+  EXPECT_LT(a.bottomSpeed, 4.0 - 0.25);
   // 100 mm ribbons hit at the top more often: they spend longer crossing the bars' sweep.
   EXPECT_GT(a.top100 - a.top50, 2.0 * std::sqrt(2.0) * a.se);
+}
+
+// Every trough impact of a DEM run against free fall from its release: the ribbon falls
+// without turning, so its lowest point drops from the release height to the recorded contact
+// point, and speed = sqrt(v0^2 + 2 g dh). The recorded speed is the centre-of-mass speed
+// before the step whose solver applied the first contact impulse, so it lags the speed at
+// touching by at most one step of gravity (g dt); the symplectic Euler update adds under
+// g dt / 2. Tolerance 2 g dt (2e-3 m/s at dt 1e-4 s).
+void expectTroughImpactsAreFreeFall(const std::vector<CaseResult>& cases) {
+  const double g = 9.81;
+  int checked = 0;
+  for (const auto& c : cases) {
+    const std::vector<RibbonRelease> releases =
+        planReleases(c.spec.feeder, c.spec.mill, c.spec.ribbon, c.spec.seed);
+    const double dt = c.spec.solver.time_step;
+    for (const FirstImpact& im : c.impacts) {
+      if (!im.hit || im.partner != Partner::Trough) continue;
+      const RibbonRelease& rel = releases.at(im.ribbon);
+      const double lowest = rel.centre.z() - 0.5 * c.spec.ribbon.length();  // vertical ribbon
+      const double v0 = rel.velocity.norm();
+      const double expected = std::sqrt(v0 * v0 + 2 * g * (lowest - im.point.z()));
+      EXPECT_NEAR(im.speed, expected, 2 * g * dt) << formulaName(c.formula) << " " << c.spheres_long
+                                                  << " x " << c.rpm << " rpm, ribbon " << im.ribbon;
+      ++checked;
+    }
+  }
+  // The default release puts about three quarters of the ribbons on the trough.
+  EXPECT_GT(checked, static_cast<int>(0.5 * cases.size() * cases.front().spec.feeder.ribbon_count));
 }
 
 TEST(ClumpedMillPaper, DefaultReleaseThroughTheDemMatchesThePaper) {
@@ -101,6 +142,7 @@ TEST(ClumpedMillPaper, DefaultReleaseThroughTheDemMatchesThePaper) {
   const Averages a = average(cases, "DEM centre random_yaw");
   EXPECT_NEAR(a.top, 0.30, 0.10);
   expectSpeedsAndLengthTrend(a);
+  expectTroughImpactsAreFreeFall(cases);
 }
 
 struct Mode {
