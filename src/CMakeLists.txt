@@ -23,6 +23,7 @@ add_library(ribbonmill STATIC
   engine/physics_world.cpp
   engine/trough_shape.cpp
   pipeline/fines_model.cpp
+  pipeline/fragment_shape.cpp
   pipeline/pipeline.cpp
   pipeline/residence_time.cpp
   pipeline/shear_sequence.cpp

@@ -17,6 +17,7 @@ ribbonmill_test(test_contact_laws unit test_contact_laws.cpp)
 ribbonmill_test(test_clumped_mill unit test_clumped_mill.cpp)
 ribbonmill_test(test_clumped_mill_paper validation test_clumped_mill_paper.cpp)
 ribbonmill_test(test_sieve unit test_sieve.cpp)
+ribbonmill_test(test_fragment_shape unit test_fragment_shape.cpp)
 ribbonmill_test(test_residence_time unit test_residence_time.cpp)
 ribbonmill_test(test_pipeline unit test_pipeline.cpp)
 target_compile_definitions(test_pipeline PRIVATE RIBBONMILL_DATA_DIR="${PROJECT_SOURCE_DIR}/data"

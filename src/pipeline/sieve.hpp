@@ -1,11 +1,12 @@
 // Sieving as a model: fragments of known sieve size through a stack of square-mesh sieves.
 //
-// A fragment's sieve size is the smallest square aperture it can pass, i.e. its second-largest
-// dimension (a flat fragment passes on edge). A fragment passes a mesh when its sieve size is
-// strictly below the aperture, and is retained on the first (largest) mesh it cannot pass;
-// what passes every mesh lands in the pan. Every fragment lands in exactly one class, so the
-// retained masses partition the feed: mass balances at every stage by construction (summation
-// order is fixed, so the same input gives the same bits).
+// A fragment's sieve size is the smallest square aperture it can pass. For lab data that is
+// usually its second-largest dimension (a flat fragment passes on edge); for a DEM fragment,
+// pipeline/fragment_shape.hpp computes it exactly, diagonal passage included. A fragment passes a
+// mesh when its sieve size is strictly below the aperture, and is retained on the first (largest)
+// mesh it cannot pass; what passes every mesh lands in the pan. Every fragment lands in exactly one
+// class, so the retained masses partition the feed: mass balances at every stage by construction
+// (summation order is fixed, so the same input gives the same bits).
 #pragma once
 
 #include <cstddef>
@@ -16,7 +17,7 @@ namespace rm {
 
 struct Fragment {
   double mass = 0;        // kg
-  double sieve_size = 0;  // m, smallest square aperture it passes (second-largest dimension)
+  double sieve_size = 0;  // m, smallest square aperture it passes
   double longest = 0;     // m, longest dimension (0 if unknown)
 };
 
