@@ -27,6 +27,7 @@ add_library(ribbonmill STATIC
   pipeline/pipeline.cpp
   pipeline/residence_time.cpp
   pipeline/shear_sequence.cpp
+  pipeline/shear_strain.cpp
   pipeline/shearable.cpp
   pipeline/sieve.cpp
   pipeline/stage_data.cpp

@@ -49,3 +49,5 @@ ribbonmill_test(test_bend_test validation test_bend_test.cpp)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh
   $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR} ${RIBBONMILL_PYTHON})
 set_tests_properties(cli PROPERTIES LABELS unit TIMEOUT 300)
+ribbonmill_test(test_shear_events unit test_shear_events.cpp)
+target_compile_definitions(test_shear_events PRIVATE RIBBONMILL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")

@@ -1,0 +1,173 @@
+#include "bonded_mill/shear_events.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <stdexcept>
+
+namespace rm {
+namespace {
+
+void checkRules(const ShearEventRules& r) {
+  if (!(r.time_step > 0) || !(r.sphere_diameter > 0) || !(r.bar_speed > 0) || !(r.gap > 0) ||
+      !(r.merge_gap >= 0)) {
+    throw std::invalid_argument(
+        "shear events: time step, sphere diameter, bar speed and gap must be positive, and the "
+        "merge gap non-negative");
+  }
+}
+
+// Steps of no contact that still join two runs: merge_gap / dt, with a guard against a gap
+// given as a whole number of steps landing just below it in floating point.
+long long mergeSteps(const ShearEventRules& r) {
+  return static_cast<long long>(std::floor(r.merge_gap / r.time_step + 1e-9));
+}
+
+void finish(ShearEvent& e, const ShearEventRules& r, double stressSum) {
+  e.duration = e.end - e.start;
+  e.mean_stress = e.contact_steps > 0 ? stressSum / e.contact_steps : 0.0;
+  e.strain = millShearStrain(r.bar_speed, e.duration, r.gap);
+  e.theta_deg = cellRotationForStrain(e.strain, r.cell);
+}
+
+double sampleSd(const std::vector<double>& x, double mean) {
+  if (x.size() < 2) return 0.0;
+  double s = 0;
+  for (double v : x) s += (v - mean) * (v - mean);
+  return std::sqrt(s / static_cast<double>(x.size() - 1));
+}
+
+}  // namespace
+
+std::vector<ShearEvent> findShearEvents(const std::vector<BarContactSample>& samples, int bar,
+                                        const ShearEventRules& rules) {
+  checkRules(rules);
+  const long long joinable = mergeSteps(rules);
+  const double area = rules.sphere_diameter * rules.sphere_diameter;
+  std::vector<ShearEvent> events;
+  ShearEvent open;
+  bool isOpen = false;
+  double stressSum = 0;
+  long long lastContact = -1;  // sample index of the open event's last contact step
+  for (long long i = 0; i < static_cast<long long>(samples.size()); ++i) {
+    const BarContactSample& s = samples[i];
+    if (!std::isfinite(s.force) || s.force < 0 || s.contacts < 0) {
+      throw std::invalid_argument("shear events: bar " + std::to_string(bar) + ", sample " +
+                                  std::to_string(i) + " has a negative or non-finite force");
+    }
+    const bool contact = s.force > 0 && s.contacts > 0;
+    if (!contact) continue;
+    if (isOpen && i - lastContact - 1 > joinable) {
+      finish(open, rules, stressSum);
+      events.push_back(open);
+      isOpen = false;
+    }
+    if (!isOpen) {
+      open = ShearEvent();
+      open.bar = bar;
+      open.start = s.time - rules.time_step;
+      isOpen = true;
+      stressSum = 0;
+    }
+    const double sigma = s.force / (s.contacts * area);  // Eq. 1
+    open.end = s.time;
+    ++open.contact_steps;
+    open.max_contacts = std::max(open.max_contacts, s.contacts);
+    open.max_force = std::max(open.max_force, s.force);
+    open.max_stress = std::max(open.max_stress, sigma);
+    stressSum += sigma;
+    lastContact = i;
+  }
+  if (isOpen) {
+    // Open at the end of the record if the record ends within the merge gap of its last
+    // contact: its true end is unknown.
+    const long long n = static_cast<long long>(samples.size());
+    open.truncated = n - 1 - lastContact <= joinable;
+    finish(open, rules, stressSum);
+    events.push_back(open);
+  }
+  return events;
+}
+
+ShearEventStats shearEventStats(const std::vector<ShearEvent>& events,
+                                const ShearEventRules& rules) {
+  checkRules(rules);
+  ShearEventStats st;
+  std::vector<double> maxS, meanS, t;
+  for (const ShearEvent& e : events) {
+    if (e.truncated) {
+      ++st.truncated;
+      continue;
+    }
+    maxS.push_back(e.max_stress);
+    meanS.push_back(e.mean_stress);
+    t.push_back(e.duration);
+  }
+  st.events = static_cast<int>(t.size());
+  if (st.events == 0) return st;
+  auto mean = [](const std::vector<double>& x) {
+    double s = 0;
+    for (double v : x) s += v;
+    return s / static_cast<double>(x.size());
+  };
+  st.max_stress = mean(maxS);
+  st.average_stress = mean(meanS);
+  st.t_shear = mean(t);
+  st.strain = millShearStrain(rules.bar_speed, st.t_shear, rules.gap);
+  st.theta_deg = cellRotationForStrain(st.strain, rules.cell);
+  st.sd_max_stress = sampleSd(maxS, st.max_stress);
+  st.sd_average_stress = sampleSd(meanS, st.average_stress);
+  st.sd_t_shear = sampleSd(t, st.t_shear);
+  return st;
+}
+
+std::vector<SensitivityRow> eventSensitivity(const std::vector<std::vector<BarContactSample>>& bars,
+                                             const ShearEventRules& rules,
+                                             const std::vector<double>& gaps) {
+  std::vector<SensitivityRow> rows;
+  for (double g : gaps) {
+    ShearEventRules r = rules;
+    r.merge_gap = g;
+    std::vector<ShearEvent> all;
+    for (int b = 0; b < static_cast<int>(bars.size()); ++b) {
+      const auto e = findShearEvents(bars[b], b, r);
+      all.insert(all.end(), e.begin(), e.end());
+    }
+    rows.push_back({g, shearEventStats(all, r)});
+  }
+  return rows;
+}
+
+MillCondition millCondition(const ShearEventStats& stats, const std::string& name,
+                            const std::string& formula, double speed_rpm, int bars,
+                            double ribbon_length) {
+  MillCondition c;
+  c.name = name;
+  c.formula = formula;
+  c.speed_rpm = speed_rpm;
+  c.bars = bars;
+  c.ribbon_length = ribbon_length;
+  c.max_stress = stats.max_stress;
+  c.avg_stress = stats.average_stress;
+  c.t_shear = stats.t_shear;
+  c.strain = stats.strain;
+  c.shear_conditions = name;
+  return c;
+}
+
+std::string shearEventsCsv(const std::vector<ShearEvent>& events) {
+  std::ostringstream out;
+  out << "bar,start_s,end_s,duration_s,contact_steps,max_contacts,max_force_N,max_stress_Pa,"
+         "mean_stress_Pa,strain,theta_deg,truncated\n";
+  char buf[320];
+  for (const ShearEvent& e : events) {
+    std::snprintf(buf, sizeof buf, "%d,%.7f,%.7f,%.7f,%d,%d,%.6e,%.6e,%.6e,%.6g,%.6g,%d\n", e.bar,
+                  e.start, e.end, e.duration, e.contact_steps, e.max_contacts, e.max_force,
+                  e.max_stress, e.mean_stress, e.strain, e.theta_deg, e.truncated ? 1 : 0);
+    out << buf;
+  }
+  return out.str();
+}
+
+}  // namespace rm
