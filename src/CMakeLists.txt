@@ -22,6 +22,7 @@ add_library(ribbonmill STATIC
   engine/mill.cpp
   engine/physics_world.cpp
   engine/trough_shape.cpp
+  pipeline/fines_fit.cpp
   pipeline/fines_model.cpp
   pipeline/fragment_shape.cpp
   pipeline/pipeline.cpp

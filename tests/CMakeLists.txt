@@ -51,3 +51,6 @@ add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh
 set_tests_properties(cli PROPERTIES LABELS unit TIMEOUT 300)
 ribbonmill_test(test_shear_events unit test_shear_events.cpp)
 target_compile_definitions(test_shear_events PRIVATE RIBBONMILL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+ribbonmill_test(test_fines_fit unit test_fines_fit.cpp)
+target_compile_definitions(test_fines_fit PRIVATE FIT_FINES_EXE="$<TARGET_FILE:fit_fines>")
+add_dependencies(test_fines_fit fit_fines)
