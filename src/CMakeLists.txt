@@ -8,6 +8,7 @@
 add_library(ribbonmill STATIC
   core/config.cpp
   core/csv_table.cpp
+  core/paper_reference.cpp
   core/stats.cpp
   run/campaign.cpp
   run/run_io.cpp
@@ -36,4 +37,8 @@ add_library(ribbonmill STATIC
 target_include_directories(ribbonmill PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribbonmill PUBLIC Bullet::Bullet Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp CLI11::CLI11)
+# The paper's reference values are read from the source tree's data/paper by default
+# (core/paper_reference.hpp); RIBBONMILL_DATA_DIR in the environment overrides it.
+set_source_files_properties(core/paper_reference.cpp PROPERTIES
+  COMPILE_DEFINITIONS RIBBONMILL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 ribbonmill_warnings(ribbonmill)

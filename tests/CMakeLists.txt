@@ -54,3 +54,4 @@ target_compile_definitions(test_shear_events PRIVATE RIBBONMILL_DATA_DIR="${PROJ
 ribbonmill_test(test_fines_fit unit test_fines_fit.cpp)
 target_compile_definitions(test_fines_fit PRIVATE FIT_FINES_EXE="$<TARGET_FILE:fit_fines>")
 add_dependencies(test_fines_fit fit_fines)
+ribbonmill_test(test_paper_reference unit test_paper_reference.cpp)

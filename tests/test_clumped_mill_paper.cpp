@@ -23,6 +23,7 @@
 
 #include "clumped_mill/clumped_mill.hpp"
 #include "clumped_mill/clumped_mill_run.hpp"
+#include "core/paper_reference.hpp"
 
 namespace rm {
 namespace {
@@ -96,14 +97,15 @@ Averages average(const std::vector<CaseResult>& cases, const char* label) {
 }
 
 void expectSpeedsAndLengthTrend(const Averages& a) {
-  EXPECT_NEAR(a.topSpeed, 2.54, 0.3);
+  const PaperFirstImpacts& paper = paperFirstImpacts();  // data/paper
+  EXPECT_NEAR(a.topSpeed, paper.mean_top_speed, 0.3);
   // Deviation from the paper's "about 4 m/s": free fall from just above the bars to the
   // trough bottom (2R + 1 mm = 0.371 m at 2.5 m/s) gives 3.68 m/s, and bottom impacts on a
   // bar below the axis are slower still. The paper's 2.54 m/s top speed and 4 m/s bottom
   // speed cannot both come from one release height.
   const double freeFallToBottom = std::sqrt(2.5 * 2.5 + 2 * 9.81 * 0.371);
   EXPECT_LT(a.bottomSpeed, freeFallToBottom + 2 * 9.81 * 1e-4);
-  EXPECT_LT(a.bottomSpeed, 4.0 - 0.25);
+  EXPECT_LT(a.bottomSpeed, paper.mean_bottom_speed - 0.25);
   // 100 mm ribbons hit at the top more often: they spend longer crossing the bars' sweep.
   EXPECT_GT(a.top100 - a.top50, 2.0 * std::sqrt(2.0) * a.se);
 }
@@ -140,7 +142,7 @@ TEST(ClumpedMillPaper, DefaultReleaseThroughTheDemMatchesThePaper) {
   const auto cases = runEightCases(ImpactMode::FirstImpact, ReleasePosition::Centre,
                                    ReleaseOrientation::RandomYaw, 100);
   const Averages a = average(cases, "DEM centre random_yaw");
-  EXPECT_NEAR(a.top, 0.30, 0.10);
+  EXPECT_NEAR(a.top, paperFirstImpacts().top_fraction, 0.10);
   expectSpeedsAndLengthTrend(a);
   expectTroughImpactsAreFreeFall(cases);
 }
@@ -160,11 +162,11 @@ TEST_P(ReleaseModesAgainstPaper, KinematicSplitAndSpeeds) {
   const Averages a = average(cases, m.name);
   expectSpeedsAndLengthTrend(a);
   if (m.inPaperBand) {
-    EXPECT_NEAR(a.top, 0.30, 0.10);
+    EXPECT_NEAR(a.top, paperFirstImpacts().top_fraction, 0.10);
   } else {
     // Deviation: ribbons falling edge-on to the bars over the axis are hit at the top about
     // 20 % of the time, a third less than the paper's 30 %.
-    EXPECT_LT(a.top, 0.30 - 5 * a.se);
+    EXPECT_LT(a.top, paperFirstImpacts().top_fraction - 5 * a.se);
   }
 }
 
