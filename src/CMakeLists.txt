@@ -17,11 +17,13 @@ add_library(ribbonmill STATIC
   engine/bonded_ribbon.cpp
   engine/clump.cpp
   engine/clump_collision.cpp
+  engine/contact_probe.cpp
   engine/feeder.cpp
   engine/formula.cpp
   engine/materials.cpp
   engine/mill.cpp
   engine/physics_world.cpp
+  engine/prescribed_motion.cpp
   engine/trough_shape.cpp
   pipeline/fines_fit.cpp
   pipeline/fines_model.cpp

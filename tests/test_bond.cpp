@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/bond.hpp"
+#include "engine/bonded_ribbon.hpp"
 #include "engine/physics_world.hpp"
 #include "world_health.hpp"
 
@@ -50,7 +51,7 @@ struct Chain {
     inertia = 0.4 * mass * kRadius * kRadius;
     BodyInfo info;
     info.material = Material::Ribbon;
-    info.kind = BodyKind::Sphere;
+    info.tag = kBondedSphereTag;
     info.rolling_radius = kRadius;
     for (int i = 0; i < n; ++i) {
       btTransform pose(btQuaternion::getIdentity(), btVector3(2 * kRadius * i, 0, 0));

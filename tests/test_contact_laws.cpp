@@ -17,6 +17,8 @@ namespace {
 
 constexpr double kRadius = 0.9e-3;   // m, formula A sphere
 constexpr double kDensity = 4000.0;  // kg/m^3
+constexpr BodyTag kSphereTag = 1;    // this file's test bodies
+constexpr BodyTag kFloorTag = 2;
 const double kMass = kDensity * 4.0 / 3.0 * M_PI * kRadius * kRadius * kRadius;
 const double kInertia = 0.4 * kMass * kRadius * kRadius;
 
@@ -27,9 +29,8 @@ struct Rig {
     btTransform t;
     t.setIdentity();
     t.setOrigin(at);
-    btRigidBody* b =
-        world.addDynamic(&sphere, kMass, btVector3(kInertia, kInertia, kInertia), t,
-                         BodyInfo{nullptr, Material::Ribbon, BodyKind::Ribbon, id, kRadius});
+    btRigidBody* b = world.addDynamic(&sphere, kMass, btVector3(kInertia, kInertia, kInertia), t,
+                                      BodyInfo{nullptr, Material::Ribbon, kSphereTag, id, kRadius});
     b->setLinearVelocity(v);
     return b;
   }
@@ -39,7 +40,7 @@ struct Rig {
     btTransform t;
     t.setIdentity();
     t.setOrigin(btVector3(0, 0, -0.01));
-    world.addStatic(&floor, t, BodyInfo{nullptr, Material::Steel, BodyKind::Floor});
+    world.addStatic(&floor, t, BodyInfo{nullptr, Material::Steel, kFloorTag});
   }
   // Shapes first: they must outlive the world's bodies.
   btSphereShape sphere;
@@ -129,7 +130,7 @@ TEST_P(TimeSteps, SphereStruckByMovingBarLeavesAtOnePlusEBarSpeed) {
   t.setIdentity();
   t.setOrigin(btVector3(0, -0.01 - kRadius - 2e-4, 0));
   btRigidBody* k =
-      rig.world.addKinematic(&bar, t, BodyInfo{nullptr, Material::Steel, BodyKind::Bar, 0});
+      rig.world.addKinematic(&bar, t, BodyInfo{nullptr, Material::Steel, mill_tag::bar, 0});
   btRigidBody* s = rig.addSphere(btVector3(0, 0, 0), btVector3(0, 0, 0), 0);
   const double V = 0.92;  // m/s, the bars' speed at 50 rpm
   double time = 0;

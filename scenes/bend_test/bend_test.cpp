@@ -97,7 +97,7 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   supportShape_ = std::make_unique<btCapsuleShape>(R, across);
   BodyInfo steel;
   steel.material = Material::Steel;
-  steel.kind = BodyKind::Other;
+  steel.tag = kSupportTag;
   for (int k = 0; k < 2; ++k) {
     steel.index = k;
     supports_[k] = world_->addStatic(
@@ -132,7 +132,8 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   if (top < -1e8) top = z + r;
   bladeStartZ_ = top + spec.blade.start_gap;
   touchTravel_ = spec.blade.start_gap;
-  steel.index = 2;
+  steel.tag = kBladeTag;
+  steel.index = 0;
   blade_ =
       world_->addKinematic(bladeShape_.get(),
                            btTransform(btQuaternion::getIdentity(),

@@ -31,6 +31,10 @@ namespace rm {
 
 class ParamSet;
 
+// Tags of the test rig (physics_world.hpp); the ribbon's spheres carry kBondedSphereTag.
+inline constexpr BodyTag kSupportTag = 1;  // index 0 at -x, 1 at +x
+inline constexpr BodyTag kBladeTag = 2;
+
 struct BendSupportSpec {
   double span = 25e-3;   // m, centre-to-centre distance of the support cylinders (paper 2.3)
   double radius = 1e-3;  // m. Not stated in the paper; a 2 mm rod, as in the shared notes.

@@ -117,7 +117,7 @@ void ClumpedMillScene::releaseDueRibbons() {
     const Eigen::Vector3d I = mp.principal_moments;
     btRigidBody* body =
         world_->addDynamic(clump_->shape(), mp.mass, btVector3(I.x(), I.y(), I.z()), pose,
-                           BodyInfo{nullptr, Material::Ribbon, BodyKind::Ribbon, r.index,
+                           BodyInfo{nullptr, Material::Ribbon, kClumpTag, r.index,
                                     0.5 * spec_.ribbon.sphere_diameter});
     body->setLinearVelocity(btVector3(r.velocity.x(), r.velocity.y(), r.velocity.z()));
     live_.push_back(Live{r.index, body});

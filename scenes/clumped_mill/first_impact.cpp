@@ -2,6 +2,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "engine/mill.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -29,21 +30,13 @@ const char* zoneName(Zone z) {
 }
 
 namespace {
-Partner partnerOf(BodyKind k) {
-  switch (k) {
-    case BodyKind::Bar:
-      return Partner::Bar;
-    case BodyKind::Trough:
-      return Partner::Trough;
-    case BodyKind::EndWall:
-      return Partner::EndWall;
-    case BodyKind::SideWall:
-      return Partner::SideWall;
-    case BodyKind::Ribbon:
-      return Partner::Ribbon;
-    default:
-      return Partner::None;
-  }
+Partner partnerOf(BodyTag t) {
+  if (t == mill_tag::bar) return Partner::Bar;
+  if (t == mill_tag::trough) return Partner::Trough;
+  if (t == mill_tag::end_wall) return Partner::EndWall;
+  if (t == mill_tag::side_wall) return Partner::SideWall;
+  if (t == kClumpTag) return Partner::Ribbon;
+  return Partner::None;
 }
 }  // namespace
 
@@ -53,8 +46,8 @@ std::vector<ContactHit> scanRibbonContacts(btDispatcher& dispatcher,
   auto record = [&](const btCollisionObject* self, const btCollisionObject* other,
                     const btManifoldPoint& cp, const btVector3& point) {
     const BodyInfo& si = bodyInfo(self);
-    if (si.kind != BodyKind::Ribbon || si.index < 0 ||
-        si.index >= static_cast<int>(wanted.size()) || !wanted[si.index]) {
+    if (si.tag != kClumpTag || si.index < 0 || si.index >= static_cast<int>(wanted.size()) ||
+        !wanted[si.index]) {
       return;
     }
     ContactHit* slot = nullptr;
@@ -65,7 +58,7 @@ std::vector<ContactHit> scanRibbonContacts(btDispatcher& dispatcher,
     if (slot == nullptr) slot = &hits.emplace_back();
     const BodyInfo& oi = bodyInfo(other);
     slot->ribbon = si.index;
-    slot->partner = partnerOf(oi.kind);
+    slot->partner = partnerOf(oi.tag);
     slot->partner_index = oi.index;
     slot->point = Eigen::Vector3d(point.x(), point.y(), point.z());
     slot->partner_velocity.setZero();

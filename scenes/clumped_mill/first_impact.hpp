@@ -6,10 +6,15 @@
 
 #include <Eigen/Dense>
 
+#include "engine/body_tag.hpp"
+
 class btDispatcher;
 class btRigidBody;
 
 namespace rm {
+
+// Tag of the clumped ribbons (physics_world.hpp); their index is the ribbon id.
+inline constexpr BodyTag kClumpTag = 1;
 
 enum class Partner { None, Bar, Trough, EndWall, SideWall, Ribbon };
 enum class Zone { Top, Bottom };  // contact point above / below the mill's horizontal axis plane

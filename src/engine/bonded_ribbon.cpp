@@ -55,7 +55,7 @@ BondedRibbon::BondedRibbon(PhysicsWorld& world, const BondedRibbonSpec& spec, co
   const double I = 0.4 * m * spec.sphere_radius * spec.sphere_radius;
   BodyInfo info;
   info.material = Material::Ribbon;
-  info.kind = BodyKind::Sphere;
+  info.tag = kBondedSphereTag;
   info.rolling_radius = spec.sphere_radius;
   int i = 0;
   for (const Eigen::Vector3d& c : gridCentres(spec)) {

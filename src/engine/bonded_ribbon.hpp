@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 
+#include "engine/body_tag.hpp"
 #include "engine/bond.hpp"
 
 class btRigidBody;
@@ -19,6 +20,9 @@ namespace rm {
 
 class ParamSet;
 class PhysicsWorld;
+
+// Tag of every bonded-ribbon sphere (physics_world.hpp).
+inline constexpr BodyTag kBondedSphereTag = 104;
 
 struct BondedRibbonSpec {
   double sphere_radius = 0.9e-3;  // m (formula A; B: 0.45 mm)

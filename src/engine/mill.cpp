@@ -37,7 +37,7 @@ Mill::Mill(const MillSpec& spec, PhysicsWorld& world, double startTime)
   auto trough = std::make_unique<TroughShape>(R, L);
   btTransform identity;
   identity.setIdentity();
-  world.addStatic(trough.get(), identity, BodyInfo{nullptr, Material::Steel, BodyKind::Trough});
+  world.addStatic(trough.get(), identity, BodyInfo{nullptr, Material::Steel, mill_tag::trough});
   shapes_.push_back(std::move(trough));
 
   // Side walls: y = +-R, from the axis plane up to z = R, plus a chute of the same walls above
@@ -51,7 +51,7 @@ Mill::Mill(const MillSpec& spec, PhysicsWorld& world, double startTime)
     btTransform t;
     t.setIdentity();
     t.setOrigin(btVector3(0, s * (R + 0.5 * wall), 0.5 * sideHeight));
-    world.addStatic(side.get(), t, BodyInfo{nullptr, Material::Steel, BodyKind::SideWall, s > 0});
+    world.addStatic(side.get(), t, BodyInfo{nullptr, Material::Steel, mill_tag::side_wall, s > 0});
   }
   shapes_.push_back(std::move(side));
 
@@ -62,7 +62,7 @@ Mill::Mill(const MillSpec& spec, PhysicsWorld& world, double startTime)
     btTransform t;
     t.setIdentity();
     t.setOrigin(btVector3(s * (0.5 * L + 0.5 * wall), 0, 0.5 * R));
-    world.addStatic(end.get(), t, BodyInfo{nullptr, Material::Steel, BodyKind::EndWall, s > 0});
+    world.addStatic(end.get(), t, BodyInfo{nullptr, Material::Steel, mill_tag::end_wall, s > 0});
   }
   shapes_.push_back(std::move(end));
 
@@ -74,40 +74,31 @@ Mill::Mill(const MillSpec& spec, PhysicsWorld& world, double startTime)
     btTransform t;
     t.setIdentity();
     bars_.push_back(
-        world.addKinematic(bar.get(), t, BodyInfo{nullptr, Material::Steel, BodyKind::Bar, i}));
+        world.addKinematic(bar.get(), t, BodyInfo{nullptr, Material::Steel, mill_tag::bar, i}));
   }
   shapes_.push_back(std::move(bar));
+  for (int i = 0; i < spec.bar_count; ++i) {
+    barMotions_.emplace_back(bars_[i], [spec = spec_, i](double t) {
+      const Eigen::Vector2d c = spec.barCentre(i, t);
+      Eigen::Isometry3d pose(Eigen::AngleAxisd(spec.barAngle(i, t), Eigen::Vector3d::UnitX()));
+      pose.translation() = Eigen::Vector3d(0, c.x(), c.y());
+      return pose;
+    });
+  }
   placeBars(startTime, world.timeStep());
 }
 
 Mill::~Mill() = default;
 
-namespace {
-btTransform barPose(const MillSpec& spec, int i, double t) {
-  btTransform pose;
-  const Eigen::Vector2d c = spec.barCentre(i, t);
-  pose.setOrigin(btVector3(0, c.x(), c.y()));
-  pose.setRotation(btQuaternion(btVector3(1, 0, 0), spec.barAngle(i, t)));
-  return pose;
-}
-}  // namespace
-
 void Mill::placeBars(double t, double dt) {
-  for (int i = 0; i < spec_.bar_count; ++i) {
-    const btTransform pose = barPose(spec_, i, t);
-    bars_[i]->setWorldTransform(pose);
-    bars_[i]->setInterpolationWorldTransform(barPose(spec_, i, t - dt));
-    PhysicsWorld::setKinematicPose(bars_[i], pose);
-  }
+  for (PrescribedMotion& m : barMotions_) m.place(t, dt);
 }
 
 void Mill::driveBars(double t) {
   // The bars are rigidly held by the end discs, so each turns with the rotor: its pose is a
   // rotation by the rotor angle about the mill axis. Bullet derives linear and angular
   // velocity from the pose change over the step, so a contact point sees omega x r.
-  for (int i = 0; i < spec_.bar_count; ++i) {
-    PhysicsWorld::setKinematicPose(bars_[i], barPose(spec_, i, t));
-  }
+  for (PrescribedMotion& m : barMotions_) m.drive(t);
 }
 
 }  // namespace rm

@@ -14,10 +14,22 @@
 
 #include <Eigen/Dense>
 
+#include "engine/body_tag.hpp"
+#include "engine/prescribed_motion.hpp"
+
 class btRigidBody;
 class btCollisionShape;
 
 namespace rm {
+
+// Tags of the mill's bodies (physics_world.hpp); `index` is the bar number, or 0/1 for the
+// wall at -/+ (end walls along the axis, side walls across it).
+namespace mill_tag {
+inline constexpr BodyTag trough = 100;
+inline constexpr BodyTag side_wall = 101;
+inline constexpr BodyTag end_wall = 102;
+inline constexpr BodyTag bar = 103;
+}  // namespace mill_tag
 
 class ParamSet;
 class PhysicsWorld;
@@ -78,6 +90,7 @@ class Mill {
   PhysicsWorld& world_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
   std::vector<btRigidBody*> bars_;
+  std::vector<PrescribedMotion> barMotions_;
 };
 
 }  // namespace rm

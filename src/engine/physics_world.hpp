@@ -11,19 +11,17 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "engine/body_tag.hpp"
 #include "engine/materials.hpp"
 
 namespace rm {
-
-// What a collision object is, so probes can name a contact partner.
-enum class BodyKind : int { Ribbon, Sphere, Bar, Trough, EndWall, SideWall, Floor, Other };
 
 // Attached to every body (btCollisionObject user pointer).
 struct BodyInfo {
   const InteractionSpec* interactions = nullptr;
   Material material = Material::Steel;
-  BodyKind kind = BodyKind::Other;
-  int index = -1;               // ribbon id, bar number, ... (-1: none)
+  BodyTag tag = kUntagged;
+  int index = -1;               // ribbon id, bar number, ... within its tag (-1: none)
   double rolling_radius = 0.0;  // m: radius of the rolling sphere(s) of this body; 0 for steel
 };
 

@@ -1,0 +1,69 @@
+#include "engine/contact_probe.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include <btBulletDynamicsCommon.h>
+
+#include "engine/physics_world.hpp"
+
+namespace rm {
+
+ContactProbe::ContactProbe(BodyTag probed, std::vector<BodyTag> partners, int count)
+    : probed_(probed), partners_(std::move(partners)), readings_(count) {
+  if (count < 1) throw std::invalid_argument("ContactProbe: probe at least one body");
+  if (partners_.empty()) throw std::invalid_argument("ContactProbe: name at least one partner tag");
+}
+
+bool ContactProbe::isPartner(BodyTag t) const {
+  return std::find(partners_.begin(), partners_.end(), t) != partners_.end();
+}
+
+void ContactProbe::measure(const PhysicsWorld& world) {
+  std::fill(readings_.begin(), readings_.end(), ContactReading());
+  const double dt = world.timeStep();
+  // Bullet's dispatcher has no const access to its manifolds; this only reads them.
+  btDispatcher* dispatcher = const_cast<btDispatcher*>(world.bullet().getDispatcher());
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* man = dispatcher->getManifoldByIndexInternal(m);
+    const BodyInfo& i0 = bodyInfo(man->getBody0());
+    const BodyInfo& i1 = bodyInfo(man->getBody1());
+    bool probedIs0;
+    if (i0.tag == probed_ && isPartner(i1.tag)) {
+      probedIs0 = true;
+    } else if (i1.tag == probed_ && isPartner(i0.tag)) {
+      probedIs0 = false;
+    } else {
+      continue;
+    }
+    const int index = probedIs0 ? i0.index : i1.index;
+    if (index < 0 || index >= static_cast<int>(readings_.size())) continue;
+    ContactReading& r = readings_[index];
+    bool touching = false;
+    for (int p = 0; p < man->getNumContacts(); ++p) {
+      // In a manifold, m_normalWorldOnB points from body 1 to body 0, and the impulses are
+      // those the solver applied to body 0.
+      const btManifoldPoint& pt = man->getContactPoint(p);
+      const btVector3 on0 = pt.m_normalWorldOnB * pt.m_appliedImpulse +
+                            pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
+                            pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
+      const btVector3 onProbed = probedIs0 ? on0 : -on0;
+      r.force += Eigen::Vector3d(onProbed.x(), onProbed.y(), onProbed.z()) / dt;
+      r.normal_force += pt.m_appliedImpulse / dt;
+      touching = touching || pt.m_appliedImpulse > 0;
+    }
+    if (touching) ++r.contacts;
+  }
+}
+
+ContactReading ContactProbe::total() const {
+  ContactReading t;
+  for (const ContactReading& r : readings_) {
+    t.force += r.force;
+    t.normal_force += r.normal_force;
+    t.contacts += r.contacts;
+  }
+  return t;
+}
+
+}  // namespace rm

@@ -1,0 +1,46 @@
+// Contact loads between tagged bodies, per step: what the bonded mill's Eq. 1 (force and sphere
+// count per bar), the bend test's blade and the shear cell's lid all measure.
+//
+// Bullet's contacts are rigid and impulse-based: a contact's force is the impulse the solver
+// applied in the step divided by dt. A sustained push (a blade pressing a ribbon, a bar
+// sweeping fragments through the gap) gives a meaningful force that way; an impact spike
+// grows as dt shrinks, so a probe of impacts must be read with its dt.
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "engine/body_tag.hpp"
+
+namespace rm {
+
+class PhysicsWorld;
+
+struct ContactReading {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // N, on the probed body, from its partners
+  double normal_force = 0;                          // N, sum of the normal components (>= 0)
+  int contacts = 0;  // partner bodies with a positive normal impulse this step
+};
+
+class ContactProbe {
+ public:
+  // Probes the bodies tagged `probed` (one reading per BodyInfo::index, 0..count-1) for their
+  // contacts with bodies of any tag in `partners`.
+  ContactProbe(BodyTag probed, std::vector<BodyTag> partners, int count);
+
+  // Reads the contacts of the step the world just took (call after PhysicsWorld::step).
+  void measure(const PhysicsWorld& world);
+  const std::vector<ContactReading>& readings() const { return readings_; }
+  const ContactReading& reading(int index) const { return readings_.at(index); }
+  ContactReading total() const;  // over every probed body
+
+ private:
+  bool isPartner(BodyTag t) const;
+
+  BodyTag probed_;
+  std::vector<BodyTag> partners_;
+  std::vector<ContactReading> readings_;
+};
+
+}  // namespace rm

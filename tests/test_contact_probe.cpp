@@ -1,0 +1,109 @@
+// The engine's contact probe and prescribed motion (src/engine/contact_probe.hpp,
+// src/engine/prescribed_motion.hpp) against statics and kinematics whose answer is exact.
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+#include <btBulletDynamicsCommon.h>
+#include <gtest/gtest.h>
+
+#include "engine/contact_probe.hpp"
+#include "engine/physics_world.hpp"
+#include "engine/prescribed_motion.hpp"
+
+namespace rm {
+namespace {
+
+constexpr double kR = 0.9e-3;                                                   // m
+constexpr double kMass = 4000.0 * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;  // kg
+constexpr BodyTag kSphere = 1, kPlate = 2, kOther = 3;
+
+struct Rig {
+  explicit Rig(double dt) : world(InteractionSpec{}, SolverSpec{dt, 10}, btVector3(0, 0, -9.81)) {
+    plate.setMargin(1e-5);
+  }
+  // A static steel plate with its top face at z = 0, tagged `tag`, index `index`, centred at x.
+  void addPlate(BodyTag tag, int index, double x) {
+    btTransform t(btQuaternion::getIdentity(), btVector3(x, 0, -0.005));
+    world.addStatic(&plate, t, BodyInfo{nullptr, Material::Steel, tag, index});
+  }
+  void addSphere(double x, double y) {
+    btTransform t(btQuaternion::getIdentity(), btVector3(x, y, kR));
+    const double I = 0.4 * kMass * kR * kR;
+    world.addDynamic(&sphere, kMass, btVector3(I, I, I), t,
+                     BodyInfo{nullptr, Material::Ribbon, kSphere, 0, kR});
+  }
+  btSphereShape sphere{kR};
+  btBoxShape plate{btVector3(0.01, 0.01, 0.005)};
+  PhysicsWorld world;
+};
+
+// Spheres resting on plates: each plate carries the weight of the spheres on it, the force on
+// the plate points down, and the count is the number of spheres. At rest the solver's normal
+// impulse per step is m g dt exactly, so the force is exact to round-off.
+TEST(ContactProbe, RestingSpheresWeighOnTheirPlates) {
+  for (double dt : {1e-4, 1e-5}) {
+    Rig rig(dt);
+    rig.addPlate(kPlate, 0, -0.011);
+    rig.addPlate(kPlate, 1, 0.011);
+    rig.addPlate(kOther, 0, 0.04);  // not probed
+    rig.addSphere(-0.012, 0.0);
+    rig.addSphere(-0.008, 0.002);
+    rig.addSphere(0.012, 0.0);
+    rig.addSphere(0.04, 0.0);  // on the kOther plate
+    ContactProbe probe(kPlate, {kSphere}, 2);
+    for (int k = 0; k < 200; ++k) {
+      rig.world.step();
+      probe.measure(rig.world);
+    }
+    const double w = kMass * 9.81;
+    EXPECT_EQ(probe.reading(0).contacts, 2) << dt;
+    EXPECT_EQ(probe.reading(1).contacts, 1) << dt;
+    EXPECT_NEAR(probe.reading(0).normal_force, 2 * w, 1e-9 * w) << dt;
+    EXPECT_NEAR(probe.reading(1).force.z(), -w, 1e-9 * w) << dt;
+    EXPECT_NEAR(probe.reading(1).force.x(), 0, 1e-9 * w) << dt;
+    EXPECT_EQ(probe.total().contacts, 3);
+    // Probing the other way round: the spheres feel the plates' support.
+    ContactProbe spheres(kSphere, {kPlate, kOther}, 1);
+    spheres.measure(rig.world);
+    EXPECT_EQ(spheres.reading(0).contacts, 4);  // all four spheres carry index 0
+    EXPECT_NEAR(spheres.reading(0).force.z(), 4 * w, 1e-9 * w);
+  }
+}
+
+TEST(ContactProbe, RefusesAnEmptyProbe) {
+  EXPECT_THROW(ContactProbe(kPlate, {}, 1), std::invalid_argument);
+  EXPECT_THROW(ContactProbe(kPlate, {kSphere}, 0), std::invalid_argument);
+}
+
+// A kinematic body on a prescribed path has, after each step, the velocity of the path over
+// the step before, and sits at the path's start-of-step pose.
+TEST(PrescribedMotion, KinematicVelocityFollowsThePath) {
+  const double dt = 1e-4, omega = 5.0, v = 0.3;
+  PhysicsWorld world(InteractionSpec{}, SolverSpec{dt, 10});
+  btCapsuleShapeX bar(0.01, 0.1);
+  btRigidBody* body = world.addKinematic(&bar, btTransform::getIdentity(),
+                                         BodyInfo{nullptr, Material::Steel, kOther, 0});
+  // Slides along y at v while turning about x at omega.
+  PrescribedMotion m(body, [&](double t) {
+    Eigen::Isometry3d p(Eigen::AngleAxisd(omega * t, Eigen::Vector3d::UnitX()));
+    p.translation() = Eigen::Vector3d(0, v * t, 0);
+    return p;
+  });
+  m.place(0.0, dt);
+  for (int k = 0; k < 50; ++k) {
+    const double t = k * dt;
+    m.drive(t);
+    world.step();
+    const btVector3 x = body->getWorldTransform().getOrigin();
+    EXPECT_NEAR(x.y(), v * t, 1e-12) << k;
+    EXPECT_NEAR(body->getLinearVelocity().y(), v, 1e-9) << k;
+    EXPECT_NEAR(body->getAngularVelocity().x(), omega, 1e-6) << k;
+  }
+  btRigidBody* notKinematic = nullptr;
+  EXPECT_THROW(PrescribedMotion(notKinematic, [](double) { return Eigen::Isometry3d(); }),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rm
