@@ -1,8 +1,7 @@
 #include "bend_test_snapshot.hpp"
 
-#include <btBulletDynamicsCommon.h>
-
 #include "bend_test/bend_test.hpp"
+#include "engine/body_state.hpp"
 #include "engine/bond.hpp"
 
 namespace rm {
@@ -26,8 +25,7 @@ SceneSnapshot bendTestSnapshot(const BendTestScene& scene) {
     sp.centre = ribbon.position(i);
     sp.radius = spec.ribbon.sphere_radius;
     sp.group = label[i];
-    const btVector3 v = ribbon.sphere(i)->getLinearVelocity();
-    sp.velocity = Eigen::Vector3d(v.x(), v.y(), v.z());
+    sp.velocity = bodyState(ribbon.sphere(i)).velocity;
     s.spheres.push_back(sp);
   }
   const BondNetwork& bonds = ribbon.bonds();

@@ -1,6 +1,6 @@
 #include "clumped_mill_snapshot.hpp"
 
-#include <btBulletDynamicsCommon.h>
+#include "engine/body_state.hpp"
 
 namespace rm {
 
@@ -48,18 +48,13 @@ SceneSnapshot clumpedMillSnapshot(const ClumpedMillScene& scene, double t) {
   const double radius = 0.5 * spec.ribbon.sphere_diameter;
   for (const auto& l : scene.live()) {
     if (!now && scene.releases()[l.id].time > t) continue;  // not yet released at t
-    const btTransform& x = l.body->getCenterOfMassTransform();
-    const btVector3 v = l.body->getLinearVelocity();
-    const btVector3 w = l.body->getAngularVelocity();
+    const BodyState body = bodyState(l.body);
     for (const auto& c : local) {
-      const btVector3 r = x.getBasis() * btVector3(c.x(), c.y(), c.z());
-      const btVector3 p = x.getOrigin() + r;
-      const btVector3 u = v + w.cross(r);  // rigid body: v + omega x r
       SphereSnapshot sp;
-      sp.centre = Eigen::Vector3d(p.x(), p.y(), p.z());
+      sp.centre = body.pointAt(c);
       sp.radius = radius;
       sp.group = l.id;
-      sp.velocity = Eigen::Vector3d(u.x(), u.y(), u.z());
+      sp.velocity = body.velocityAt(c);
       s.spheres.push_back(sp);
     }
   }

@@ -13,6 +13,7 @@ add_library(ribbonmill STATIC
   run/campaign.cpp
   run/run_io.cpp
   run/scene_cli.cpp
+  engine/body_state.cpp
   engine/bond.cpp
   engine/bonded_ribbon.cpp
   engine/clump.cpp
