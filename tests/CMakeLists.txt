@@ -56,3 +56,4 @@ target_compile_definitions(test_fines_fit PRIVATE FIT_FINES_EXE="$<TARGET_FILE:f
 add_dependencies(test_fines_fit fit_fines)
 ribbonmill_test(test_paper_reference unit test_paper_reference.cpp)
 ribbonmill_test(test_contact_probe unit test_contact_probe.cpp)
+ribbonmill_test(test_materials unit test_materials.cpp)

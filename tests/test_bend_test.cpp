@@ -55,8 +55,8 @@ BendTestResult run(const BendTestSpec& s) {
 // +1 %.
 TEST(BendTest, ElasticSlopeMatchesEulerBernoulli) {
   BendTestSpec s = strip(Formula::A, 3);
-  s.contact.ribbon_steel.sliding_friction = 0;
-  s.contact.ribbon_steel.rolling_friction = 0;
+  s.contact.pair(Material::Ribbon, Material::Steel).sliding_friction = 0;
+  s.contact.pair(Material::Ribbon, Material::Steel).rolling_friction = 0;
   s.bond.tensile_strength = s.bond.shear_strength = s.bond.compressive_strength = 1e12;
   s.max_displacement = 0.6e-3;  // small deflection: the fit covers 0.06-0.3 mm
   const BendTestResult r = run(s);

@@ -59,7 +59,7 @@ struct BendTestSpec {
   BondSpec bond;
   BendSupportSpec support;
   BladeSpec blade;
-  InteractionSpec contact;         // Table 3; supports and blade are steel (ribbon_steel pair)
+  InteractionSpec contact;         // Table 3; supports and blade are steel (the ribbon-steel pair)
   SolverSpec solver{0.0, 10};      // time_step 0: automatic, see autoTimeStep()
   double time_step_factor = 0.2;   // -, automatic dt = factor * sqrt(m / k_n)
   double max_displacement = 5e-3;  // m of blade travel after touching: the run ends here

@@ -16,9 +16,25 @@ void registerPair(ParamSet& params, const std::string& prefix, ContactPairSpec& 
 }
 }  // namespace
 
+const char* materialName(Material m) {
+  return m == Material::Ribbon ? "ribbon" : "steel";
+}
+
+const MaterialSpec& materialProperties(Material m) {
+  static const MaterialSpec ribbon{0.0, 0.1e9, 0.25};
+  static const MaterialSpec steel{7800.0, 182e9, 0.25};
+  return m == Material::Ribbon ? ribbon : steel;
+}
+
 void InteractionSpec::registerParams(ParamSet& params, const std::string& prefix) {
-  registerPair(params, prefix + ".ribbon_ribbon", ribbon_ribbon, "ribbon-ribbon");
-  registerPair(params, prefix + ".ribbon_steel", ribbon_steel, "ribbon-steel");
+  // Only the pairs that can meet: steel parts never move freely, so steel-steel never does.
+  for (Material a : {Material::Ribbon}) {
+    for (Material b : {Material::Ribbon, Material::Steel}) {
+      const std::string name = std::string(materialName(a)) + "_" + materialName(b);
+      registerPair(params, prefix + "." + name, pair(a, b),
+                   std::string(materialName(a)) + "-" + materialName(b));
+    }
+  }
 }
 
 }  // namespace rm
