@@ -105,5 +105,41 @@ TEST(Config, ResolvedYamlReadsBackToTheSameValues) {
   EXPECT_EQ(back.seed, 12345678901234ull);
 }
 
+// yaml-cpp accepts these silently or throws from deep inside; each must be one message
+// naming the file, the line and the key.
+TEST(Config, YamlListOrMapKeysAndDuplicateKeysAreRefused) {
+  ClumpedMillSpec spec;
+  ParamSet p;
+  spec.registerParams(p);
+  std::string e =
+      errorOf([&] { p.readYamlFile(writeScratch("rm_cfg_listkey.yaml", "{[a]: 1}\n")); });
+  EXPECT_NE(e.find("rm_cfg_listkey.yaml:line 1: a key must be a plain name"), std::string::npos)
+      << e;
+  e = errorOf([&] { p.readYamlFile(writeScratch("rm_cfg_mapkey.yaml", "mill:\n  {a: 1}: 2\n")); });
+  EXPECT_NE(e.find("line 2: a key must be a plain name (under 'mill')"), std::string::npos) << e;
+  e = errorOf([&] {
+    p.readYamlFile(writeScratch("rm_cfg_dup.yaml", "mill:\n  speed_rpm: 50\n  speed_rpm: 65\n"));
+  });
+  EXPECT_NE(e.find("rm_cfg_dup.yaml:line 3: key 'mill.speed_rpm' is given twice (first on line 2)"),
+            std::string::npos)
+      << e;
+  e = errorOf([&] {
+    p.readYamlFile(
+        writeScratch("rm_cfg_dup2.yaml", "mill:\n  speed_rpm: 50\nmill:\n  bar_count: 4\n"));
+  });
+  EXPECT_NE(e.find("key 'mill' is given twice (first on line 1)"), std::string::npos) << e;
+}
+
+TEST(Config, AHugeIntegerIsOutOfRangeNotNotAnInteger) {
+  ClumpedMillSpec spec;
+  ParamSet p;
+  spec.registerParams(p);
+  for (const char* v : {"99999999999", "99999999999999999999999"}) {
+    p.readAssignment(std::string("feeder.ribbon_count=") + v);
+    const std::string e = errorOf([&] { p.apply(); });
+    EXPECT_NE(e.find(std::string(v) + " is out of range [1, "), std::string::npos) << e;
+  }
+}
+
 }  // namespace
 }  // namespace rm

@@ -13,7 +13,9 @@
 #include <gtest/gtest.h>
 
 #include "core/csv_table.hpp"
+#include "pipeline/fines_model.hpp"
 #include "pipeline/pipeline.hpp"
+#include "pipeline/stage_data.hpp"
 #include "scratch_dir.hpp"
 
 namespace rm {
@@ -318,6 +320,87 @@ TEST(PredictExecutable, FromPaperAndBadInput) {
   EXPECT_TRUE(WIFEXITED(rc));
   EXPECT_EQ(WEXITSTATUS(rc), 2);
   EXPECT_FALSE(fs::exists(bad / "summary.json"));
+}
+
+// A summary.json is checked like any stage file: ranges, counts, the whole file, and that it
+// belongs to the config.yaml beside it.
+TEST(Pipeline, ImpactSummaryIsRangeCheckedAndMatchedToItsConfig) {
+  auto summaryError = [](const std::string& name, const std::string& json) {
+    const fs::path dir = scratchDir() / name;
+    fs::create_directories(dir);
+    std::ofstream(dir / "summary.json") << json;
+    return errorOf([&] { readClumpedMillSummary((dir / "summary.json").string()); });
+  };
+  const std::string head = R"({"scene": "clumped_mill", "status": "finished", )";
+  EXPECT_HAS(summaryError("s7", head + R"("n_top": 1, "n_bottom": 0, "top_fraction": 7,)"
+                                       R"( "mean_top_speed_m_s": -2})"),
+             "key 'top_fraction': 7 is outside the allowed range [0, 1]");
+  EXPECT_HAS(
+      summaryError("sneg", head + R"("n_top": 1, "n_bottom": 1, "top_fraction": 0.5,)"
+                                  R"( "mean_top_speed_m_s": -2, "mean_bottom_speed_m_s": 3})"),
+      "key 'mean_top_speed_m_s': -2 is outside the allowed range [0, 50]");
+  EXPECT_HAS(
+      summaryError("sfrac", head + R"("n_top": 1, "n_bottom": 3, "top_fraction": 0.5,)"
+                                   R"( "mean_top_speed_m_s": 2, "mean_bottom_speed_m_s": 3})"),
+      "is not n_top / (n_top + n_bottom) = 1 / 4");
+  const std::string good = head + R"("n_top": 0, "n_bottom": 2, "top_fraction": 0,)"
+                                  R"( "mean_top_speed_m_s": null, "mean_bottom_speed_m_s": 3.6,)"
+                                  R"( "run_id": "r1"})";
+  EXPECT_HAS(summaryError("strail", good + "\n{}\n"), "not valid JSON");
+  EXPECT_EQ(summaryError("sgood", good), "(no DataError)");  // null speed of an empty zone
+  // The summary of one run beside the config.yaml of another.
+  const fs::path mixed = scratchDir() / "smixed";
+  fs::create_directories(mixed);
+  std::ofstream(mixed / "config.yaml") << "# run_id: r2\nrun:\n  seed: 2\n";
+  EXPECT_HAS(summaryError("smixed", good), "run_id 'r1' differs from 'r2'");
+  EXPECT_HAS(errorOf([&] { readClumpedMillSummary(scratchDir().string()); }), "is a folder");
+}
+
+TEST(Pipeline, PsdOfAnUnknownConditionIsAnError) {
+  PredictInputs in = paperInputs(kPaper);
+  in.product_fragments = writeScratch("frags_unknown.csv",
+                                      "condition,mass_kg,sieve_size_m\nA_50rpm_5mm,0.001,0.002\n");
+  EXPECT_HAS(errorOf([&] { predict(in); }),
+             "frags_unknown.csv: condition 'A_50rpm_5mm' is not a condition of");
+  in.product_fragments.clear();
+  std::string sieve = "condition,mesh_m,mass_kg\n";
+  for (const char* m : {"3.35e-3", "1e-3", "850e-6", "600e-6", "425e-6", "250e-6", "pan"}) {
+    sieve += std::string("nope,") + m + ",0.1\n";
+  }
+  in.sieve = writeScratch("sieve_unknown.csv", sieve);
+  EXPECT_HAS(errorOf([&] { predict(in); }), "sieve_unknown.csv: condition 'nope'");
+}
+
+TEST(CsvTable, ByteOrderMarkFoldersUnitsAndHugeIntegers) {
+  const CsvTable bom = CsvTable::parse("\xEF\xBB\xBFzone,fraction\ntop,1\n", "bom.csv");
+  EXPECT_EQ(bom.column("zone"), 0u);
+  EXPECT_HAS(errorOf([&] { CsvTable::read(scratchDir().string()); }), "is a folder, not a CSV");
+  const CsvTable mm = CsvTable::parse("zone,fraction,speed_mm_s\ntop,1,2500\n", "mm.csv");
+  EXPECT_HAS(errorOf([&] { mm.column("speed_m_s"); }),
+             "column 'speed_mm_s' is in other units than this format uses: give 'speed_m_s'");
+  const CsvTable big = CsvTable::parse("event\n99999999999\n", "big.csv");
+  EXPECT_HAS(errorOf([&] { big.integer(0, 0, 1, 100000); }),
+             "99999999999 is outside the allowed range [1, 100000]");
+}
+
+TEST(FinesModel, ListsMapsDuplicatesAndFoldersAreRefused) {
+  const std::string base =
+      "model: power_law_attrition\nK: 0.1\nstress_exponent: 1\nstrain_exponent: 1\n"
+      "stress_ref_Pa: 1000\nfines_size_m: 100.0e-6\ncalibrated: false\n";
+  EXPECT_EQ(errorOf([&] { readAttritionLaw(writeScratch("fm_ok.yaml", base)); }), "(no DataError)");
+  EXPECT_HAS(errorOf([&] { readAttritionLaw(writeScratch("fm_list.yaml", base + "K: [1, 2]\n")); }),
+             "fm_list.yaml:line 8: key 'K' is given twice (first on line 2)");
+  std::string listed = base;
+  listed.replace(listed.find("K: 0.1"), 6, "K: [1, 2]");
+  EXPECT_HAS(errorOf([&] { readAttritionLaw(writeScratch("fm_list2.yaml", listed)); }),
+             "key 'K': must be a single value");
+  std::string mapped = base;
+  mapped.replace(mapped.find("model: power_law_attrition"), 26, "model: {a: 1}");
+  EXPECT_HAS(errorOf([&] { readAttritionLaw(writeScratch("fm_map.yaml", mapped)); }),
+             "key 'model': must be a single value");
+  EXPECT_HAS(errorOf([&] { readAttritionLaw(writeScratch("fm_key.yaml", "{[a]: 1}\n")); }),
+             "a key must be a plain name");
+  EXPECT_HAS(errorOf([&] { readAttritionLaw(scratchDir().string()); }), "is a folder");
 }
 
 }  // namespace

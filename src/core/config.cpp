@@ -23,12 +23,16 @@ double parseReal(const std::string& text) {
   return v;
 }
 
-long long parseInteger(const std::string& text) {
+// An integer too large for any range is reported as out of range, not as "not an integer".
+long long parseInteger(const std::string& text, const std::string& range) {
   long long v = 0;
   const char* first = text.data();
   const char* last = text.data() + text.size();
   if (first != last && *first == '+') ++first;
   auto [ptr, ec] = std::from_chars(first, last, v);
+  if (ec == std::errc::result_out_of_range && ptr == last) {
+    throw std::invalid_argument(text + " is out of range " + range);
+  }
   if (ec != std::errc() || ptr != last) {
     throw std::invalid_argument("'" + text + "' is not an integer");
   }
@@ -50,19 +54,36 @@ std::size_t editDistance(const std::string& a, const std::string& b) {
   return row[b.size()];
 }
 
+std::string lineOf(const YAML::Node& node) {
+  return std::to_string(node.Mark().line + 1);
+}
+
 void flatten(const YAML::Node& node, const std::string& prefix, const std::string& path,
              std::vector<std::pair<std::string, std::string>>& out) {
   if (node.IsMap()) {
+    std::map<std::string, std::string> lineOfKey;  // duplicate keys: yaml-cpp keeps both
     for (const auto& kv : node) {
-      const std::string name = kv.first.as<std::string>();
-      flatten(kv.second, prefix.empty() ? name : prefix + "." + name, path, out);
+      if (!kv.first.IsScalar()) {
+        throw ConfigError(path + ":line " + lineOf(kv.first) + ": a key must be a plain name" +
+                          (prefix.empty() ? "" : " (under '" + prefix + "')") +
+                          ", not a list or a map");
+      }
+      const std::string name = kv.first.Scalar();
+      const std::string key = prefix.empty() ? name : prefix + "." + name;
+      const auto [it, added] = lineOfKey.emplace(name, lineOf(kv.first));
+      if (!added) {
+        throw ConfigError(path + ":line " + lineOf(kv.first) + ": key '" + key +
+                          "' is given twice (first on line " + it->second + ")");
+      }
+      flatten(kv.second, key, path, out);
     }
   } else if (node.IsScalar()) {
     out.emplace_back(prefix, node.Scalar());
   } else if (node.IsNull()) {
     throw ConfigError(path + ": key '" + prefix + "' has no value");
   } else {
-    throw ConfigError(path + ": key '" + prefix + "' must be a single value, not a list");
+    throw ConfigError(path + ":line " + lineOf(node) + ": key '" + prefix +
+                      "' must be a single value, not a list");
   }
 }
 
@@ -123,11 +144,9 @@ void ParamSet::integer(const std::string& key, int* value, const std::string& un
   p.help = help;
   p.allowed = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
   p.parse = [value, min, max](const std::string& text) {
-    const long long v = parseInteger(text);
-    if (v < min || v > max) {
-      throw std::invalid_argument(text + " is out of range [" + std::to_string(min) + ", " +
-                                  std::to_string(max) + "]");
-    }
+    const std::string range = "[" + std::to_string(min) + ", " + std::to_string(max) + "]";
+    const long long v = parseInteger(text, range);
+    if (v < min || v > max) throw std::invalid_argument(text + " is out of range " + range);
     *value = static_cast<int>(v);
   };
   p.format = [value]() { return std::to_string(*value); };

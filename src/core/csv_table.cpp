@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -26,15 +27,37 @@ std::vector<std::string> splitFields(const std::string& line) {
   return out;
 }
 
-// "max_stress_kPa" -> "max_stress"; a name without '_' is its own stem.
+// Unit suffixes a column name may end in, longest first within a family ("speed_m_s" is
+// speed in m/s, not "speed_m" in s).
+const std::vector<std::string>& unitSuffixes() {
+  static const std::vector<std::string> units = {
+      "m_s", "mm_s", "cm_s", "km_h", "m_s2", "kg_m3", "g_cm3", "N_per_m", "kg",  "g",       "mg",
+      "t",   "Pa",   "kPa",  "MPa",  "GPa",  "bar",   "psi",   "m",       "mm",  "cm",      "um",
+      "nm",  "km",   "in",   "s",    "ms",   "us",    "min",   "h",       "pct", "percent", "rpm",
+      "rps", "Hz",   "deg",  "rad",  "N",    "kN",    "mN",    "J",       "frac"};
+  return units;
+}
+
+// "max_stress_kPa" -> "max_stress", "speed_m_s" -> "speed": the name without its unit suffix
+// (the longest known unit that ends it); a name with no known unit is its own stem.
 std::string stem(const std::string& column) {
-  const auto p = column.rfind('_');
-  return p == std::string::npos ? column : column.substr(0, p);
+  std::string best = column;
+  for (const auto& u : unitSuffixes()) {
+    const std::string suffix = "_" + u;
+    if (column.size() > suffix.size() && column.ends_with(suffix) &&
+        column.size() - suffix.size() < best.size()) {
+      best = column.substr(0, column.size() - suffix.size());
+    }
+  }
+  return best;
 }
 
 }  // namespace
 
 CsvTable CsvTable::read(const std::string& path) {
+  if (std::filesystem::is_directory(path)) {
+    throw DataError(path + ": is a folder, not a CSV file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path + ": file not found or not readable");
   std::ostringstream text;
@@ -45,7 +68,9 @@ CsvTable CsvTable::read(const std::string& path) {
 CsvTable CsvTable::parse(const std::string& text, const std::string& name) {
   CsvTable t;
   t.name_ = name;
-  std::istringstream in(text);
+  // A UTF-8 byte-order mark (spreadsheet exports write one) is not part of the first column.
+  const bool bom = text.rfind("\xEF\xBB\xBF", 0) == 0;
+  std::istringstream in(bom ? text.substr(3) : text);
   std::string raw;
   int lineNo = 0;
   while (std::getline(in, raw)) {
@@ -91,7 +116,7 @@ std::optional<std::size_t> CsvTable::optionalColumn(const std::string& wanted) c
 std::size_t CsvTable::column(const std::string& wanted) const {
   if (auto c = optionalColumn(wanted)) return *c;
   for (const auto& h : header_) {
-    if (wanted.find('_') != std::string::npos && stem(h) == stem(wanted)) {
+    if (stem(wanted) != wanted && stem(h) == stem(wanted)) {
       throw DataError(name_ + ": column '" + h + "' is in other units than this format uses: " +
                       "give '" + wanted + "' (SI units, see data/README.md)");
     }
@@ -131,17 +156,19 @@ double CsvTable::real(std::size_t row, std::size_t col, double min, double max,
 
 int CsvTable::integer(std::size_t row, std::size_t col, int min, int max) const {
   const std::string& s = rows_[row][col];
-  int v = 0;
+  long long v = 0;
   const auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || ptr != s.data() + s.size()) {
+  const bool whole = ptr == s.data() + s.size();
+  if (s.empty() || !whole || (ec != std::errc() && ec != std::errc::result_out_of_range)) {
     fail(row, col, "'" + s + "' is not an integer");
   }
+  if (ec == std::errc::result_out_of_range) v = s[0] == '-' ? min - 1LL : max + 1LL;
   if (v < min || v > max) {
     fail(row, col,
-         std::to_string(v) + " is outside the allowed range [" + std::to_string(min) + ", " +
-             std::to_string(max) + "]");
+         s + " is outside the allowed range [" + std::to_string(min) + ", " + std::to_string(max) +
+             "]");
   }
-  return v;
+  return static_cast<int>(v);
 }
 
 const std::string& CsvTable::name(std::size_t row, std::size_t col) const {

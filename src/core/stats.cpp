@@ -1,5 +1,6 @@
 #include "core/stats.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rm {
@@ -25,6 +26,18 @@ Proportion proportion(int k, int n) {
   p.value = static_cast<double>(k) / n;
   p.standard_error = std::sqrt(p.value * (1.0 - p.value) / n);
   return p;
+}
+
+Interval wilsonInterval(int k, int n, double z) {
+  Interval w;
+  if (n <= 0) return w;
+  const double p = static_cast<double>(k) / n;
+  const double z2 = z * z;
+  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+  const double half = z * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
+  w.low = std::max(0.0, centre - half);
+  w.high = std::min(1.0, centre + half);
+  return w;
 }
 
 }  // namespace rm

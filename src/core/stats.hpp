@@ -14,4 +14,11 @@ struct Proportion {
 };
 Proportion proportion(int k, int n);
 
+// Wilson score interval for k successes in n trials at normal quantile z (1.96: 95 %). Unlike
+// p +- z SE it stays honest at k = 0, k = n and small n; n = 0 gives [0, 1].
+struct Interval {
+  double low = 0, high = 1;
+};
+Interval wilsonInterval(int k, int n, double z = 1.96);
+
 }  // namespace rm

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <map>
 #include <set>
 
 #include <yaml-cpp/yaml.h>
@@ -12,6 +14,9 @@
 namespace rm {
 
 AttritionLaw readAttritionLaw(const std::string& path) {
+  if (std::filesystem::is_directory(path)) {
+    throw DataError(path + ": is a folder, not a fines-model YAML file");
+  }
   YAML::Node root;
   try {
     root = YAML::LoadFile(path);
@@ -24,17 +29,30 @@ AttritionLaw readAttritionLaw(const std::string& path) {
   const std::set<std::string> known = {
       "model",        "K",          "stress_exponent",   "strain_exponent", "stress_ref_Pa",
       "fines_size_m", "calibrated", "calibration_source"};
+  auto lineOf = [](const YAML::Node& n) { return std::to_string(n.Mark().line + 1); };
+  std::map<std::string, std::string> firstLine;
   for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+    if (!kv.first.IsScalar()) {
+      throw DataError(path + ":line " + lineOf(kv.first) +
+                      ": a key must be a plain name, not a list or a map");
+    }
+    const std::string key = kv.first.Scalar();
     if (!known.count(key)) {
-      throw DataError(path + ":line " + std::to_string(kv.first.Mark().line + 1) +
-                      ": unknown key '" + key + "'");
+      throw DataError(path + ":line " + lineOf(kv.first) + ": unknown key '" + key + "'");
+    }
+    const auto [it, added] = firstLine.emplace(key, lineOf(kv.first));
+    if (!added) {
+      throw DataError(path + ":line " + lineOf(kv.first) + ": key '" + key +
+                      "' is given twice (first on line " + it->second + ")");
+    }
+    if (!kv.second.IsScalar()) {
+      throw DataError(path + ":line " + lineOf(kv.first) + ", key '" + key +
+                      "': must be a single value, not a list, a map or empty");
     }
   }
   auto where = [&](const std::string& key) {
     const auto n = root[key];
-    return path + (n ? ":line " + std::to_string(n.Mark().line + 1) : std::string()) + ", key '" +
-           key + "'";
+    return path + (n ? ":line " + lineOf(n) : std::string()) + ", key '" + key + "'";
   };
   auto real = [&](const std::string& key, double min, double max) {
     if (!root[key]) throw DataError(path + ": missing key '" + key + "' (no default: give it)");
@@ -42,7 +60,7 @@ AttritionLaw readAttritionLaw(const std::string& path) {
     try {
       v = root[key].as<double>();
     } catch (const YAML::Exception&) {
-      throw DataError(where(key) + ": '" + root[key].as<std::string>() + "' is not a number");
+      throw DataError(where(key) + ": '" + root[key].Scalar() + "' is not a number");
     }
     if (!std::isfinite(v) || v < min || v > max) {
       throw DataError(where(key) + ": " + formatReal(v) + " is outside the allowed range [" +
@@ -50,7 +68,7 @@ AttritionLaw readAttritionLaw(const std::string& path) {
     }
     return v;
   };
-  if (!root["model"] || root["model"].as<std::string>() != "power_law_attrition") {
+  if (!root["model"] || root["model"].Scalar() != "power_law_attrition") {
     throw DataError(where("model") + ": must be 'power_law_attrition' (the only model)");
   }
   AttritionLaw law;
@@ -68,8 +86,7 @@ AttritionLaw readAttritionLaw(const std::string& path) {
   } catch (const YAML::Exception&) {
     throw DataError(where("calibrated") + ": must be true or false");
   }
-  if (root["calibration_source"])
-    law.calibration_source = root["calibration_source"].as<std::string>();
+  if (root["calibration_source"]) law.calibration_source = root["calibration_source"].Scalar();
   if (law.calibrated && law.calibration_source.empty()) {
     throw DataError(where("calibrated") +
                     ": 'calibrated: true' needs calibration_source (the data it was fitted to)");

@@ -220,8 +220,8 @@ void psdStage(const PredictInputs& in, const std::map<std::string, ShearEvents>&
   for (const auto& c : p.conditions) known.insert(c.name);
   for (auto& [name, v] : psd) {
     if (!p.conditions.empty() && !known.count(name)) {
-      p.notes.push_back("PSD '" + name + "' is not a condition of " + in.conditions +
-                        " (kept as given)");
+      throw DataError(v.source.substr(v.source.find(':') + 1) + ": condition '" + name +
+                      "' is not a condition of " + in.conditions);
     }
     p.psd.push_back(std::move(v));
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 
@@ -67,12 +68,30 @@ ImpactStage readImpactCsv(const std::string& path) {
   return s;
 }
 
+namespace {
+
+// The run id on the "# run_id: ..." line of a run's config.yaml, or "" if it has none.
+std::string configRunId(const std::filesystem::path& config) {
+  std::ifstream in(config);
+  const std::string tag = "# run_id: ";
+  for (std::string line; std::getline(in, line) && line.rfind('#', 0) == 0;) {
+    if (line.rfind(tag, 0) == 0) return line.substr(tag.size());
+  }
+  return "";
+}
+
+}  // namespace
+
 ImpactStage readClumpedMillSummary(const std::string& path) {
-  std::ifstream in(path);
+  if (std::filesystem::is_directory(path)) {
+    throw DataError(path + ": is a folder; give the run's summary.json");
+  }
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path + ": file not found or not readable");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   nlohmann::json j;
   try {
-    in >> j;
+    j = nlohmann::json::parse(text);  // the whole file: trailing text is an error
   } catch (const std::exception& e) {
     throw DataError(path + ": not valid JSON: " + e.what());
   }
@@ -84,19 +103,49 @@ ImpactStage readClumpedMillSummary(const std::string& path) {
     throw DataError(path + ": the clumped_mill run's status is '" + status +
                     "', not 'finished': its impact split is from an incomplete run");
   }
+  // A summary belongs to the config.yaml beside it only if both carry the same run id.
+  const auto config = std::filesystem::path(path).parent_path() / "config.yaml";
+  const std::string configId = std::filesystem::exists(config) ? configRunId(config) : "";
+  const std::string summaryId = j.contains("run_id") && j["run_id"].is_string()
+                                    ? j["run_id"].get<std::string>()
+                                    : std::string();
+  if (!configId.empty() && configId != summaryId) {
+    throw DataError(path + ": run_id '" + summaryId + "' differs from '" + configId + "' in " +
+                    config.string() +
+                    ": the summary is from another run than the config beside it");
+  }
   ImpactStage s;
   s.source = path;
-  try {
-    const int nTop = j.at("n_top").get<int>();
-    const int nBottom = j.at("n_bottom").get<int>();
-    if (nTop + nBottom == 0)
-      throw DataError(path + ": no ribbon hit anything (n_top = n_bottom = 0)");
-    s.top_fraction = j.at("top_fraction").get<double>();
-    s.top_speed = j.at("mean_top_speed_m_s").get<double>();
-    s.bottom_speed = j.at("mean_bottom_speed_m_s").get<double>();
-  } catch (const nlohmann::json::exception& e) {
-    throw DataError(path + ": " + e.what());
+  auto number = [&](const char* key, double min, double max, const std::string& hint) {
+    if (!j.contains(key)) throw DataError(path + ": missing key '" + std::string(key) + "'");
+    const auto& v = j[key];
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < min ||
+        v.get<double>() > max) {
+      throw DataError(path + ", key '" + key + "': " + v.dump() +
+                      " is outside the allowed range [" + formatReal(min) + ", " + formatReal(max) +
+                      "] (" + hint + ")");
+    }
+    return v.get<double>();
+  };
+  auto count = [&](const char* key) {
+    const double v = number(key, 0, 1e9, "a count of ribbons");
+    if (v != std::floor(v)) throw DataError(path + ", key '" + key + "': not a whole number");
+    return static_cast<int>(v);
+  };
+  const int nTop = count("n_top");
+  const int nBottom = count("n_bottom");
+  if (nTop + nBottom == 0)
+    throw DataError(path + ": no ribbon hit anything (n_top = n_bottom = 0)");
+  s.top_fraction = number("top_fraction", 0.0, 1.0, "a fraction, not a percentage");
+  if (std::abs(s.top_fraction - static_cast<double>(nTop) / (nTop + nBottom)) > 1e-6) {
+    throw DataError(path + ", key 'top_fraction': " + formatReal(s.top_fraction) +
+                    " is not n_top / (n_top + n_bottom) = " + std::to_string(nTop) + " / " +
+                    std::to_string(nTop + nBottom));
   }
+  // A zone no ribbon hit has no mean speed (null); it then carries no weight.
+  s.top_speed = nTop > 0 ? number("mean_top_speed_m_s", 0.0, 50.0, "an impact speed in m/s") : 0.0;
+  s.bottom_speed =
+      nBottom > 0 ? number("mean_bottom_speed_m_s", 0.0, 50.0, "an impact speed in m/s") : 0.0;
   return s;
 }
 
