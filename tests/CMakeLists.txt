@@ -57,3 +57,7 @@ add_dependencies(test_fines_fit fit_fines)
 ribbonmill_test(test_paper_reference unit test_paper_reference.cpp)
 ribbonmill_test(test_contact_probe unit test_contact_probe.cpp)
 ribbonmill_test(test_materials unit test_materials.cpp)
+# Runs that never lie: exit codes, the output-folder rule, run ids, size limit, misses, Ctrl-C.
+add_test(NAME runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_runs.sh
+  $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
+set_tests_properties(runs PROPERTIES LABELS unit TIMEOUT 120)

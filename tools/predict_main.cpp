@@ -10,6 +10,7 @@
 
 #include "core/csv_table.hpp"
 #include "pipeline/pipeline.hpp"
+#include "run/exit_codes.hpp"
 #include "run/run_io.hpp"
 
 #ifndef RIBBONMILL_DATA_DIR
@@ -50,13 +51,12 @@ int main(int argc, char** argv) {
                  "(no calibrated law ships with ribbonmill)");
   app.add_option("--annulus-width", given.annulus_width,
                  "m, shear-cell annulus width: longer fragments are set aside (default 0.02)");
-  app.add_option("--out", out, "output folder")->required();
+  bool force = false;
+  app.add_option("--out", out, "output folder (new or empty, unless --force)")->required();
+  app.add_flag("--force", force,
+               "reuse a non-empty output folder: first delete what predict writes there");
   app.add_flag("--quiet", quiet, "no summary on stdout");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
+  if (const int rc = rm::exit_code::parseCommandLine(app, argc, argv); rc >= 0) return rc;
 
   rm::PredictInputs in = given;
   if (fromPaper) {
@@ -89,21 +89,24 @@ int main(int argc, char** argv) {
   rm::Prediction p;
   try {
     p = rm::predict(in);  // reads and checks everything before anything is written
+    // The plots are drawn into the folder by render/plot_predict.py.
+    rm::claimOutputDir(
+        out, {"residence_time.csv", "psd.csv", "summary.json", "residence_time.png", "psd.png"},
+        force);
   } catch (const rm::DataError& e) {
     std::cerr << "predict: error: " << e.what() << "\n";
-    return 2;
+    return rm::exit_code::kBadInput;
   } catch (const std::invalid_argument& e) {
     std::cerr << "predict: error: " << e.what() << "\n";
-    return 2;
+    return rm::exit_code::kBadInput;
   }
   try {
-    rm::prepareOutputDir(out);
     rm::writePrediction(p, out);
   } catch (const std::exception& e) {
     std::cerr << "predict: error: " << e.what() << "\n";
-    return 1;
+    return rm::exit_code::kFailure;
   }
-  if (quiet) return 0;
+  if (quiet) return rm::exit_code::kOk;
   std::printf("predict: %s\n", fromPaper ? "paper's stage data (data/paper)" : "given stage data");
   if (p.impact) {
     std::printf("  impact: top %.1f %% at %.2f m/s, bottom %.1f %% at %.2f m/s (%s)\n",

@@ -11,6 +11,7 @@
 #include "bend_test_snapshot.hpp"
 #include "core/config.hpp"
 #include "renderer.hpp"
+#include "run/exit_codes.hpp"
 #include "run/run_io.hpp"
 #include "run/scene_cli.hpp"
 
@@ -23,10 +24,16 @@ int main(int argc, char** argv) {
       "curve, breakage force, broken bonds.";
   cmd.seedKey = "run.seed";
   cmd.registerParams = [&spec](rm::ParamSet& p) { spec.registerParams(p); };
+  cmd.outputs = {"force_displacement.csv", "broken_bonds.csv", "frames",
+                 "fig11_force_displacement.png"};
+  cmd.sphereCount = [&spec] {
+    return static_cast<double>(spec.ribbon.spheresLong()) * spec.ribbon.spheresWide();
+  };
   cmd.validate = [&spec] { rm::BendTestScene check(spec); };
-  cmd.run = [&spec](const std::string& outDir, bool quiet) {
+  cmd.run = [&spec](const rm::RunContext& context) {
+    const std::string& outDir = context.outDir;
     rm::BendRunOptions options;
-    options.progress = !quiet;
+    options.progress = !context.quiet;
     // Side-view frames (the shared renderer) every run.frame_interval of blade travel from
     // touching, and the last: fragments coloured, broken bonds marked.
     const std::filesystem::path frames = std::filesystem::path(outDir) / "frames" / "side";
@@ -56,7 +63,7 @@ int main(int argc, char** argv) {
     rm::writeFileAtomic(out / "force_displacement.csv", rm::forceCsv(r.samples));
     rm::writeFileAtomic(out / "broken_bonds.csv", rm::brokenBondsCsv(r.broken));
     const nlohmann::json summary = rm::bendTestSummaryJson(spec, r);
-    rm::writeFileAtomic(out / "summary.json", summary.dump(2) + "\n");
+    rm::writeRunSummary(context, summary);
     const auto& ref = summary["reference"];
     std::printf("bend_test: %s (%s), formula %s, %d spheres, %d bonds\n",
                 rm::bendStatusName(r.status), r.message.c_str(),
@@ -76,13 +83,13 @@ int main(int argc, char** argv) {
                 r.sphere_steps_per_second);
     if (r.status == rm::BendStatus::Unstable) {
       std::cerr << "bend_test: UNSTABLE: " << r.message << "\n";
-      return 3;
+      return rm::exit_code::kUnstable;
     }
     if (r.status == rm::BendStatus::Running) {
       std::cerr << "bend_test: interrupted; partial results written\n";
-      return 130;
+      return rm::exit_code::kInterrupted;
     }
-    return 0;
+    return rm::exit_code::kOk;
   };
   return rm::runSceneMain(argc, argv, cmd);
 }

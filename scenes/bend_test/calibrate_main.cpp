@@ -1,5 +1,6 @@
 // calibrate: bond strength (and optionally modulus) from a target bend-test breakage force
 // (paper 3.2-3.3, Tables 5-7).
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -9,6 +10,7 @@
 #include "bend_test/calibration.hpp"
 #include "calibration_plot.hpp"
 #include "core/config.hpp"
+#include "run/exit_codes.hpp"
 #include "run/run_io.hpp"
 #include "run/scene_cli.hpp"
 
@@ -21,13 +23,23 @@ int main(int argc, char** argv) {
       "bend breakage force is within a tolerance of the target (paper 3.3, Tables 6/7).";
   cmd.seedKey = "run.seed";
   cmd.registerParams = [&spec](rm::ParamSet& p) { spec.registerParams(p); };
+  cmd.outputs = {"trials.csv", "calibrated_bond.yaml", "calibration.png"};
+  cmd.sphereCount = [&spec] {
+    const auto& ribbon = spec.bend.ribbon;
+    const int rows =
+        spec.rows > 0 ? std::min(spec.rows, ribbon.spheresWide()) : ribbon.spheresWide();
+    return static_cast<double>(ribbon.spheresLong()) * rows;
+  };
   cmd.validate = [&spec] { rm::BendTestScene check(spec.bend); };
-  cmd.run = [&spec](const std::string& outDir, bool quiet) {
-    const rm::CalibrationResult r = rm::runCalibration(spec, !quiet);
-    const std::filesystem::path out(outDir);
+  cmd.run = [&spec](const rm::RunContext& context) {
+    const rm::CalibrationResult r = rm::runCalibration(spec, !context.quiet);
+    const std::filesystem::path out(context.outDir);
     rm::writeFileAtomic(out / "trials.csv", rm::trialsCsv(r));
-    rm::writeFileAtomic(out / "calibrated_bond.yaml", rm::chosenBondYaml(spec, r));
-    rm::writeFileAtomic(out / "summary.json", rm::calibrationSummaryJson(spec, r).dump(2) + "\n");
+    // An interrupted search has not chosen a bond: no calibrated_bond.yaml to include.
+    if (!r.interrupted) {
+      rm::writeFileAtomic(out / "calibrated_bond.yaml", rm::chosenBondYaml(spec, r));
+    }
+    rm::writeRunSummary(context, rm::calibrationSummaryJson(spec, r));
     std::vector<rm::CalibrationPoint> pts;
     std::vector<std::string> names;
     double lastE = -1;
@@ -49,11 +61,16 @@ int main(int argc, char** argv) {
                   t.youngs_modulus, t.strength, t.peak_force, 100 * t.relative_error,
                   t.within ? "  within" : "");
     }
+    if (r.interrupted) {
+      std::cerr << "calibrate: interrupted after " << r.trials.size()
+                << " whole trials; no bond chosen (status interrupted)\n";
+      return rm::exit_code::kInterrupted;
+    }
     if (r.chosen < 0 || !r.trials[r.chosen].within) {
       std::cerr << "calibrate: no trial within tolerance; closest written\n";
-      return 4;
+      return rm::exit_code::kIncomplete;
     }
-    return 0;
+    return rm::exit_code::kOk;
   };
   return rm::runSceneMain(argc, argv, cmd);
 }

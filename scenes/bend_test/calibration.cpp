@@ -66,6 +66,11 @@ CalibrationResult runCalibration(const CalibrationSpec& c, bool progress) {
     for (int t = 0; t < c.max_trials; ++t) {
       const BendTestResult b = runBendTest(trialSpec(c, E, sigma, c.bend.seed), o);
       wall += b.wall_seconds;
+      if (b.status == BendStatus::Running) {  // cut short by a signal: not a trial
+        r.interrupted = true;
+        r.wall_seconds = wall;
+        return r;
+      }
       if (b.status == BendStatus::Unstable) {
         throw std::runtime_error("bend test unstable at E = " + formatReal(E) +
                                  " Pa: " + b.message);
@@ -100,6 +105,10 @@ CalibrationResult runCalibration(const CalibrationSpec& c, bool progress) {
       const BendTestResult b =
           runBendTest(trialSpec(c, ch.youngs_modulus, ch.strength, c.bend.seed + i), o);
       wall += b.wall_seconds;
+      if (b.status == BendStatus::Running) {
+        r.interrupted = true;
+        break;
+      }
       r.replicate_peaks.push_back(b.peak_force * rowScale(c));
       if (progress) {
         std::fprintf(stderr, "[calibrate] replicate %d: %.4f N\n", i + 1, r.replicate_peaks.back());
@@ -152,6 +161,12 @@ std::string chosenBondYaml(const CalibrationSpec& c, const CalibrationResult& r)
 nlohmann::json calibrationSummaryJson(const CalibrationSpec& c, const CalibrationResult& r) {
   nlohmann::json j;
   j["scene"] = "calibrate";
+  j["status"] = r.interrupted ? "interrupted" : "finished";
+  if (r.interrupted) {
+    j["status_message"] =
+        "interrupted by a signal: the search is incomplete; trials and replicates hold only "
+        "whole bend tests, and no calibrated_bond.yaml is written";
+  }
   j["formula"] = formulaName(c.bend.formula);
   j["target_force_N"] = c.target();
   j["tolerance"] = c.tolerance;

@@ -51,6 +51,8 @@ struct CalibrationResult {
   int chosen = -1;  // index into trials (the best within tolerance, else the closest)
   std::vector<double> replicate_peaks;  // N
   double wall_seconds = 0;
+  // A signal stopped the search: only whole bend tests are in trials and replicate_peaks.
+  bool interrupted = false;
 };
 
 CalibrationResult runCalibration(const CalibrationSpec& spec, bool progress);

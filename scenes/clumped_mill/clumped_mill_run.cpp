@@ -1,11 +1,11 @@
 #include "clumped_mill/clumped_mill_run.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <sstream>
 
 #include "clumped_mill/kinematic_first_impact.hpp"
+#include "core/stats.hpp"
 #include "run/run_io.hpp"
 
 namespace rm {
@@ -23,23 +23,35 @@ const char* statusName(RunStatus s) {
 }
 
 namespace {
-ClumpedMillResult runKinematic(const ClumpedMillSpec& spec) {
-  const auto start = std::chrono::steady_clock::now();
+ClumpedMillResult runKinematic(const ClumpedMillSpec& spec, const RunOptions& options) {
   KinematicOptions ko;
   ko.follow_time = spec.follow_time;
+  const auto releases = planReleases(spec.feeder, spec.mill, spec.ribbon, spec.seed);
+  const double endTime = releases.empty() ? 0.0 : releases.back().time + spec.follow_time;
+  Progress progress("clumped_mill", endTime, options.progress);
   ClumpedMillResult r;
-  r.impacts = kinematicFirstImpacts(
-      spec.mill, spec.ribbon, planReleases(spec.feeder, spec.mill, spec.ribbon, spec.seed), ko);
   r.status = RunStatus::Finished;
+  r.impacts.reserve(releases.size());
+  for (const auto& release : releases) {
+    if (options.stopOnInterrupt && interruptRequested()) {
+      r.status = RunStatus::Running;
+      r.message = "interrupted by a signal";
+      break;
+    }
+    r.impacts.push_back(kinematicFirstImpact(spec.mill, spec.ribbon, release, ko));
+    progress.update(release.time, std::to_string(r.impacts.size()) + "/" +
+                                      std::to_string(releases.size()) + " ribbons");
+  }
   r.summary = summarize(r.impacts);
   for (const auto& i : r.impacts) r.simulated_time = std::max(r.simulated_time, i.time);
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.wall_seconds = progress.wallSeconds();
+  progress.finish(r.simulated_time, std::string(statusName(r.status)));
   return r;
 }
 }  // namespace
 
 ClumpedMillResult runClumpedMill(const ClumpedMillSpec& spec, const RunOptions& options) {
-  if (spec.mode == ImpactMode::Kinematic) return runKinematic(spec);
+  if (spec.mode == ImpactMode::Kinematic) return runKinematic(spec, options);
   ClumpedMillScene scene(spec);
   Progress progress("clumped_mill", scene.endTime(), options.progress);
   if (options.observer) options.observer(scene);
@@ -71,6 +83,12 @@ ClumpedMillResult runClumpedMill(const ClumpedMillSpec& spec, const RunOptions& 
   return r;
 }
 
+std::string missesMessage(const ClumpedMillSummary& s) {
+  return std::to_string(s.n_missed) + " of " + std::to_string(s.n_released) +
+         " ribbons had no contact within run.follow_time: the split and speeds are of the " +
+         std::to_string(s.n_hit) + " that hit, and may be biased";
+}
+
 std::string impactsCsv(const std::vector<FirstImpact>& impacts) {
   std::ostringstream out;
   out << "ribbon,release_time_s,release_y_m,yaw_deg,hit,time_s,partner,partner_index,zone,"
@@ -92,8 +110,13 @@ nlohmann::json clumpedMillSummaryJson(const ClumpedMillSpec& spec, const Clumped
   const ClumpedMillSummary& s = r.summary;
   nlohmann::json j;
   j["scene"] = "clumped_mill";
-  j["status"] = statusName(r.status);
-  if (!r.message.empty()) j["status_message"] = r.message;
+  const bool misses = r.status == RunStatus::Finished && s.n_missed > 0;
+  j["status"] = misses ? "finished_with_misses" : statusName(r.status);
+  if (misses) {
+    j["status_message"] = missesMessage(s);
+  } else if (!r.message.empty()) {
+    j["status_message"] = r.message;
+  }
   j["mode"] = spec.mode == ImpactMode::Kept          ? "kept"
               : spec.mode == ImpactMode::FirstImpact ? "first_impact"
                                                      : "kinematic";
@@ -109,12 +132,18 @@ nlohmann::json clumpedMillSummaryJson(const ClumpedMillSpec& spec, const Clumped
   j["n_missed"] = s.n_missed;
   j["n_top"] = s.n_top;
   j["n_bottom"] = s.n_bottom;
-  j["top_fraction"] = s.top_fraction;
-  j["top_fraction_se"] = s.top_fraction_se;
-  j["mean_top_speed_m_s"] = s.mean_top_speed;
-  j["sd_top_speed_m_s"] = s.sd_top_speed;
-  j["mean_bottom_speed_m_s"] = s.mean_bottom_speed;
-  j["sd_bottom_speed_m_s"] = s.sd_bottom_speed;
+  // No value is written as null, never as a 0 that reads like a measurement: the split needs
+  // a hit, a mean speed a hit in its zone, a standard deviation two.
+  const auto orNull = [](bool defined, double v) { return defined ? nlohmann::json(v) : nullptr; };
+  j["top_fraction"] = orNull(s.n_hit > 0, s.top_fraction);
+  j["top_fraction_se"] = orNull(s.n_hit > 0, s.top_fraction_se);
+  const Interval ci = wilsonInterval(s.n_top, s.n_hit);
+  j["top_fraction_ci95"] = {ci.low, ci.high};
+  j["top_fraction_ci95_method"] = "Wilson score";
+  j["mean_top_speed_m_s"] = orNull(s.n_top > 0, s.mean_top_speed);
+  j["sd_top_speed_m_s"] = orNull(s.n_top > 1, s.sd_top_speed);
+  j["mean_bottom_speed_m_s"] = orNull(s.n_bottom > 0, s.mean_bottom_speed);
+  j["sd_bottom_speed_m_s"] = orNull(s.n_bottom > 1, s.sd_bottom_speed);
   j["first_partner_counts"] = {
       {"bar", s.n_bar}, {"trough", s.n_trough}, {"wall", s.n_wall}, {"ribbon", s.n_ribbon}};
   j["bar_speed_m_s"] = spec.mill.barSpeed();

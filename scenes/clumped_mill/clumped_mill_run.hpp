@@ -36,5 +36,7 @@ ClumpedMillResult runClumpedMill(const ClumpedMillSpec& spec, const RunOptions& 
 std::string impactsCsv(const std::vector<FirstImpact>& impacts);
 nlohmann::json clumpedMillSummaryJson(const ClumpedMillSpec& spec, const ClumpedMillResult& r);
 const char* statusName(RunStatus s);
+// Says how many ribbons missed (no contact within run.follow_time) and what that means.
+std::string missesMessage(const ClumpedMillSummary& s);
 
 }  // namespace rm

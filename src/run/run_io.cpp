@@ -1,10 +1,13 @@
 #include "run/run_io.hpp"
 
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <fstream>
 #include <iostream>
+#include <random>
 #include <sstream>
 #include <stdexcept>
 
@@ -40,20 +43,76 @@ void prepareOutputDir(const std::filesystem::path& dir) {
   }
 }
 
+void claimOutputDir(const std::filesystem::path& dir, const std::vector<std::string>& outputs,
+                    bool force, const std::string& forceOption) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec)) {
+    throw std::invalid_argument("output folder " + dir.string() + " is a file, not a folder");
+  }
+  if (fs::is_directory(dir, ec) && !fs::is_empty(dir, ec)) {
+    std::vector<std::string> present;
+    for (const auto& e : fs::directory_iterator(dir, ec)) present.push_back(e.path().filename());
+    std::sort(present.begin(), present.end());
+    if (!force) {
+      std::string list;
+      for (std::size_t i = 0; i < present.size() && i < 5; ++i) {
+        list += (i ? ", " : "") + present[i];
+      }
+      if (present.size() > 5) list += ", ...";
+      throw std::invalid_argument("output folder " + dir.string() + " is not empty (" + list +
+                                  "): give a new folder, or " + forceOption +
+                                  " to replace the run in it");
+    }
+    for (const auto& name : present) {
+      const bool ours = std::find(outputs.begin(), outputs.end(), name) != outputs.end() ||
+                        name.find(".tmp.") != std::string::npos;
+      if (!ours) continue;
+      fs::remove_all(dir / name, ec);
+      if (ec) {
+        throw std::invalid_argument("cannot clear " + (dir / name).string() + ": " + ec.message());
+      }
+    }
+  }
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    throw std::invalid_argument("cannot create output folder " + dir.string() +
+                                (ec ? ": " + ec.message() : ""));
+  }
+}
+
+std::string newRunId() {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&now, &utc);
+  std::strftime(stamp, sizeof stamp, "%Y%m%dT%H%M%SZ", &utc);
+  std::random_device rd;
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s-%d-%08x", stamp, static_cast<int>(::getpid()), rd());
+  return buf;
+}
+
 namespace {
-std::atomic<bool> gInterrupted{false};
+std::atomic<int> gSignals{0};
+std::atomic<bool> gExitOnSecond{true};
 extern "C" void onSignal(int) {
-  if (gInterrupted.exchange(true)) std::_Exit(130);
+  if (gSignals.fetch_add(1) > 0 && gExitOnSecond.load()) std::_Exit(130);
 }
 }  // namespace
 
-void installInterruptHandler() {
+void installInterruptHandler(bool exitOnSecond) {
+  gExitOnSecond = exitOnSecond;
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
 }
 
 bool interruptRequested() {
-  return gInterrupted.load(std::memory_order_relaxed);
+  return gSignals.load(std::memory_order_relaxed) > 0;
+}
+
+int interruptCount() {
+  return gSignals.load(std::memory_order_relaxed);
 }
 
 std::string formatDuration(double s) {

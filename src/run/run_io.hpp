@@ -6,6 +6,7 @@
 #include <chrono>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace rm {
 
@@ -16,9 +17,24 @@ void writeFileAtomic(const std::filesystem::path& path, const std::string& conte
 // Creates the output folder (and parents) if needed; throws with a clear message if it cannot.
 void prepareOutputDir(const std::filesystem::path& dir);
 
-// SIGINT / SIGTERM set a flag that long loops poll; a second signal exits at once.
-void installInterruptHandler();
+// The rule for a run's output folder (README, "Output folder"): a folder that does not exist
+// or is empty is used as it is. A non-empty one is refused (std::invalid_argument, bad input)
+// unless `force`, which first deletes the entries named in `outputs` (what the executable
+// writes) and any temporary files left by an earlier run; other entries are left alone.
+// Throws std::invalid_argument if `dir` is a file or cannot be created or cleared.
+void claimOutputDir(const std::filesystem::path& dir, const std::vector<std::string>& outputs,
+                    bool force, const std::string& forceOption = "--force");
+
+// A fresh identifier for one run: UTC time, process id and random bits. A run writes it into
+// its config.yaml ("# run_id: ...") and its summary.json ("run_id"), so a summary can be
+// matched to the config it was produced with.
+std::string newRunId();
+
+// SIGINT / SIGTERM set a flag that long loops poll. With exitOnSecond a second signal exits at
+// once (130); without it, signals are only counted (a parent that must reap its children).
+void installInterruptHandler(bool exitOnSecond = true);
 bool interruptRequested();
+int interruptCount();
 
 // Prints "simulated time, rate, estimated time left" to stderr at most every `period`.
 class Progress {
