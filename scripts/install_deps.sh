@@ -11,6 +11,7 @@ packages=(
   python3 python3-matplotlib python3-numpy   # render/ plot scripts use Debian's python3
   python3-yaml           # plot scripts read a run's config.yaml
   python3-vtk9           # tests read our VTK files back with VTK's own reader
+  parallel               # GNU parallel: runs a campaign's jobs.txt (tests/test_campaign.sh)
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -12,6 +12,7 @@ function(ribbonmill_test name label)
 endfunction()
 
 ribbonmill_test(test_config unit test_config.cpp)
+ribbonmill_test(test_runs unit test_runs.cpp)
 ribbonmill_test(test_clump unit test_clump.cpp)
 ribbonmill_test(test_contact_laws unit test_contact_laws.cpp)
 ribbonmill_test(test_clumped_mill unit test_clumped_mill.cpp)
@@ -61,3 +62,7 @@ ribbonmill_test(test_materials unit test_materials.cpp)
 add_test(NAME runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_runs.sh
   $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
 set_tests_properties(runs PROPERTIES LABELS unit TIMEOUT 120)
+# campaign: unique runs, --out errors, signals and reaping, plan -> GNU parallel -> collect.
+add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.sh
+  $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
+set_tests_properties(campaign PROPERTIES LABELS unit TIMEOUT 180)

@@ -13,7 +13,7 @@ no() { echo "FAIL $*"; fail=1; }
 json() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }
 
 # Exit codes: bad command-line syntax is bad input (2) for every executable, --help is 0.
-for exe in clumped_mill bend_test calibrate predict; do
+for exe in clumped_mill bend_test calibrate predict campaign; do
   "$bin/$exe" --no-such-option >"$tmp/syntax.log" 2>&1
   rc=$?
   [ $rc -eq 2 ] || no "$exe --no-such-option: exit $rc, expected 2"

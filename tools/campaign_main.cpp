@@ -1,13 +1,19 @@
-// campaign: many runs of a scene (configs x --vary values x seeds) in parallel processes, and
+// campaign: many runs of a scene (configs x --vary values x seeds) as separate processes, and
 // one table that sets the results beside the paper.
 //
-//   campaign --scene clumped_mill --configs scenes/clumped_mill/configs/clumped_*.yaml --seeds 1-4
-//            [--vary feeder.position=centre,spread] [--set key=value]... [--jobs N] --out DIR
+//   campaign [--scene clumped_mill] --configs F.yaml... --seeds 1-4 [--vary key=v1,v2]...
+//            [--set key=value]... [--jobs N] [--plan] [--force] --out DIR
+//   campaign --collect DIR
+//
+// The plan (DIR/campaign.json, DIR/jobs.txt with one command per run, DIR/slurm_array.sh) is
+// always written first; --plan stops there, so the runs can go to GNU parallel or Slurm, and
+// --collect builds the tables from whatever run folders have finished.
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <fcntl.h>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -20,50 +26,97 @@
 #include <nlohmann/json.hpp>
 
 #include "run/campaign.hpp"
+#include "run/exit_codes.hpp"
 #include "run/run_io.hpp"
 
 extern char** environ;
 
 namespace {
 
-std::filesystem::path selfDir() {
-  return std::filesystem::read_symlink("/proc/self/exe").parent_path();
+namespace fs = std::filesystem;
+
+fs::path selfDir() {
+  return fs::read_symlink("/proc/self/exe").parent_path();
 }
 
-std::vector<std::string> sceneArgs(const std::filesystem::path& exe, const rm::CampaignRun& r) {
-  std::vector<std::string> a = {exe.string()};
-  if (!r.config.empty()) a.insert(a.end(), {"--config", r.config});
-  for (const auto& s : r.sets) a.insert(a.end(), {"--set", s});
-  a.insert(a.end(), {"--seed", std::to_string(r.seed)});
-  return a;
-}
-
+// Starts args[0] with stdout and stderr into logPath, in a process group of its own: a
+// terminal's Ctrl-C reaches only the campaign, which forwards it once to each run.
 pid_t spawn(const std::vector<std::string>& args, const std::string& logPath) {
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
   std::vector<char*> argv;
   for (const auto& s : args) argv.push_back(const_cast<char*>(s.c_str()));
   argv.push_back(nullptr);
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, args[0].c_str(), &fa, nullptr, argv.data(), environ);
+  const int rc = posix_spawn(&pid, args[0].c_str(), &fa, &attr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&fa);
+  posix_spawnattr_destroy(&attr);
   return rc == 0 ? pid : -1;
 }
 
-int runQuiet(const std::vector<std::string>& args, std::string& output) {
-  const auto tmp = std::filesystem::temp_directory_path() /
-                   ("rm_campaign_check_" + std::to_string(::getpid()) + ".txt");
+int runCapture(const std::vector<std::string>& args, std::string& output) {
+  const auto tmp =
+      fs::temp_directory_path() / ("rm_campaign_check_" + std::to_string(::getpid()) + ".txt");
   const pid_t pid = spawn(args, tmp.string());
   if (pid < 0) return -1;
   int status = 0;
-  waitpid(pid, &status, 0);
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
   std::ifstream in(tmp);
   output.assign(std::istreambuf_iterator<char>(in), {});
-  std::filesystem::remove(tmp);
+  fs::remove(tmp);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// Writes the tables from whatever runs have finished; returns how many runs did not.
+int writeTables(const fs::path& dir, const std::string& scene,
+                const std::vector<rm::CampaignRun>& runs, bool quiet) {
+  const auto collected = rm::collectCampaign(runs);
+  rm::writeFileAtomic(dir / "campaign_runs.csv", rm::campaignRunsCsv(runs, collected));
+  if (scene == "clumped_mill") {
+    const auto table = rm::clumpedMillCampaignTable(runs, collected);
+    rm::writeFileAtomic(dir / "campaign_table.csv", table.csv);
+    rm::writeFileAtomic(dir / "campaign_table.md", table.markdown);
+    if (!quiet) std::cout << table.markdown;
+  }
+  int notFinished = 0;
+  std::map<std::string, int> byStatus;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].same_as >= 0) continue;
+    ++byStatus[collected[i].status];
+    if (collected[i].status != "finished") {
+      ++notFinished;
+      std::cerr << "campaign: " << runs[i].name << ": " << collected[i].status << "\n";
+    }
+  }
+  std::cout << "campaign: " << runs.size() << " runs (";
+  bool first = true;
+  for (const auto& [status, n] : byStatus) {
+    std::cout << (first ? "" : ", ") << n << " " << status;
+    first = false;
+  }
+  std::cout << "), tables in " << dir.string() << "\n";
+  return notFinished;
+}
+
+const std::vector<std::string> kCampaignOutputs = {"runs",
+                                                   "campaign.json",
+                                                   "jobs.txt",
+                                                   "slurm_array.sh",
+                                                   "campaign_runs.csv",
+                                                   "campaign_table.csv",
+                                                   "campaign_table.md"};
 
 }  // namespace
 
@@ -76,120 +129,179 @@ int main(int argc, char** argv) {
   std::string seeds = "1";
   std::vector<std::string> vary;
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  bool quiet = false;
-  std::string out;
+  bool quiet = false, planOnly = false, force = false;
+  std::string out, collect;
   plan.scene = "clumped_mill";
   app.add_option("--scene", plan.scene, "scene executable (next to campaign)");
   app.add_option("--configs", plan.configs,
-                 "config files, one case each (default: the "
-                 "scene's embedded case)");
-  app.add_option("--seeds", seeds, "seeds: 1,2,5 or 1-8");
+                 "config files, one case each (default: the scene's embedded case)");
+  app.add_option("--seeds", seeds, "seeds: 1,2,5 or 1-8, each once");
   app.add_option("--vary", vary, "key=v1,v2: run every value (repeatable; cartesian product)");
   app.add_option("--set", plan.sets, "key=value for every run (repeatable)");
   app.add_option("--jobs", jobs, "runs at a time (default: cores)")->check(CLI::Range(1, 256));
-  app.add_option("--out", out, "output folder")->required();
+  app.add_option("--out", out, "campaign folder (new or empty, unless --force)");
+  app.add_flag("--force", force, "reuse a non-empty campaign folder: first delete its runs");
+  app.add_flag("--plan", planOnly,
+               "only write the plan: campaign.json, jobs.txt (one command per run) and "
+               "slurm_array.sh");
+  app.add_option("--collect", collect,
+                 "build the tables of the campaign in DIR from the runs that have finished");
   app.add_flag("--quiet", quiet, "no progress lines");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+  if (const int rc = rm::exit_code::parseCommandLine(app, argc, argv); rc >= 0) return rc;
+
+  if (!collect.empty()) {
+    std::vector<rm::CampaignRun> runs;
+    std::string scene;
+    try {
+      const fs::path file = fs::path(collect) / "campaign.json";
+      if (!fs::is_regular_file(file)) {
+        throw std::invalid_argument(file.string() + ": no campaign plan here");
+      }
+      const auto j = nlohmann::json::parse(readText(file));
+      scene = j.at("scene").get<std::string>();
+      runs = rm::campaignRunsFromJson(j);
+    } catch (const std::exception& e) {
+      std::cerr << "campaign: error: --collect " << collect << ": " << e.what() << "\n";
+      return rm::exit_code::kBadInput;
+    }
+    try {
+      const int notFinished = writeTables(collect, scene, runs, quiet);
+      return notFinished > 0 ? rm::exit_code::kIncomplete : rm::exit_code::kOk;
+    } catch (const std::exception& e) {
+      std::cerr << "campaign: error: " << e.what() << "\n";
+      return rm::exit_code::kFailure;
+    }
   }
+
   std::vector<rm::CampaignRun> runs;
-  const std::filesystem::path exe = selfDir() / plan.scene;
+  const fs::path exe = selfDir() / plan.scene;
+  int shared = 0;
   try {
-    if (!std::filesystem::exists(exe)) {
+    if (out.empty()) throw std::invalid_argument("--out DIR is required (or --collect DIR)");
+    if (!fs::exists(exe)) {
       throw std::invalid_argument("--scene: no scene executable " + exe.filename().string() +
                                   " next to campaign");
     }
     plan.seeds = rm::parseSeeds(seeds);
     for (const auto& v : vary) plan.vary.push_back(rm::parseVary(v));
-    plan.out = out;
+    for (auto& c : plan.configs) {
+      if (!fs::is_regular_file(c)) throw std::invalid_argument("--configs: " + c + ": not a file");
+      c = fs::absolute(c).lexically_normal().string();  // the job list runs from anywhere
+    }
+    plan.out = fs::absolute(out).lexically_normal();
     runs = rm::expandCampaign(plan);
-    // Check every distinct configuration before anything runs or is written.
-    std::map<std::vector<std::string>, bool> checked;
-    for (const auto& r : runs) {
-      auto args = sceneArgs(exe, r);
+    if (fs::exists(plan.out) && !fs::is_directory(plan.out)) {
+      throw std::invalid_argument("--out " + out + " is a file, not a folder");
+    }
+    // Check every run's configuration before anything runs or is written; the resolved
+    // configurations also tell which runs are the same run.
+    std::vector<std::string> identities;
+    for (auto& r : runs) {
+      std::vector<std::string> args = {exe.string()};
+      for (const auto& a : rm::sceneArguments(r)) args.push_back(a);
       args.push_back("--print-config");
-      if (checked.count(args)) continue;
-      checked[args] = true;
       std::string output;
-      if (runQuiet(args, output) != 0) throw std::invalid_argument(output);
+      if (runCapture(args, output) != 0) {
+        throw std::invalid_argument("run " + r.name + ": " + output);
+      }
+      r.config_hash = rm::textHash(output);
+      identities.push_back(rm::campaignIdentity(plan.scene, output));
+    }
+    shared = rm::markSharedRuns(runs, identities);
+    rm::claimOutputDir(plan.out, kCampaignOutputs, force);
+    for (const auto& r : runs) {
+      if (r.same_as >= 0) continue;
+      std::error_code ec;
+      fs::create_directories(r.out, ec);
+      if (ec || !fs::is_directory(r.out)) {
+        throw std::invalid_argument("cannot create run folder " + r.out.string() +
+                                    (ec ? ": " + ec.message() : ""));
+      }
     }
   } catch (const std::exception& e) {
     std::cerr << "campaign: error: " << e.what()
               << (std::string(e.what()).ends_with("\n") ? "" : "\n");
-    return 2;
+    return rm::exit_code::kBadInput;
   }
 
-  rm::installInterruptHandler();
-  rm::prepareOutputDir(plan.out);
-  rm::Progress progress("campaign", static_cast<double>(runs.size()), !quiet, 5.0);
+  const int toRun = static_cast<int>(runs.size()) - shared;
+  try {
+    rm::writeFileAtomic(plan.out / "campaign.json", rm::campaignJson(plan.scene, runs).dump(2));
+    rm::writeFileAtomic(plan.out / "jobs.txt", rm::jobsList(exe, runs));
+    rm::writeFileAtomic(plan.out / "slurm_array.sh",
+                        rm::slurmArrayScript(plan.out / "jobs.txt", toRun, plan.out));
+  } catch (const std::exception& e) {
+    std::cerr << "campaign: error: " << e.what() << "\n";
+    return rm::exit_code::kFailure;
+  }
+  if (shared > 0) {
+    std::cerr << "campaign: " << shared << " of " << runs.size()
+              << " runs are the same run as another (their configurations differ only in keys "
+                 "that cannot change the result); each is run once and pooled once\n";
+  }
+  if (planOnly) {
+    std::cout << "campaign: planned " << toRun << " runs in " << plan.out.string() << "\n"
+              << "  run them: parallel -j N < " << (plan.out / "jobs.txt").string() << "\n"
+              << "       or: sbatch " << (plan.out / "slurm_array.sh").string() << "\n"
+              << "  then:     campaign --collect " << plan.out.string() << "\n";
+    return rm::exit_code::kOk;
+  }
+
+  // Run locally. Signals are counted, not fatal: the first is forwarded to every running run
+  // (which stops and writes what it has), a second is forwarded again (the runs exit at once);
+  // either way every child is reaped and the tables cover the finished runs.
+  rm::installInterruptHandler(false);
+  rm::Progress progress("campaign", static_cast<double>(toRun), !quiet, 5.0);
   std::map<pid_t, std::size_t> running;
-  std::vector<int> exitCodes(runs.size(), -1);
-  std::size_t next = 0, finished = 0;
-  while (finished < runs.size()) {
+  std::size_t next = 0;
+  int finished = 0, forwarded = 0, failedToStart = 0;
+  for (;;) {
     while (!rm::interruptRequested() && next < runs.size() &&
            static_cast<int>(running.size()) < jobs) {
-      const auto& r = runs[next];
-      rm::prepareOutputDir(r.out);
-      auto args = sceneArgs(exe, r);
-      args.insert(args.end(), {"--out", r.out.string(), "--quiet"});
+      const auto& r = runs[next++];
+      if (r.same_as >= 0) continue;
+      std::vector<std::string> args = {exe.string()};
+      for (const auto& a : rm::sceneArguments(r)) args.push_back(a);
+      args.insert(args.end(), {"--out", r.out.string(), "--force", "--quiet"});
       const pid_t pid = spawn(args, (r.out / "log.txt").string());
       if (pid < 0) {
-        exitCodes[next] = -1;
-        ++finished;
+        ++failedToStart;
+        std::cerr << "campaign: cannot start " << exe.string() << " for " << r.name << "\n";
       } else {
-        running[pid] = next;
+        running[pid] = next - 1;
       }
-      ++next;
     }
-    if (running.empty()) break;  // interrupted with nothing left running
+    if (running.empty() && (rm::interruptRequested() || next >= runs.size())) break;
+    while (forwarded < std::min(rm::interruptCount(), 2)) {
+      for (const auto& [pid, i] : running) kill(pid, forwarded == 0 ? SIGINT : SIGTERM);
+      ++forwarded;
+    }
     int status = 0;
-    const pid_t pid = waitpid(-1, &status, 0);
-    if (pid < 0) {
-      if (errno == EINTR) {
-        for (const auto& [p, i] : running) kill(p, SIGINT);  // children keep partial results
-        continue;
-      }
-      break;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid > 0) {
+      if (running.erase(pid)) ++finished;
+      progress.update(static_cast<double>(finished),
+                      std::to_string(finished) + "/" + std::to_string(toRun) + " runs done");
+    } else if (pid == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    } else if (errno != EINTR) {
+      break;  // no children left
     }
-    auto it = running.find(pid);
-    if (it == running.end()) continue;
-    exitCodes[it->second] = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    running.erase(it);
-    ++finished;
-    progress.update(static_cast<double>(finished),
-                    std::to_string(finished) + "/" + std::to_string(runs.size()) + " runs done");
   }
-
-  std::vector<nlohmann::json> summaries(runs.size(), nlohmann::json::object());
-  std::vector<std::string> failed;
-  for (std::size_t i = 0; i < runs.size(); ++i) {
-    std::ifstream in(runs[i].out / "summary.json");
-    if (in) {
-      try {
-        summaries[i] = nlohmann::json::parse(in);
-      } catch (const std::exception&) {
-      }
-    }
-    if (exitCodes[i] != 0) failed.push_back(runs[i].out.string());
+  progress.finish(static_cast<double>(finished),
+                  std::to_string(finished) + "/" + std::to_string(toRun) + " runs ended");
+  int notFinished = 0;
+  try {
+    notFinished = writeTables(plan.out, plan.scene, runs, quiet);
+  } catch (const std::exception& e) {
+    std::cerr << "campaign: error: " << e.what() << "\n";
+    return rm::exit_code::kFailure;
   }
-  rm::writeFileAtomic(plan.out / "campaign_runs.csv", rm::campaignRunsCsv(runs, summaries));
-  if (plan.scene == "clumped_mill") {
-    const auto table = rm::clumpedMillCampaignTable(runs, summaries);
-    rm::writeFileAtomic(plan.out / "campaign_table.csv", table.csv);
-    rm::writeFileAtomic(plan.out / "campaign_table.md", table.markdown);
-    std::cout << table.markdown;
+  if (rm::interruptRequested()) {
+    std::cerr << "campaign: interrupted; the tables cover the finished runs, the others are "
+                 "marked in campaign_runs.csv\n";
+    return rm::exit_code::kInterrupted;
   }
-  progress.finish(static_cast<double>(finished), std::to_string(runs.size() - failed.size()) + "/" +
-                                                     std::to_string(runs.size()) +
-                                                     " runs succeeded");
-  std::cout << "campaign: " << runs.size() << " runs, tables in " << plan.out.string() << "\n";
-  if (!failed.empty()) {
-    std::cerr << "campaign: " << failed.size() << " runs failed or were interrupted (see their "
-              << "log.txt):\n";
-    for (const auto& f : failed) std::cerr << "  " << f << "\n";
-    return 1;
-  }
-  return 0;
+  if (failedToStart > 0) return rm::exit_code::kFailure;
+  return notFinished > 0 ? rm::exit_code::kIncomplete : rm::exit_code::kOk;
 }
