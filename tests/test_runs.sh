@@ -105,5 +105,13 @@ assert len(rows) < 5, rows
 assert all(2.0 < float(r["peak_force_N"]) < 4.0 for r in rows), rows
 PY
 
+# An unstable bend test stops calibrate with status unstable and exit 3, not an abort (1).
+"$bin/calibrate" --set calibration.rows=1 --set solver.time_step=1e-4 --out "$tmp/calu" --quiet \
+  >/dev/null 2>&1
+rc=$?
+[ $rc -eq 3 ] || no "unstable calibrate: exit $rc, expected 3"
+[ "$(json "$tmp/calu/summary.json" '["status"]')" = unstable ] || no "unstable calibrate: status"
+[ -e "$tmp/calu/calibrated_bond.yaml" ] && no "unstable calibrate: wrote calibrated_bond.yaml"
+
 [ $fail -eq 0 ] && echo "all run checks passed"
 exit $fail

@@ -35,8 +35,8 @@ int main(int argc, char** argv) {
     const rm::CalibrationResult r = rm::runCalibration(spec, !context.quiet);
     const std::filesystem::path out(context.outDir);
     rm::writeFileAtomic(out / "trials.csv", rm::trialsCsv(r));
-    // An interrupted search has not chosen a bond: no calibrated_bond.yaml to include.
-    if (!r.interrupted) {
+    // An interrupted or unstable search has not chosen a bond: no calibrated_bond.yaml to include.
+    if (!r.interrupted && !r.unstable) {
       rm::writeFileAtomic(out / "calibrated_bond.yaml", rm::chosenBondYaml(spec, r));
     }
     rm::writeRunSummary(context, rm::calibrationSummaryJson(spec, r));
@@ -60,6 +60,10 @@ int main(int argc, char** argv) {
       std::printf("  %2d  E %8.3g Pa  strength %8.4g Pa  -> %.4f N  (%+.1f %%)%s\n", t.trial,
                   t.youngs_modulus, t.strength, t.peak_force, 100 * t.relative_error,
                   t.within ? "  within" : "");
+    }
+    if (r.unstable) {
+      std::cerr << "calibrate: UNSTABLE: " << r.unstable_message << "\n";
+      return rm::exit_code::kUnstable;
     }
     if (r.interrupted) {
       std::cerr << "calibrate: interrupted after " << r.trials.size()

@@ -72,8 +72,11 @@ CalibrationResult runCalibration(const CalibrationSpec& c, bool progress) {
         return r;
       }
       if (b.status == BendStatus::Unstable) {
-        throw std::runtime_error("bend test unstable at E = " + formatReal(E) +
-                                 " Pa: " + b.message);
+        r.unstable = true;
+        r.unstable_message = "bend test unstable at E = " + formatReal(E) +
+                             " Pa, strength = " + formatReal(sigma) + " Pa: " + b.message;
+        r.wall_seconds = wall;
+        return r;
       }
       CalibrationTrial tr;
       tr.trial = static_cast<int>(r.trials.size()) + 1;
@@ -161,7 +164,8 @@ std::string chosenBondYaml(const CalibrationSpec& c, const CalibrationResult& r)
 nlohmann::json calibrationSummaryJson(const CalibrationSpec& c, const CalibrationResult& r) {
   nlohmann::json j;
   j["scene"] = "calibrate";
-  j["status"] = r.interrupted ? "interrupted" : "finished";
+  j["status"] = r.interrupted ? "interrupted" : r.unstable ? "unstable" : "finished";
+  if (r.unstable) j["status_message"] = r.unstable_message + "; no calibrated_bond.yaml is written";
   if (r.interrupted) {
     j["status_message"] =
         "interrupted by a signal: the search is incomplete; trials and replicates hold only "

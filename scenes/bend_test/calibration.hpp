@@ -53,6 +53,9 @@ struct CalibrationResult {
   double wall_seconds = 0;
   // A signal stopped the search: only whole bend tests are in trials and replicate_peaks.
   bool interrupted = false;
+  // A bend test went unstable: the search stopped there (message says where).
+  bool unstable = false;
+  std::string unstable_message;
 };
 
 CalibrationResult runCalibration(const CalibrationSpec& spec, bool progress);
