@@ -3,12 +3,8 @@
 # once, --out errors before anything starts, signals forwarded and every child reaped with
 # tables of the finished runs, and plan -> GNU parallel -> collect.
 # Usage: test_campaign.sh BIN_DIR SOURCE_DIR
-set -u
 bin=$1 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-no() { echo "FAIL $*"; fail=1; }
+source "$src/tests/shell_test_lib.sh"
 cfg=$src/scenes/clumped_mill/configs
 kin="--set run.mode=kinematic --set feeder.ribbon_count=5 --quiet"
 # Processes still running from a campaign folder (its runs have it in their --out).
@@ -35,6 +31,13 @@ touch "$tmp/afile"
 [ $? -eq 2 ] && grep -q "is a file" "$tmp/o1.log" || no "--out a file: $(cat "$tmp/o1.log")"
 "$bin/campaign" $kin --out "$tmp/afile/sub" 2>"$tmp/o2.log"
 [ $? -eq 2 ] && grep -q "cannot create" "$tmp/o2.log" || no "--out uncreatable: $(cat "$tmp/o2.log")"
+
+# A run folder that cannot be created (its name is too long for the file system): exit 2 before
+# any run starts.
+long50="50.5$(printf '0%.0s' $(seq 300))"
+"$bin/campaign" $kin --vary mill.speed_rpm=50,$long50 --out "$tmp/o3" 2>"$tmp/o3.log"
+[ $? -eq 2 ] && grep -q "cannot create run folder" "$tmp/o3.log" || no "uncreatable run folder: $(cat "$tmp/o3.log")"
+[ -e "$tmp/o3/runs/default__mill_speed_rpm_50__seed1/config.yaml" ] && no "a run started before the error"
 
 # Formulas A and B in kinematic mode are the same run for the same seed: run once, pooled once.
 "$bin/campaign" $kin --configs "$cfg/clumped_A_50mm_50rpm.yaml" "$cfg/clumped_B_50mm_50rpm.yaml" \

@@ -4,13 +4,8 @@
 # writes), one run id for config.yaml and summary.json, the size limit, misses made visible,
 # and Ctrl-C in kinematic mode and in calibrate.
 # Usage: test_runs.sh BIN_DIR SOURCE_DIR
-set -u
 bin=$1 src=$2
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
-fail=0
-no() { echo "FAIL $*"; fail=1; }
-json() { /usr/bin/python3 -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }
+source "$src/tests/shell_test_lib.sh"
 
 # Exit codes: bad command-line syntax is bad input (2) for every executable, --help is 0.
 for exe in clumped_mill bend_test calibrate predict campaign; do
@@ -73,13 +68,8 @@ grep -q "had no contact within run.follow_time" "$tmp/miss.log" || no "misses: n
 [ "$(json "$tmp/miss/summary.json" '["mean_bottom_speed_m_s"]')" = None ] || no "empty zone speed not null"
 
 # Kinematic mode: progress on stderr, and Ctrl-C stops it with status interrupted and exit 130.
-"$bin/clumped_mill" --set run.mode=kinematic --set feeder.ribbon_count=100000 \
-  --set feeder.interval=0.05 --out "$tmp/kin" >/dev/null 2>"$tmp/kin.log" &
-pid=$!
-sleep 3
-kill -INT $pid
-wait $pid
-rc=$?
+interrupt_after 3 INT "$tmp/kin.log" "$bin/clumped_mill" --set run.mode=kinematic \
+  --set feeder.ribbon_count=100000 --set feeder.interval=0.05 --out "$tmp/kin"
 [ $rc -eq 130 ] || no "kinematic Ctrl-C: exit $rc, expected 130"
 [ "$(json "$tmp/kin/summary.json" '["status"]')" = interrupted ] || no "kinematic Ctrl-C: status"
 rows=$(($(wc -l <"$tmp/kin/impacts.csv") - 1))
@@ -87,13 +77,9 @@ rows=$(($(wc -l <"$tmp/kin/impacts.csv") - 1))
 grep -q "^\[clumped_mill\] t = " "$tmp/kin.log" || no "kinematic mode printed no progress"
 
 # calibrate: Ctrl-C stops the search; only whole trials are written, no bond is chosen.
-"$bin/calibrate" --set calibration.rows=2 --set calibration.modulus_count=3 \
-  --set calibration.replicates=3 --set blade.speed=0.05 --out "$tmp/cal" >/dev/null 2>"$tmp/cal.log" &
-pid=$!
-sleep 3
-kill -INT $pid
-wait $pid
-rc=$?
+interrupt_after 3 INT "$tmp/cal.log" "$bin/calibrate" --set calibration.rows=2 \
+  --set calibration.modulus_count=3 --set calibration.replicates=3 --set blade.speed=0.05 \
+  --out "$tmp/cal"
 [ $rc -eq 130 ] || no "calibrate Ctrl-C: exit $rc, expected 130"
 [ "$(json "$tmp/cal/summary.json" '["status"]')" = interrupted ] || no "calibrate Ctrl-C: status"
 [ -e "$tmp/cal/calibrated_bond.yaml" ] && no "calibrate Ctrl-C: wrote calibrated_bond.yaml"
