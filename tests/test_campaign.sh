@@ -104,5 +104,9 @@ sed -n 4p "$tmp/plan/jobs.txt" | bash || no "the fourth job"
 sed -n 1p "$tmp/plan/jobs.txt" | bash || no "rerun of job 1"
 "$bin/campaign" --collect "$tmp/plan" --quiet >/dev/null || no "collect after a rerun"
 
+# A campaign folder moved (copied back from a cluster) is collected where it now is.
+mv "$tmp/plan" "$tmp/moved"
+"$bin/campaign" --collect "$tmp/moved" --quiet >/dev/null || no "collect of a moved campaign: exit $?"
+
 [ $fail -eq 0 ] && echo "all campaign checks passed"
 exit $fail

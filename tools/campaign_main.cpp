@@ -160,6 +160,9 @@ int main(int argc, char** argv) {
       const auto j = nlohmann::json::parse(readText(file));
       scene = j.at("scene").get<std::string>();
       runs = rm::campaignRunsFromJson(j);
+      // The runs are read where they are now, so a campaign folder copied back from a
+      // cluster or moved can still be collected.
+      for (auto& r : runs) r.out = fs::path(collect) / "runs" / r.name;
     } catch (const std::exception& e) {
       std::cerr << "campaign: error: --collect " << collect << ": " << e.what() << "\n";
       return rm::exit_code::kBadInput;
