@@ -100,7 +100,9 @@ int writeTables(const fs::path& dir, const std::string& scene,
       std::cerr << "campaign: " << runs[i].name << ": " << collected[i].status << "\n";
     }
   }
-  std::cout << "campaign: " << runs.size() << " runs (";
+  int distinct = 0;
+  for (const auto& r : runs) distinct += r.same_as < 0 ? 1 : 0;
+  std::cout << "campaign: " << runs.size() << " runs, " << distinct << " distinct (";
   bool first = true;
   for (const auto& [status, n] : byStatus) {
     std::cout << (first ? "" : ", ") << n << " " << status;
