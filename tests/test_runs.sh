@@ -8,7 +8,7 @@ bin=$1 src=$2
 source "$src/tests/shell_test_lib.sh"
 
 # Exit codes: bad command-line syntax is bad input (2) for every executable, --help is 0.
-for exe in clumped_mill bend_test calibrate predict campaign; do
+for exe in clumped_mill bend_test calibrate predict fit_fines campaign; do
   "$bin/$exe" --no-such-option >"$tmp/syntax.log" 2>&1
   rc=$?
   [ $rc -eq 2 ] || no "$exe --no-such-option: exit $rc, expected 2"
@@ -50,6 +50,15 @@ touch "$tmp/p2/psd.csv"
 [ $? -eq 2 ] || no "predict: reused --out not refused"
 "$bin/predict" --from-paper --out "$tmp/p2" --quiet --force || no "predict --force"
 [ -e "$tmp/p2/psd.csv" ] && no "predict --force left a stale psd.csv"
+
+# fit_fines follows the same rule.
+printf 'normal_stress_Pa,strain,events,fines_pct\n1000,10,1,1\n2000,10,1,2\n1000,20,1,1.5\n4000,40,2,9\n' \
+  >"$tmp/fines.csv"
+"$bin/fit_fines" --data "$tmp/fines.csv" --fines-size 250e-6 --out "$tmp/f" >/dev/null || no "fit_fines run"
+"$bin/fit_fines" --data "$tmp/fines.csv" --fines-size 250e-6 --out "$tmp/f" >/dev/null 2>&1
+[ $? -eq 2 ] || no "fit_fines: reused --out not refused"
+"$bin/fit_fines" --data "$tmp/fines.csv" --fines-size 250e-6 --out "$tmp/f" --force >/dev/null \
+  || no "fit_fines --force"
 
 # Size: 2.5 M spheres are refused at once (even for --print-config), naming the limit key.
 start=$(date +%s)

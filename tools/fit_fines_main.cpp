@@ -3,7 +3,8 @@
 // fines_model.yaml that `predict --fines-model` reads.
 //   fit_fines --data fines_data.csv --fines-size 250e-6 [--stress-exponent A]
 //             [--strain-exponent B] [--stress-ref 1000] --out DIR
-// Exit codes: 0 fitted, 2 bad input (the data cannot determine the law; the message says why).
+// Exit codes (run/exit_codes.hpp): 0 fitted, 2 bad input (including data that cannot determine
+// the law; the message says why), 1 an output could not be written.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,7 @@
 
 #include "core/csv_table.hpp"
 #include "pipeline/fines_fit.hpp"
+#include "run/exit_codes.hpp"
 #include "run/run_io.hpp"
 
 namespace {
@@ -43,27 +45,26 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1e-6, 1e12));
   app.add_option("--stress-exponent", a, "hold the stress exponent a fixed at this value");
   app.add_option("--strain-exponent", b, "hold the strain exponent b fixed at this value");
-  app.add_option("--out", out, "output folder")->required();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    app.exit(e);
-    return 2;
-  }
+  bool force = false;
+  app.add_option("--out", out, "output folder (new or empty, unless --force)")->required();
+  app.add_flag("--force", force,
+               "reuse a non-empty output folder: first delete what fit_fines writes there");
+  if (const int rc = rm::exit_code::parseCommandLine(app, argc, argv); rc >= 0) return rc;
   opt.stress_exponent = a;
   opt.strain_exponent = b;
   rm::FinesFit fit;
   try {
     fit = rm::fitAttritionLaw(rm::readFinesData(data), opt, data);
+    rm::claimOutputDir(out, {"fines_model.yaml", "fit_runs.csv", "fit_summary.json"}, force);
   } catch (const rm::DataError& e) {
-    std::cerr << "fit_fines: " << e.what() << "\n";
-    return 2;
+    std::cerr << "fit_fines: error: " << e.what() << "\n";
+    return rm::exit_code::kBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "fit_fines: error: " << e.what() << "\n";
+    return rm::exit_code::kBadInput;
   }
   const std::filesystem::path dir(out);
   try {
-    std::filesystem::create_directories(dir);
     rm::writeFileAtomic(dir / "fines_model.yaml", rm::attritionLawYaml(fit.law));
     std::string runs = "run,observed_W,fitted_W\n";
     for (std::size_t i = 0; i < fit.observed_W.size(); ++i) {
@@ -91,8 +92,8 @@ int main(int argc, char** argv) {
     j["rms_ln_residual"] = fit.rms_log_residual;
     rm::writeFileAtomic(dir / "fit_summary.json", j.dump(2) + "\n");
   } catch (const std::exception& e) {
-    std::cerr << "fit_fines: cannot write into " << out << ": " << e.what() << "\n";
-    return 2;
+    std::cerr << "fit_fines: error: cannot write into " << out << ": " << e.what() << "\n";
+    return rm::exit_code::kFailure;
   }
   std::printf("fit_fines: %d runs, W = %.4g (sigma / %.4g Pa)^%.4f Gamma^%.4f per event\n",
               fit.points, fit.law.K, fit.law.stress_ref, fit.law.stress_exponent,
@@ -101,5 +102,5 @@ int main(int argc, char** argv) {
               fit.se_log_K, fit.se_stress_exponent, fit.se_strain_exponent);
   std::printf("  rms ln-residual %.3g; wrote %s\n", fit.rms_log_residual,
               (dir / "fines_model.yaml").string().c_str());
-  return 0;
+  return rm::exit_code::kOk;
 }
