@@ -79,7 +79,7 @@ void BM_BulletCeilingA_Steps(benchmark::State& state) {
     btSphereShape sphere(spec.ribbon.sphere_radius);
     rm::BodyInfo info;
     info.material = rm::Material::Ribbon;
-    info.kind = rm::BodyKind::Sphere;
+    info.tag = rm::kBondedSphereTag;
     info.rolling_radius = spec.ribbon.sphere_radius;
     const double m = spec.ribbon.sphereMass();
     const double I = 0.4 * m * spec.ribbon.sphere_radius * spec.ribbon.sphere_radius;

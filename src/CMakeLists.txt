@@ -8,25 +8,32 @@
 add_library(ribbonmill STATIC
   core/config.cpp
   core/csv_table.cpp
+  core/paper_reference.cpp
   core/stats.cpp
   run/campaign.cpp
   run/run_io.cpp
   run/scene_cli.cpp
+  engine/body_state.cpp
   engine/bond.cpp
   engine/bond_kernel.cpp
   engine/bonded_ribbon.cpp
   engine/clump.cpp
   engine/clump_collision.cpp
+  engine/contact_probe.cpp
   engine/feeder.cpp
   engine/formula.cpp
   engine/materials.cpp
   engine/mill.cpp
   engine/physics_world.cpp
+  engine/prescribed_motion.cpp
   engine/trough_shape.cpp
+  pipeline/fines_fit.cpp
   pipeline/fines_model.cpp
+  pipeline/fragment_shape.cpp
   pipeline/pipeline.cpp
   pipeline/residence_time.cpp
   pipeline/shear_sequence.cpp
+  pipeline/shear_strain.cpp
   pipeline/shearable.cpp
   pipeline/sieve.cpp
   pipeline/stage_data.cpp
@@ -34,4 +41,8 @@ add_library(ribbonmill STATIC
 target_include_directories(ribbonmill PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribbonmill PUBLIC Bullet::Bullet Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp CLI11::CLI11)
+# The paper's reference values are read from the source tree's data/paper by default
+# (core/paper_reference.hpp); RIBBONMILL_DATA_DIR in the environment overrides it.
+set_source_files_properties(core/paper_reference.cpp PROPERTIES
+  COMPILE_DEFINITIONS RIBBONMILL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 ribbonmill_warnings(ribbonmill)

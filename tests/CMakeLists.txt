@@ -12,11 +12,13 @@ function(ribbonmill_test name label)
 endfunction()
 
 ribbonmill_test(test_config unit test_config.cpp)
+ribbonmill_test(test_runs unit test_runs.cpp)
 ribbonmill_test(test_clump unit test_clump.cpp)
 ribbonmill_test(test_contact_laws unit test_contact_laws.cpp)
 ribbonmill_test(test_clumped_mill unit test_clumped_mill.cpp)
 ribbonmill_test(test_clumped_mill_paper validation test_clumped_mill_paper.cpp)
 ribbonmill_test(test_sieve unit test_sieve.cpp)
+ribbonmill_test(test_fragment_shape unit test_fragment_shape.cpp)
 ribbonmill_test(test_residence_time unit test_residence_time.cpp)
 ribbonmill_test(test_pipeline unit test_pipeline.cpp)
 target_compile_definitions(test_pipeline PRIVATE RIBBONMILL_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
@@ -48,3 +50,19 @@ ribbonmill_test(test_bend_test validation test_bend_test.cpp)
 add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh
   $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR} ${RIBBONMILL_PYTHON})
 set_tests_properties(cli PROPERTIES LABELS unit TIMEOUT 300)
+ribbonmill_test(test_shear_events unit test_shear_events.cpp)
+target_compile_definitions(test_shear_events PRIVATE RIBBONMILL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+ribbonmill_test(test_fines_fit unit test_fines_fit.cpp)
+target_compile_definitions(test_fines_fit PRIVATE FIT_FINES_EXE="$<TARGET_FILE:fit_fines>")
+add_dependencies(test_fines_fit fit_fines)
+ribbonmill_test(test_paper_reference unit test_paper_reference.cpp)
+ribbonmill_test(test_contact_probe unit test_contact_probe.cpp)
+ribbonmill_test(test_materials unit test_materials.cpp)
+# Runs that never lie: exit codes, the output-folder rule, run ids, size limit, misses, Ctrl-C.
+add_test(NAME runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_runs.sh
+  $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
+set_tests_properties(runs PROPERTIES LABELS unit TIMEOUT 120)
+# campaign: unique runs, --out errors, signals and reaping, plan -> GNU parallel -> collect.
+add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.sh
+  $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
+set_tests_properties(campaign PROPERTIES LABELS unit TIMEOUT 180)

@@ -31,6 +31,10 @@ namespace rm {
 
 class ParamSet;
 
+// Tags of the test rig (physics_world.hpp); the ribbon's spheres carry kBondedSphereTag.
+inline constexpr BodyTag kSupportTag = 1;  // index 0 at -x, 1 at +x
+inline constexpr BodyTag kBladeTag = 2;
+
 struct BendSupportSpec {
   double span = 25e-3;   // m, centre-to-centre distance of the support cylinders (paper 2.3)
   double radius = 1e-3;  // m. Not stated in the paper; a 2 mm rod, as in the shared notes.
@@ -55,16 +59,16 @@ struct BendTestSpec {
   BondSpec bond;
   BendSupportSpec support;
   BladeSpec blade;
-  InteractionSpec contact;              // Table 3; supports and blade are steel (ribbon_steel pair)
-  SolverSpec solver{0.0, 10};           // time_step 0: automatic, see autoTimeStep()
-  double time_step_factor = 0.2;        // -, automatic dt = factor * sqrt(m / k_n)
-  double max_displacement = 5e-3;       // m of blade travel after touching: the run ends here
-  double drop_fraction = 0.4;           // -, the run ends once bonds have broken and the force has
-                                        // fallen below this fraction of the peak (the sudden drop)
-  double transient_periods = 2.0;       // -, the first contact's transient: the blade travel during
-                                        // this many first bending periods after touching. Forces
-                                        // there are the impact, not bending: they are reported as
-                                        // the transient and never taken as the peak.
+  InteractionSpec contact;         // Table 3; supports and blade are steel (the ribbon-steel pair)
+  SolverSpec solver{0.0, 10};      // time_step 0: automatic, see autoTimeStep()
+  double time_step_factor = 0.2;   // -, automatic dt = factor * sqrt(m / k_n)
+  double max_displacement = 5e-3;  // m of blade travel after touching: the run ends here
+  double drop_fraction = 0.4;      // -, the run ends once bonds have broken and the force has
+                                   // fallen below this fraction of the peak (the sudden drop)
+  double transient_periods = 2.0;  // -, the first contact's transient: the blade travel during
+                                   // this many first bending periods after touching. Forces
+                                   // there are the impact, not bending: they are reported as
+                                   // the transient and never taken as the peak.
   double max_transient_fraction = 0.5;  // -, a run whose transient exceeds this fraction of
                                         // the bending peak, or breaks a bond, is not
                                         // quasi-static: its summary says so

@@ -165,9 +165,9 @@ btRigidBody* PhysicsWorld::add(btCollisionShape* shape, double mass, const btVec
   // Sleeping thresholds are absolute speeds (0.8 m/s default): a sphere sliding at 0.5 m/s
   // was put to sleep and stopped dead. Nothing in our scenes may sleep.
   body->setActivationState(DISABLE_DEACTIVATION);
-  // A sphere's inertia is isotropic, so its gyroscopic torque w x (I w) is zero: Bullet's
+  // With isotropic inertia (a sphere) the gyroscopic torque w x (I w) is zero: Bullet's
   // implicit gyroscopic update (on by default) only costs time there.
-  if (info.kind == BodyKind::Sphere) {
+  if (inertia.x() == inertia.y() && inertia.y() == inertia.z()) {
     body->setFlags(body->getFlags() & ~BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
   }
   // Flagged before it enters the world, so the broadphase files it with the static objects
