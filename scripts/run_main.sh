@@ -12,9 +12,10 @@ cd "$(dirname "$0")/.."
 scripts/install_deps.sh
 scripts/build.sh
 out=out/main
-./build/bin/clumped_mill --out "$out/clumped_mill" --quiet --set render.plots=true "$@"
+# --force: the main job owns out/main and replaces its previous outputs.
+./build/bin/clumped_mill --force --out "$out/clumped_mill" --quiet --set render.plots=true "$@"
 ./build/bin/predict --from-paper --impact-summary "$out/clumped_mill/summary.json" \
-  --out "$out/predict"
+  --force --out "$out/predict"
 /usr/bin/python3 render/plot_predict.py "$out/predict"
 cat <<'TABLE'
 main: where each stage's numbers came from (paper Fig. 3)
