@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/config.hpp"
+#include "core/paper_reference.hpp"
 #include "core/stats.hpp"
 
 namespace rm {
@@ -194,10 +195,8 @@ nlohmann::json calibrationSummaryJson(const CalibrationSpec& c, const Calibratio
                        {"sd_N", sampleSd(p)},
                        {"peaks_N", p}};
   }
-  j["paper_table5"] =
-      c.bend.formula == Formula::A
-          ? nlohmann::json{{"mean_N", 2.85}, {"min_N", 1.73}, {"max_N", 3.99}, {"sd_N", 0.69}}
-          : nlohmann::json{{"mean_N", 1.13}, {"min_N", 0.62}, {"max_N", 1.50}, {"sd_N", 0.25}};
+  const PaperBreakageForces& t5 = paperBreakageForces(formulaName(c.bend.formula));
+  j["paper_table5"] = {{"mean_N", t5.mean}, {"min_N", t5.min}, {"max_N", t5.max}, {"sd_N", t5.sd}};
   return j;
 }
 

@@ -8,6 +8,7 @@
 #include "clumped_mill/clumped_mill_run.hpp"
 #include "clumped_mill_snapshot.hpp"
 #include "core/config.hpp"
+#include "core/paper_reference.hpp"
 #include "core/stats.hpp"
 #include "run/exit_codes.hpp"
 #include "run/run_io.hpp"
@@ -79,7 +80,10 @@ int main(int argc, char** argv) {
     } else {
       std::printf("  no ribbon hit anything: no split, no speeds\n");
     }
-    std::printf("  paper (average of its 8 cases): top 30 %%, top speed 2.54 m/s, bottom ~4 m/s\n");
+    const rm::PaperFirstImpacts& paper = rm::paperFirstImpacts();
+    std::printf(
+        "  paper (average of its 8 cases): top %.0f %%, top speed %.2f m/s, bottom ~%.0f m/s\n",
+        100 * paper.top_fraction, paper.mean_top_speed, paper.mean_bottom_speed);
     std::printf("  wall %.1f s, %.3g sphere-steps/s; outputs in %s\n", r.wall_seconds,
                 summary["sphere_steps_per_s"].get<double>(), outDir.c_str());
     for (const auto& note : observers.finish()) std::printf("  %s\n", note.c_str());

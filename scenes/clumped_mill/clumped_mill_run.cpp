@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "clumped_mill/kinematic_first_impact.hpp"
+#include "core/paper_reference.hpp"
 #include "core/stats.hpp"
 #include "run/run_io.hpp"
 
@@ -147,10 +148,11 @@ nlohmann::json clumpedMillSummaryJson(const ClumpedMillSpec& spec, const Clumped
   j["first_partner_counts"] = {
       {"bar", s.n_bar}, {"trough", s.n_trough}, {"wall", s.n_wall}, {"ribbon", s.n_ribbon}};
   j["bar_speed_m_s"] = spec.mill.barSpeed();
-  j["paper_average_over_8_cases"] = {{"top_fraction", 0.30},
-                                     {"mean_top_speed_m_s", 2.54},
-                                     {"mean_bottom_speed_m_s", 4.0},
-                                     {"source", "Figs 9-10 and section 3.1"}};
+  const PaperFirstImpacts& paper = paperFirstImpacts();
+  j["paper_average_over_8_cases"] = {{"top_fraction", paper.top_fraction},
+                                     {"mean_top_speed_m_s", paper.mean_top_speed},
+                                     {"mean_bottom_speed_m_s", paper.mean_bottom_speed},
+                                     {"source", "section 3.1 (data/paper)"}};
   return j;
 }
 

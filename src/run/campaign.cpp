@@ -13,6 +13,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/paper_reference.hpp"
 #include "core/stats.hpp"
 
 namespace rm {
@@ -527,16 +528,22 @@ ClumpedCampaignTable clumpedMillCampaignTable(const std::vector<CampaignRun>& ru
       }
     }
     if (nCases > 0) {
+      const PaperFirstImpacts& paper = paperFirstImpacts();
       const double top = sumTop / nCases, se = std::sqrt(sumVar) / nCases;
       csv << "\"" << variant << "\",average of " << nCases << " independent cases,,,,"
           << num(top, true, "%.4f") << "," << num(se, true, "%.4f") << ",,,"
           << num(sumTopSpeed / nTopCases, nTopCases > 0, "%.4f") << ","
-          << num(sumBottomSpeed / nBottomCases, nBottomCases > 0, "%.4f") << ",,0.30,2.54,4.0\n";
+          << num(sumBottomSpeed / nBottomCases, nBottomCases > 0, "%.4f") << ",,"
+          << num(paper.top_fraction, true, "%.2f") << "," << num(paper.mean_top_speed, true, "%.2f")
+          << "," << num(paper.mean_bottom_speed, true, "%.1f") << "\n";
       md << "| " << shown << " | **average of " << nCases << " independent cases** | | | **"
          << num(100 * top, true, "%.1f") << " ± " << num(100 * se, true, "%.1f") << "** (± SE) | **"
          << (nTopCases ? num(sumTopSpeed / nTopCases, true, "%.3f") : "–") << "** | **"
          << (nBottomCases ? num(sumBottomSpeed / nBottomCases, true, "%.3f") : "–") << "** |\n"
-         << "| | *paper (average of its 8 cases)* | | 8 × 50 | *≈ 30* | *2.54* | *≈ 4* |\n";
+         << "| | *paper (average of its 8 cases)* | | 8 × 50 | *≈ "
+         << num(100 * paper.top_fraction, true, "%.0f") << "* | *"
+         << num(paper.mean_top_speed, true, "%.2f") << "* | *≈ "
+         << num(paper.mean_bottom_speed, true, "%.0f") << "* |\n";
     }
     if (nSame > 0) {
       notes.push_back(shown + ": " + std::to_string(nSame) +
