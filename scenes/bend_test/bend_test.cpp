@@ -327,8 +327,10 @@ BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& optio
   r.broken = scene.ribbon().bonds().broken();
   const double window = spec.transientTravel();
   for (const ForceSample& s : r.samples) {
+    if (s.bonds_broken > 0 && r.first_break_displacement < 0) {
+      r.first_break_displacement = s.displacement;
+    }
     if (s.displacement < window) {
-      r.contact_transient = std::max(r.contact_transient, s.force);
       if (s.bonds_broken > 0) r.quasi_static = false;
       continue;
     }
@@ -336,18 +338,22 @@ BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& optio
       r.peak_force = s.force;
       r.displacement_at_peak = s.displacement;
     }
-    if (s.bonds_broken > 0 && r.first_break_displacement < 0) {
-      r.first_break_displacement = s.displacement;
-    }
+  }
+  r.elastic_slope = elasticSlope(r.samples, r.peak_force, 0.1, 0.5);
+  // The transient: how far the force rises above the elastic line within the window (at a
+  // quasi-static speed the force there is the elastic rise itself, and this is ~0).
+  for (const ForceSample& s : r.samples) {
+    if (s.displacement >= window) break;
+    const double excess = s.force - r.elastic_slope * std::max(0.0, s.displacement);
+    r.contact_transient = std::max(r.contact_transient, excess);
   }
   if (r.contact_transient > spec.max_transient_fraction * r.peak_force) r.quasi_static = false;
   if (!r.quasi_static && r.status == BendStatus::Finished) {
     r.message += "; not quasi-static: the first contact's transient (" +
                  std::to_string(r.contact_transient) +
-                 " N) exceeds run.max_transient_fraction of the peak or broke bonds (lower "
-                 "blade.speed)";
+                 " N above the elastic line) exceeds run.max_transient_fraction of the peak or "
+                 "broke bonds (lower blade.speed)";
   }
-  r.elastic_slope = elasticSlope(r.samples, r.peak_force, 0.1, 0.5);
   r.bonds_total = scene.ribbon().bonds().size();
   r.fragments = scene.ribbon().fragmentCount();
   r.spheres = scene.ribbon().sphereCount();

@@ -174,7 +174,8 @@ struct BendTestResult {
   std::vector<ForceSample> samples;
   std::vector<BrokenBond> broken;
   double peak_force = 0;            // N, after the transient window
-  double contact_transient = 0;     // N, largest force within the transient window
+  double contact_transient = 0;     // N, largest excess of the force over the elastic line
+                                    // (elastic_slope * displacement) within the transient window
   bool quasi_static = true;         // transient under max_transient_fraction of the peak, and no
                                     // bond broken within the window
   double displacement_at_peak = 0;  // m
