@@ -12,6 +12,7 @@ add_library(ribbonmill STATIC
   core/stats.cpp
   run/campaign.cpp
   run/run_io.cpp
+  run/run_record.cpp
   run/scene_cli.cpp
   engine/body_state.cpp
   engine/bond.cpp
@@ -26,6 +27,7 @@ add_library(ribbonmill STATIC
   engine/physics_world.cpp
   engine/prescribed_motion.cpp
   engine/trough_shape.cpp
+  engine/world_health.cpp
   pipeline/fines_fit.cpp
   pipeline/fines_model.cpp
   pipeline/fragment_shape.cpp

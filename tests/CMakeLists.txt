@@ -66,3 +66,4 @@ set_tests_properties(runs PROPERTIES LABELS unit TIMEOUT 120)
 add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.sh
   $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
 set_tests_properties(campaign PROPERTIES LABELS unit TIMEOUT 180)
+ribbonmill_test(test_world_health unit test_world_health.cpp)

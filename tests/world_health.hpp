@@ -1,37 +1,25 @@
-// Test fixture helpers: fail on NaN or escaped bodies.
+// Test fixture helper: fail on NaN or escaped bodies, through the engine's own health check.
 #pragma once
-
-#include <cmath>
-#include <string>
 
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
 #include "engine/physics_world.hpp"
+#include "engine/world_health.hpp"
 
 namespace rm::testing {
 
 // Every dynamic body of the world has a finite state and lies inside the box [lo, hi].
 inline ::testing::AssertionResult worldHealthy(const PhysicsWorld& world, const btVector3& lo,
                                                const btVector3& hi) {
-  const auto& objects = world.bullet().getCollisionObjectArray();
-  for (int i = 0; i < objects.size(); ++i) {
-    const btRigidBody* body = btRigidBody::upcast(objects[i]);
-    if (body == nullptr || body->isStaticOrKinematicObject()) continue;
-    const btVector3 p = body->getCenterOfMassPosition();
-    const btVector3 v = body->getLinearVelocity();
-    const btVector3 w = body->getAngularVelocity();
-    for (int k = 0; k < 3; ++k) {
-      if (!std::isfinite(p[k]) || !std::isfinite(v[k]) || !std::isfinite(w[k])) {
-        return ::testing::AssertionFailure() << "body " << i << " has a non-finite state";
-      }
-      if (p[k] < lo[k] || p[k] > hi[k]) {
-        return ::testing::AssertionFailure() << "body " << i << " escaped: (" << p.x() << ", "
-                                             << p.y() << ", " << p.z() << ") m outside the box";
-      }
-    }
-  }
-  return ::testing::AssertionSuccess();
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(lo.x(), lo.y(), lo.z()),
+                                Eigen::Vector3d(hi.x(), hi.y(), hi.z()));
+  const auto fault = findUnhealthyBody(world, box);
+  if (!fault) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << "body (tag " << fault->tag << ", index " << fault->index << ") "
+         << (fault->finite ? "escaped" : "has a non-finite state") << " at (" << fault->position.x()
+         << ", " << fault->position.y() << ", " << fault->position.z() << ") m";
 }
 
 }  // namespace rm::testing

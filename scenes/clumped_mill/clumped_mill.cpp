@@ -8,6 +8,7 @@
 
 #include "core/config.hpp"
 #include "core/stats.hpp"
+#include "engine/world_health.hpp"
 
 namespace rm {
 
@@ -169,26 +170,22 @@ void ClumpedMillScene::retireRibbons() {
 }
 
 void ClumpedMillScene::checkHealth() {
+  // Inside the mill: within the end walls and side walls (plus the escape margin), above the
+  // trough bottom, and below 0.5 m over the top of the inlet chute (2R).
   const double R = spec_.mill.troughRadius();
   const double halfL = 0.5 * spec_.mill.length();
   const double m = spec_.escape_margin;
-  for (const auto& l : live_) {
-    const btVector3 p = l.body->getCenterOfMassPosition();
-    const btVector3 v = l.body->getLinearVelocity();
-    const bool finite = std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()) &&
-                        std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
-    const bool inside = std::abs(p.x()) < halfL + m && std::abs(p.y()) < R + m && p.z() > -R - m &&
-                        p.z() < 2.0 * R + 0.5;
-    if (!finite || !inside) {
-      std::ostringstream msg;
-      msg << "ribbon " << l.id << (finite ? " escaped the mill" : " has a non-finite state")
-          << " at t = " << time_ << " s, centre (" << p.x() << ", " << p.y() << ", " << p.z()
-          << ") m";
-      status_ = RunStatus::Unstable;
-      statusMessage_ = msg.str();
-      return;
-    }
-  }
+  const Eigen::AlignedBox3d inside(Eigen::Vector3d(-halfL - m, -R - m, -R - m),
+                                   Eigen::Vector3d(halfL + m, R + m, 2.0 * R + 0.5));
+  const auto fault = findUnhealthyBody(*world_, inside);
+  if (!fault) return;
+  std::ostringstream msg;
+  msg << "ribbon " << fault->index
+      << (fault->finite ? " escaped the mill" : " has a non-finite state") << " at t = " << time_
+      << " s, centre (" << fault->position.x() << ", " << fault->position.y() << ", "
+      << fault->position.z() << ") m";
+  status_ = RunStatus::Unstable;
+  statusMessage_ = msg.str();
 }
 
 bool ClumpedMillScene::skipIdleTime() {

@@ -19,6 +19,7 @@
 #include "engine/materials.hpp"
 #include "engine/mill.hpp"
 #include "engine/physics_world.hpp"
+#include "run/run_record.hpp"
 
 namespace rm {
 
@@ -57,8 +58,6 @@ struct ClumpedMillSummary {
 };
 
 ClumpedMillSummary summarize(const std::vector<FirstImpact>& impacts);
-
-enum class RunStatus { Running, Finished, Unstable };
 
 class ClumpedMillScene {
  public:

@@ -95,20 +95,8 @@ int main(int argc, char** argv) {
         std::cerr << "clumped_mill: the plot script failed (results are written)\n";
       }
     }
-    if (r.status == rm::RunStatus::Unstable) {
-      std::cerr << "clumped_mill: UNSTABLE: " << r.message << "\n";
-      return rm::exit_code::kUnstable;
-    }
-    if (r.status == rm::RunStatus::Running) {
-      std::cerr << "clumped_mill: interrupted; partial results written\n";
-      return rm::exit_code::kInterrupted;
-    }
-    if (s.n_missed > 0) {
-      std::cerr << "clumped_mill: WARNING: " << rm::missesMessage(s)
-                << " (status finished_with_misses)\n";
-      return rm::exit_code::kIncomplete;
-    }
-    return rm::exit_code::kOk;
+    return rm::runExitCode("clumped_mill", r, r.status == rm::RunStatus::Finished && s.n_missed > 0,
+                           rm::missesMessage(s) + " (status finished_with_misses)");
   };
   return rm::runSceneMain(argc, argv, cmd);
 }

@@ -2,29 +2,20 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <ctime>
 #include <sstream>
 
 #include "clumped_mill/kinematic_first_impact.hpp"
 #include "core/paper_reference.hpp"
 #include "core/stats.hpp"
 #include "run/run_io.hpp"
+#include "run/run_loop.hpp"
 
 namespace rm {
 
-const char* statusName(RunStatus s) {
-  switch (s) {
-    case RunStatus::Running:
-      return "interrupted";
-    case RunStatus::Finished:
-      return "finished";
-    case RunStatus::Unstable:
-      return "unstable";
-  }
-  return "?";
-}
-
 namespace {
 ClumpedMillResult runKinematic(const ClumpedMillSpec& spec, const RunOptions& options) {
+  const std::clock_t cpu0 = std::clock();
   KinematicOptions ko;
   ko.follow_time = spec.follow_time;
   const auto releases = planReleases(spec.feeder, spec.mill, spec.ribbon, spec.seed);
@@ -46,7 +37,9 @@ ClumpedMillResult runKinematic(const ClumpedMillSpec& spec, const RunOptions& op
   r.summary = summarize(r.impacts);
   for (const auto& i : r.impacts) r.simulated_time = std::max(r.simulated_time, i.time);
   r.wall_seconds = progress.wallSeconds();
-  progress.finish(r.simulated_time, std::string(statusName(r.status)));
+  r.cpu_seconds = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  r.seed = spec.seed;
+  progress.finish(r.simulated_time, runStatusName(r.status));
   return r;
 }
 }  // namespace
@@ -54,33 +47,25 @@ ClumpedMillResult runKinematic(const ClumpedMillSpec& spec, const RunOptions& op
 ClumpedMillResult runClumpedMill(const ClumpedMillSpec& spec, const RunOptions& options) {
   if (spec.mode == ImpactMode::Kinematic) return runKinematic(spec, options);
   ClumpedMillScene scene(spec);
-  Progress progress("clumped_mill", scene.endTime(), options.progress);
-  if (options.observer) options.observer(scene);
-  while (!scene.done()) {
-    if (options.stopOnInterrupt && interruptRequested()) break;
-    scene.skipIdleTime();
-    scene.step();
-    if (options.observer) options.observer(scene);
-    if ((scene.steps() & 255) == 0) {
-      int hit = 0;
-      for (const auto& r : scene.impacts()) hit += r.hit ? 1 : 0;
-      progress.update(scene.time(), std::to_string(hit) + "/" +
-                                        std::to_string(spec.feeder.ribbon_count) +
-                                        " first impacts, " + std::to_string(scene.liveRibbons()) +
-                                        " ribbons in the mill");
-    }
-  }
+  RunLoop<ClumpedMillScene> loop;
+  loop.label = "clumped_mill";
+  loop.end_time = scene.endTime();
+  loop.progress = options.progress;
+  loop.stop_on_interrupt = options.stopOnInterrupt;
+  loop.before_step = [](ClumpedMillScene& s) { s.skipIdleTime(); };
+  if (options.observer) loop.observer = options.observer;
+  loop.progress_text = [&spec](const ClumpedMillScene& s) {
+    int hit = 0;
+    for (const auto& r : s.impacts()) hit += r.hit ? 1 : 0;
+    return std::to_string(hit) + "/" + std::to_string(spec.feeder.ribbon_count) +
+           " first impacts, " + std::to_string(s.liveRibbons()) + " ribbons in the mill";
+  };
   ClumpedMillResult r;
-  r.status = scene.status();
-  r.message = scene.statusMessage();
-  if (r.status == RunStatus::Running) r.message = "interrupted by a signal";
+  static_cast<RunRecord&>(r) = loop.run(scene);
+  r.seed = spec.seed;
+  r.time_step = spec.solver.time_step;
   r.impacts = scene.impacts();
   r.summary = summarize(r.impacts);
-  r.simulated_time = scene.time();
-  r.wall_seconds = progress.wallSeconds();
-  r.steps = scene.steps();
-  r.sphere_steps = scene.sphereSteps();
-  progress.finish(scene.time(), std::string(statusName(r.status)));
   return r;
 }
 
@@ -112,22 +97,11 @@ nlohmann::json clumpedMillSummaryJson(const ClumpedMillSpec& spec, const Clumped
   nlohmann::json j;
   j["scene"] = "clumped_mill";
   const bool misses = r.status == RunStatus::Finished && s.n_missed > 0;
-  j["status"] = misses ? "finished_with_misses" : statusName(r.status);
-  if (misses) {
-    j["status_message"] = missesMessage(s);
-  } else if (!r.message.empty()) {
-    j["status_message"] = r.message;
-  }
+  writeRunRecord(j, r, misses ? "finished_with_misses" : "");
+  if (misses) j["status_message"] = missesMessage(s);
   j["mode"] = spec.mode == ImpactMode::Kept          ? "kept"
               : spec.mode == ImpactMode::FirstImpact ? "first_impact"
                                                      : "kinematic";
-  j["seed"] = spec.seed;
-  j["time_step_s"] = spec.solver.time_step;
-  j["steps"] = r.steps;
-  j["simulated_time_s"] = r.simulated_time;
-  j["wall_s"] = r.wall_seconds;
-  j["sphere_steps"] = r.sphere_steps;
-  j["sphere_steps_per_s"] = r.wall_seconds > 0 ? r.sphere_steps / r.wall_seconds : 0.0;
   j["n_released"] = s.n_released;
   j["n_hit"] = s.n_hit;
   j["n_missed"] = s.n_missed;

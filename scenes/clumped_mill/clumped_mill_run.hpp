@@ -19,15 +19,10 @@ struct RunOptions {
   std::function<void(const ClumpedMillScene&)> observer;
 };
 
-struct ClumpedMillResult {
-  RunStatus status = RunStatus::Running;  // Running here means interrupted
-  std::string message;
+// The run's record (status, cost; run/run_record.hpp) and the scene's results.
+struct ClumpedMillResult : RunRecord {
   std::vector<FirstImpact> impacts;
   ClumpedMillSummary summary;
-  double simulated_time = 0;  // s
-  double wall_seconds = 0;    // s
-  long long steps = 0;
-  long long sphere_steps = 0;
 };
 
 // Runs the scene until it finishes, goes unstable or is interrupted.
@@ -35,7 +30,6 @@ ClumpedMillResult runClumpedMill(const ClumpedMillSpec& spec, const RunOptions& 
 
 std::string impactsCsv(const std::vector<FirstImpact>& impacts);
 nlohmann::json clumpedMillSummaryJson(const ClumpedMillSpec& spec, const ClumpedMillResult& r);
-const char* statusName(RunStatus s);
 // Says how many ribbons missed (no contact within run.follow_time) and what that means.
 std::string missesMessage(const ClumpedMillSummary& s);
 
