@@ -43,7 +43,7 @@ BendTestResult run(const BendTestSpec& s) {
   o.progress = false;
   o.stopOnInterrupt = false;
   BendTestResult r = runBendTest(s, o);
-  EXPECT_EQ(r.status, BendStatus::Finished) << r.message;
+  EXPECT_EQ(r.status, RunStatus::Finished) << r.message;
   return r;
 }
 
@@ -52,9 +52,9 @@ BendTestResult run(const BendTestSpec& s) {
 // supports fall between two sphere centres (at 11.7 and 13.5 mm for A) and only the inner
 // sphere touches; a frictionless reaction passes through that sphere's centre, so L is
 // measured as twice the impulse-weighted mean |x| of the touching spheres' centres (23.4 mm
-// for A, not the 25 mm between the support axes). 15 % as the issue states; the load is
-// shared by the two spheres at +-0.9 mm (-1 % on the deflection) and the shear springs add
-// +1 %.
+// for A, not the 25 mm between the support axes). 15 %: the load is shared by the two spheres
+// at +-0.9 mm (-1 % on the deflection), the shear springs add +1 %, and by half the peak the
+// curve has softened with deflection by up to about 9 % (notes/bonds-and-bend-test.md).
 TEST(BendTest, ElasticSlopeMatchesEulerBernoulli) {
   BendTestSpec s = strip(Formula::A, 3);
   s.contact.pair(Material::Ribbon, Material::Steel).sliding_friction = 0;
@@ -90,7 +90,8 @@ TEST(BendTest, PeakForceFormulaA) {
       one.peak_force, three.peak_force / 3, whole, fullRows(Formula::A));
 }
 
-// Halving the blade speed or the time step changes the peak by less than 5 % (issue 3).
+// Halving the blade speed or the time step changes the peak by less than 5 % (a quasi-static
+// test: the peak must not depend on how fast or how finely it is run).
 TEST(BendTest, SpeedAndTimeStepIndependence) {
   const BendTestSpec base = strip(Formula::A, 1);
   const double p0 = run(base).peak_force;
@@ -128,7 +129,8 @@ TEST(BendTest, FastBladeTransientIsNotTakenForThePeak) {
 // beam statics (ElasticSlopeMatchesEulerBernoulli, and the clamped chain unit test), so its
 // breakage force is the beam estimate n_w sigma pi R_b^3 / L with L the effective span
 // (24.3 mm for B: the supports touch the spheres at 12.15 mm): 1.54 N for the whole ribbon.
-// 15 %, the tolerance the issue allows the paper comparison.
+// 15 %: large deflection lowers the peak by about 10 % below small-deflection beam statics
+// (notes/bond-kernel.md).
 TEST(BendTest, PeakForceFormulaBFollowsBeamEstimate) {
   const BendTestSpec s = strip(Formula::B, 1);
   const BendTestResult r = run(s);

@@ -1,6 +1,7 @@
 // Bonds on one, two and ten spheres against the beam-bond formulas and the exact statics of
 // the discrete chain, at several time steps, for both bond backends (the kernel and the
 // constraint bonds it replaces).
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -383,9 +384,30 @@ TEST_P(BondBreakage, SameSeedSameResult) {
   EXPECT_EQ(p1.x(), p2.x());
   EXPECT_EQ(p1.y(), p2.y());
   EXPECT_EQ(p1.z(), p2.z());
-  double mean = 0;
-  for (double v : s1) mean += v / s1.size();
-  EXPECT_GT(mean, 0);
+}
+
+// The strength draws follow their distribution: 2000 bonds with a 25 % coefficient of
+// variation have a mean within 3 standard errors (0.25 / sqrt(2000) = 0.56 %) of the nominal
+// strength, an sd within 5 % of 25 % (sampling 1.6 % sd, truncation at +-3 sd -1.1 %), and none
+// under the 5 % floor; all three strengths of a bond scale together.
+TEST(BondStrengths, DrawsFollowTheirDistribution) {
+  BondSpec spec = formulaABond(BondBackend::Kernel);
+  spec.tensile_strength = spec.shear_strength = spec.compressive_strength = 2.9e6;
+  spec.strength_cov = 0.25;
+  Chain c(2001, false, 2e-6, spec, 5);
+  const int n = c.bonds->size();
+  double mean = 0, var = 0, lowest = 1e300;
+  for (int i = 0; i < n; ++i) {
+    const BondStrength& b = c.bonds->strength(i);
+    EXPECT_EQ(b.shear, b.tensile);
+    EXPECT_EQ(b.compressive, b.tensile);
+    mean += b.tensile / n;
+    lowest = std::min(lowest, b.tensile);
+  }
+  for (int i = 0; i < n; ++i) var += std::pow(c.bonds->strength(i).tensile - mean, 2) / (n - 1);
+  EXPECT_NEAR(mean, 2.9e6, 3 * 0.25 * 2.9e6 / std::sqrt(n));
+  EXPECT_NEAR(std::sqrt(var) / mean, 0.25, 0.05 * 0.25);
+  EXPECT_GE(lowest, 0.05 * 2.9e6);
 }
 
 TEST_P(BondBreakage, FragmentsAreComponentsOverLiveBonds) {

@@ -63,6 +63,9 @@ TEST(ContactProbe, RestingSpheresWeighOnTheirPlates) {
     EXPECT_NEAR(probe.reading(1).force.z(), -w, 1e-9 * w) << dt;
     EXPECT_NEAR(probe.reading(1).force.x(), 0, 1e-9 * w) << dt;
     EXPECT_EQ(probe.total().contacts, 3);
+    // Plate 0 carries two equal weights at x = -12 and -8 mm: their centre is at -10 mm.
+    EXPECT_NEAR(probe.reading(0).partner_centre.x(), -0.010, 1e-9);
+    EXPECT_NEAR(probe.reading(0).partner_centre.y(), 0.001, 1e-9);
     // Probing the other way round: the spheres feel the plates' support.
     ContactProbe spheres(kSphere, {kPlate, kOther}, 1);
     spheres.measure(rig.world);

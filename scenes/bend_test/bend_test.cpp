@@ -12,7 +12,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/config.hpp"
+#include "core/paper_reference.hpp"
+#include "engine/world_health.hpp"
 #include "run/run_io.hpp"
+#include "run/run_loop.hpp"
 
 namespace rm {
 
@@ -78,18 +81,6 @@ void BendTestSpec::registerParams(ParamSet& p) {
   p.real("run.frame_interval", &frame_interval, "m",
          "blade travel per side-view frame (0: no frames)", 0.0, 0.05);
   p.seed("run.seed", &seed, "seed of the bond strength draws");
-}
-
-const char* bendStatusName(BendStatus s) {
-  switch (s) {
-    case BendStatus::Running:
-      return "interrupted";
-    case BendStatus::Finished:
-      return "finished";
-    case BendStatus::Unstable:
-      return "unstable";
-  }
-  return "?";
 }
 
 BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
@@ -184,39 +175,21 @@ void BendTestScene::moveBlade() {
 }
 
 void BendTestScene::measureContacts() {
-  // Contact impulses of this step / dt. In a manifold, m_normalWorldOnB points from body 1 to
-  // body 0, and the normal and friction impulses are those applied to body 0.
-  bladeForce_ = supportForce_ = 0;
-  btDispatcher* dispatcher = world_->bullet().getDispatcher();
+  // Contact forces of this step (impulse / dt, engine/contact_probe.hpp), on the blade from
+  // the ribbon and on each support.
+  bladeProbe_.measure(*world_);
+  supportProbe_.measure(*world_);
+  bladeForce_ = bladeProbe_.reading(0).force.z();
+  supportForce_ = 0;
   const bool intact = ribbon_->bonds().broken().empty();
-  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
-    const btPersistentManifold* man = dispatcher->getManifoldByIndexInternal(m);
-    const btCollisionObject* b0 = man->getBody0();
-    const btCollisionObject* b1 = man->getBody1();
-    const bool blade = b0 == blade_ || b1 == blade_;
-    const bool support =
-        b0 == supports_[0] || b1 == supports_[0] || b0 == supports_[1] || b1 == supports_[1];
-    if (!blade && !support) continue;
-    const bool steelIs0 = b0 == blade_ || b0 == supports_[0] || b0 == supports_[1];
-    const btCollisionObject* sphere = steelIs0 ? b1 : b0;
-    for (int p = 0; p < man->getNumContacts(); ++p) {
-      const btManifoldPoint& pt = man->getContactPoint(p);
-      btVector3 impulseOn0 = pt.m_normalWorldOnB * pt.m_appliedImpulse +
-                             pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
-                             pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
-      const btVector3 onSteel = steelIs0 ? impulseOn0 : -impulseOn0;
-      if (blade) {
-        bladeForce_ += onSteel.z() / dt_;
-      } else {
-        supportForce_ += -onSteel.z() / dt_;  // on the ribbon
-        if (intact && pt.m_appliedImpulse > 0) {
-          // The frictionless reaction's line passes through the sphere centre, so on the
-          // ribbon's mid-plane it acts at the centre's x.
-          spanWeight_ += pt.m_appliedImpulse;
-          spanMoment_ +=
-              pt.m_appliedImpulse * std::fabs(sphere->getWorldTransform().getOrigin().x());
-        }
-      }
+  for (int k = 0; k < 2; ++k) {
+    const ContactReading& c = supportProbe_.reading(k);
+    supportForce_ += -c.force.z();  // on the ribbon
+    if (intact && c.normal_force > 0) {
+      // A frictionless reaction's line passes through the sphere centre, so on the ribbon's
+      // mid-plane it acts at the centre's x: the span between the reactions.
+      spanWeight_ += c.normal_force;
+      spanMoment_ += c.normal_force * std::fabs(c.partner_centre.x());
     }
   }
 }
@@ -246,29 +219,24 @@ void BendTestScene::sample() {
 void BendTestScene::checkEnd() {
   const ForceSample& s = samples_.back();
   if (s.bonds_broken > 0 && peak_ > 0 && s.force < spec_.drop_fraction * peak_) {
-    status_ = BendStatus::Finished;
+    status_ = RunStatus::Finished;
     statusMessage_ = "force dropped after breakage";
   } else if (s.displacement > spec_.max_displacement) {
-    status_ = BendStatus::Finished;
+    status_ = RunStatus::Finished;
     statusMessage_ = "reached run.max_displacement";
   }
 }
 
 void BendTestScene::checkHealth() {
-  for (int i = 0; i < ribbon_->sphereCount(); ++i) {
-    const btRigidBody* b = ribbon_->sphere(i);
-    const btVector3 p = b->getCenterOfMassPosition();
-    const btVector3 v = b->getLinearVelocity();
-    bool ok = true;
-    for (int k = 0; k < 3; ++k) ok = ok && std::isfinite(p[k]) && std::isfinite(v[k]);
-    ok = ok && std::fabs(p.x()) < 0.2 && std::fabs(p.y()) < 0.2 && p.z() > -0.2 && p.z() < 0.2;
-    if (!ok) {
-      status_ = BendStatus::Unstable;
-      statusMessage_ = "sphere " + std::to_string(i) +
-                       " has a non-finite state or left the test (time step too large?)";
-      return;
-    }
-  }
+  // Every sphere stays within 0.2 m of the rig (the ribbon is 50 mm long): farther, or a
+  // non-finite state, means the step was too large for the bonds.
+  const Eigen::AlignedBox3d rig(Eigen::Vector3d::Constant(-0.2), Eigen::Vector3d::Constant(0.2));
+  const auto fault = findUnhealthyBody(*world_, rig);
+  if (!fault) return;
+  status_ = RunStatus::Unstable;
+  statusMessage_ = "sphere " + std::to_string(fault->index) +
+                   (fault->finite ? " left the test" : " has a non-finite state") +
+                   " (time step too large?)";
 }
 
 void BendTestScene::step() {
@@ -301,28 +269,27 @@ double elasticSlope(const std::vector<ForceSample>& samples, double peak, double
 }
 
 BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& options) {
-  const std::clock_t cpuStart = std::clock();
   BendTestScene scene(spec);
-  const double endTime =
-      (spec.max_displacement + spec.blade.start_gap) / spec.blade.speed;  // at most
-  Progress progress("bend_test", endTime, options.progress);
-  while (!scene.done()) {
-    if (options.stopOnInterrupt && interruptRequested()) break;
-    scene.step();
-    if (options.observer) options.observer(scene);
-    if ((scene.steps() & 1023) == 0) {
-      char buf[160];
-      const double f = scene.samples().empty() ? 0.0 : scene.samples().back().force;
-      std::snprintf(buf, sizeof buf, "d %.3f mm, F %.3f N (peak %.3f), %d bonds broken",
-                    1e3 * scene.displacement(), f, scene.peakForce(),
-                    static_cast<int>(scene.ribbon().bonds().broken().size()));
-      progress.update(scene.time(), buf);
-    }
-  }
+  RunLoop<BendTestScene> loop;
+  loop.label = "bend_test";
+  loop.end_time = (spec.max_displacement + spec.blade.start_gap) / spec.blade.speed;  // at most
+  loop.progress = options.progress;
+  loop.stop_on_interrupt = options.stopOnInterrupt;
+  loop.progress_every = 1024;
+  if (options.observer) loop.observer = options.observer;
+  loop.progress_text = [](const BendTestScene& s) {
+    char buf[160];
+    const double f = s.samples().empty() ? 0.0 : s.samples().back().force;
+    std::snprintf(buf, sizeof buf, "d %.3f mm, F %.3f N (peak %.3f), %d bonds broken",
+                  1e3 * s.displacement(), f, s.peakForce(),
+                  static_cast<int>(s.ribbon().bonds().broken().size()));
+    return std::string(buf);
+  };
   BendTestResult r;
-  r.status = scene.status();
-  r.message = scene.statusMessage();
-  if (r.status == BendStatus::Running) r.message = "interrupted by a signal";
+  static_cast<RunRecord&>(r) = loop.run(scene);
+  r.seed = spec.seed;
+  r.time_step = scene.dt();
+  r.bond_time_step = spec.timeStep();
   r.samples = scene.samples();
   r.broken = scene.ribbon().bonds().broken();
   const double window = spec.transientTravel();
@@ -348,7 +315,7 @@ BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& optio
     r.contact_transient = std::max(r.contact_transient, excess);
   }
   if (r.contact_transient > spec.max_transient_fraction * r.peak_force) r.quasi_static = false;
-  if (!r.quasi_static && r.status == BendStatus::Finished) {
+  if (!r.quasi_static && r.status == RunStatus::Finished) {
     r.message += "; not quasi-static: the first contact's transient (" +
                  std::to_string(r.contact_transient) +
                  " N above the elastic line) exceeds run.max_transient_fraction of the peak or "
@@ -358,16 +325,6 @@ BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& optio
   r.fragments = scene.ribbon().fragmentCount();
   r.spheres = scene.ribbon().sphereCount();
   r.effective_span = 2 * scene.effectiveHalfSpan();
-  r.time_step = spec.timeStep();
-  r.contact_time_step = scene.dt();
-  r.steps = scene.steps();
-  r.wall_seconds = progress.wallSeconds();
-  r.cpu_seconds = static_cast<double>(std::clock() - cpuStart) / CLOCKS_PER_SEC;
-  r.sphere_steps_per_second =
-      r.wall_seconds > 0 ? static_cast<double>(r.steps) * r.spheres / r.wall_seconds : 0.0;
-  char buf[160];
-  std::snprintf(buf, sizeof buf, "%s, peak %.3f N", bendStatusName(r.status), r.peak_force);
-  progress.finish(scene.time(), buf);
   return r;
 }
 
@@ -385,10 +342,10 @@ double beamEstimatePeak(const BendTestSpec& spec, double span) {
 }
 
 double paperSimulatedPeak(Formula f) {
-  return f == Formula::A ? 2.98 : 1.06;
+  return paperAdoptedBond(formulaName(f)).breakage_force;
 }
 double paperMeasuredMean(Formula f) {
-  return f == Formula::A ? 2.85 : 1.13;
+  return paperBreakageForces(formulaName(f)).mean;
 }
 
 std::string forceCsv(const std::vector<ForceSample>& samples) {
@@ -422,10 +379,8 @@ std::string brokenBondsCsv(const std::vector<BrokenBond>& broken) {
 nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResult& r) {
   nlohmann::json j;
   j["scene"] = "bend_test";
-  j["status"] = bendStatusName(r.status);
-  if (!r.message.empty()) j["status_message"] = r.message;
+  writeRunRecord(j, r);
   j["formula"] = formulaName(spec.formula);
-  j["seed"] = spec.seed;
   j["peak_force_N"] = r.peak_force;
   j["displacement_at_peak_m"] = r.displacement_at_peak;
   j["contact_transient_N"] = r.contact_transient;
@@ -443,16 +398,9 @@ nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResul
   j["spheres"] = r.spheres;
   j["spheres_long"] = spec.ribbon.spheresLong();
   j["spheres_wide"] = spec.ribbon.spheresWide();
-  j["time_step_s"] = r.time_step;
-  j["contact_time_step_s"] = r.contact_time_step;
+  j["bond_time_step_s"] = r.bond_time_step;
   j["bond_backend"] = spec.bond.backend == BondBackend::Kernel ? "kernel" : "constraint";
   j["bond_substeps"] = spec.bond.substeps;
-  j["steps"] = r.steps;
-  j["wall_s"] = r.wall_seconds;
-  j["sphere_steps_per_s"] = r.sphere_steps_per_second;
-  j["cpu_s"] = r.cpu_seconds;
-  j["sphere_steps_per_cpu_s"] =
-      r.cpu_seconds > 0 ? static_cast<double>(r.steps) * r.spheres / r.cpu_seconds : 0.0;
   j["effective_span_m"] = r.effective_span;
   j["reference"] = {
       {"euler_bernoulli_slope_nominal_span_N_per_m", eulerBernoulliSlope(spec, spec.support.span)},
@@ -463,7 +411,7 @@ nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResul
        r.effective_span > 0 ? beamEstimatePeak(spec, r.effective_span) : 0.0},
       {"paper_simulated_peak_N", paperSimulatedPeak(spec.formula)},
       {"paper_measured_mean_N", paperMeasuredMean(spec.formula)},
-      {"source", "SPEC Scene 2; paper Tables 5-7"}};
+      {"source", "paper Tables 5-7 (data/paper)"}};
   return j;
 }
 

@@ -20,9 +20,11 @@
 
 #include "engine/bond.hpp"
 #include "engine/bonded_ribbon.hpp"
+#include "engine/contact_probe.hpp"
 #include "engine/formula.hpp"
 #include "engine/materials.hpp"
 #include "engine/physics_world.hpp"
+#include "run/run_record.hpp"
 
 class btCapsuleShape;
 class btBoxShape;
@@ -107,23 +109,22 @@ struct ForceSample {
   int bonds_broken = 0;      // so far
 };
 
-enum class BendStatus { Running, Finished, Unstable };
-
 class BendTestScene {
  public:
   explicit BendTestScene(const BendTestSpec& spec);
   ~BendTestScene();
 
   // One fixed step: move blade -> Bullet step -> bond breakage -> contact forces -> sample ->
-  // end criteria -> health check.
+  // end criteria -> health check. (The scene interface of run/run_loop.hpp.)
   void step();
-  bool done() const { return status_ != BendStatus::Running; }
-  BendStatus status() const { return status_; }
+  bool done() const { return status_ != RunStatus::Running; }
+  RunStatus status() const { return status_; }
   const std::string& statusMessage() const { return statusMessage_; }
 
   double time() const { return time_; }
   double dt() const { return dt_; }
   long long steps() const { return steps_; }
+  long long sphereSteps() const { return steps_ * ribbon_->sphereCount(); }
   double displacement() const;  // m, blade travel since touching
   const std::vector<ForceSample>& samples() const { return samples_; }
   const BondedRibbon& ribbon() const { return *ribbon_; }
@@ -150,27 +151,28 @@ class BendTestScene {
   std::unique_ptr<BondedRibbon> ribbon_;
   btRigidBody* blade_ = nullptr;
   btRigidBody* supports_[2] = {nullptr, nullptr};
+  ContactProbe bladeProbe_{kBladeTag, {kBondedSphereTag}, 1};
+  ContactProbe supportProbe_{kSupportTag, {kBondedSphereTag}, 2};
   double bladeStartZ_ = 0;  // m, blade face z at t = 0
   double touchTravel_ = 0;  // m, blade travel at which it touches the ribbon (geometry)
   double time_ = 0;
   long long steps_ = 0;
   // This step's contact forces.
   double bladeForce_ = 0, supportForce_ = 0;
-  double spanWeight_ = 0, spanMoment_ = 0;  // accumulated over the test until first break
+  double spanWeight_ = 0, spanMoment_ = 0;  // N, N m: accumulated until the first break
   // Current sample's accumulators.
   double accForce_ = 0, accSupport_ = 0, accDisp_ = 0;
   int accCount_ = 0;
   double nextSampleTravel_ = 0;
   std::vector<ForceSample> samples_;
   double peak_ = 0;
-  BendStatus status_ = BendStatus::Running;
+  RunStatus status_ = RunStatus::Running;
   std::string statusMessage_;
 };
 
-// The result of a whole test and what it is compared with.
-struct BendTestResult {
-  BendStatus status = BendStatus::Running;  // Running: interrupted
-  std::string message;
+// The result of a whole test and what it is compared with; the run's record (status, steps of
+// the world's step, cost) is run/run_record.hpp's.
+struct BendTestResult : RunRecord {
   std::vector<ForceSample> samples;
   std::vector<BrokenBond> broken;
   double peak_force = 0;            // N, after the transient window
@@ -184,13 +186,9 @@ struct BendTestResult {
   int bonds_total = 0;
   int fragments = 0;
   int spheres = 0;
-  double effective_span = 0;     // m
-  double time_step = 0;          // s, bond step
-  double contact_time_step = 0;  // s, world (contact) step: time_step * bond.substeps
-  long long steps = 0;
-  double wall_seconds = 0;
-  double cpu_seconds = 0;              // process CPU time of the run (the machine may be shared)
-  double sphere_steps_per_second = 0;  // per wall second
+  double effective_span = 0;  // m
+  double bond_time_step = 0;  // s, bond step; RunRecord::time_step is the world (contact)
+                              // step, bond_time_step * bond.substeps
 };
 
 struct BendRunOptions {
@@ -206,7 +204,7 @@ BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& optio
 // [lo, hi] * peak, taken before the first broken bond. 0 if fewer than 3 samples qualify.
 double elasticSlope(const std::vector<ForceSample>& samples, double peak, double lo, double hi);
 
-// Closed forms the scene is compared with (SPEC Scene 2).
+// Closed forms the scene is compared with (README, Scene 2).
 // Euler-Bernoulli stiffness of the ribbon as a simply supported beam of span L with a
 // central load: 48 E I_total / L^3, I_total = n_w pi R_b^4 / 4 (one bond row per sphere row).
 double eulerBernoulliSlope(const BendTestSpec& spec, double span);
@@ -220,6 +218,5 @@ double paperMeasuredMean(Formula f);
 std::string forceCsv(const std::vector<ForceSample>& samples);
 std::string brokenBondsCsv(const std::vector<BrokenBond>& broken);
 nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResult& r);
-const char* bendStatusName(BendStatus s);
 
 }  // namespace rm

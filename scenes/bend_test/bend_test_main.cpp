@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
     rm::writeRunSummary(context, summary);
     const auto& ref = summary["reference"];
     std::printf("bend_test: %s (%s), formula %s, %d spheres, %d bonds\n",
-                rm::bendStatusName(r.status), r.message.c_str(),
+                rm::runStatusName(r.status), r.message.c_str(),
                 summary["formula"].get<std::string>().c_str(), r.spheres, r.bonds_total);
     std::printf("  peak %.3f N at %.3f mm; beam estimate %.3f N (span %.1f mm), paper %.2f N\n",
                 r.peak_force, 1e3 * r.displacement_at_peak,
@@ -79,17 +79,9 @@ int main(int argc, char** argv) {
         1e3 * spec.support.span, ref["euler_bernoulli_slope_effective_span_N_per_m"].get<double>(),
         1e3 * r.effective_span);
     std::printf("  %d bonds broken, %d fragments; dt %.3g s, wall %.1f s, %.3g sphere-steps/s\n",
-                static_cast<int>(r.broken.size()), r.fragments, r.time_step, r.wall_seconds,
-                r.sphere_steps_per_second);
-    if (r.status == rm::BendStatus::Unstable) {
-      std::cerr << "bend_test: UNSTABLE: " << r.message << "\n";
-      return rm::exit_code::kUnstable;
-    }
-    if (r.status == rm::BendStatus::Running) {
-      std::cerr << "bend_test: interrupted; partial results written\n";
-      return rm::exit_code::kInterrupted;
-    }
-    return rm::exit_code::kOk;
+                static_cast<int>(r.broken.size()), r.fragments, r.bond_time_step, r.wall_seconds,
+                summary["sphere_steps_per_s"].get<double>());
+    return rm::runExitCode("bend_test", r);
   };
   return rm::runSceneMain(argc, argv, cmd);
 }

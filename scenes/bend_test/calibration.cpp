@@ -67,12 +67,12 @@ CalibrationResult runCalibration(const CalibrationSpec& c, bool progress) {
     for (int t = 0; t < c.max_trials; ++t) {
       const BendTestResult b = runBendTest(trialSpec(c, E, sigma, c.bend.seed), o);
       wall += b.wall_seconds;
-      if (b.status == BendStatus::Running) {  // cut short by a signal: not a trial
+      if (b.status == RunStatus::Running) {  // cut short by a signal: not a trial
         r.interrupted = true;
         r.wall_seconds = wall;
         return r;
       }
-      if (b.status == BendStatus::Unstable) {
+      if (b.status == RunStatus::Unstable) {
         r.unstable = true;
         r.unstable_message = "bend test unstable at E = " + formatReal(E) +
                              " Pa, strength = " + formatReal(sigma) + " Pa: " + b.message;
@@ -109,7 +109,7 @@ CalibrationResult runCalibration(const CalibrationSpec& c, bool progress) {
       const BendTestResult b =
           runBendTest(trialSpec(c, ch.youngs_modulus, ch.strength, c.bend.seed + i), o);
       wall += b.wall_seconds;
-      if (b.status == BendStatus::Running) {
+      if (b.status == RunStatus::Running) {
         r.interrupted = true;
         break;
       }

@@ -87,7 +87,7 @@ void ParamSet::choice(const std::string& key, E* value,
   for (const auto& [name, v] : options) allowed += (allowed.empty() ? "" : " | ") + name;
   Param p;
   p.key = key;
-  p.unit = "-";
+  p.unit = std::string("-");  // not = "-": GCC 12 warns falsely (-Wrestrict) on that
   p.help = help;
   p.allowed = "one of: " + allowed;
   p.quoted = true;

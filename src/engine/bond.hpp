@@ -43,7 +43,7 @@ enum class BondBackend : int { Kernel, Constraint };
 struct BondSpec {
   BondBackend backend = BondBackend::Kernel;  // see above
   double youngs_modulus = 60e6;               // Pa (formula A calibration, paper Table 6)
-  double poisson_ratio = 0.25;                // - (SPEC: bond Poisson ratio 0.25)
+  double poisson_ratio = 0.25;                // - (paper 2.3: bond Poisson ratio 0.25)
   double radius_multiplier = 1.0;             // -, R_b = multiplier * smaller sphere radius
   double tensile_strength = 2.9e6;            // Pa
   double shear_strength = 2.9e6;              // Pa

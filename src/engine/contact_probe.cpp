@@ -50,9 +50,16 @@ void ContactProbe::measure(const PhysicsWorld& world) {
       const btVector3 onProbed = probedIs0 ? on0 : -on0;
       r.force += Eigen::Vector3d(onProbed.x(), onProbed.y(), onProbed.z()) / dt;
       r.normal_force += pt.m_appliedImpulse / dt;
+      const btVector3& c =
+          (probedIs0 ? man->getBody1() : man->getBody0())->getWorldTransform().getOrigin();
+      r.partner_centre += Eigen::Vector3d(c.x(), c.y(), c.z()) * (pt.m_appliedImpulse / dt);
       touching = touching || pt.m_appliedImpulse > 0;
     }
     if (touching) ++r.contacts;
+  }
+  for (ContactReading& r : readings_) {
+    r.partner_centre = r.normal_force > 0 ? Eigen::Vector3d(r.partner_centre / r.normal_force)
+                                          : Eigen::Vector3d::Zero();
   }
 }
 

@@ -21,6 +21,9 @@ struct ContactReading {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();  // N, on the probed body, from its partners
   double normal_force = 0;                          // N, sum of the normal components (>= 0)
   int contacts = 0;  // partner bodies with a positive normal impulse this step
+  // m, the partners' centres of mass weighted by the normal force each exerts (where, for
+  // spheres, frictionless reactions act: along lines through the centres); zero if none.
+  Eigen::Vector3d partner_centre = Eigen::Vector3d::Zero();
 };
 
 class ContactProbe {

@@ -2,7 +2,7 @@
 //
 // Why: a DEM sphere is 1.8 mm (formula A) or 0.9 mm (B), while the primary particles are 40 um
 // and 3 um, so fragment counting cannot make anything finer than one sphere; the paper's
-// product has a large fraction below 250 um (Figs 16-18). SPEC asks for an explicit model of
+// product has a large fraction below 250 um (Figs 16-18). The pipeline needs an explicit model of
 // those fines. This is the interface and data format for one, in the power-law form of the
 // attrition relations of Neil & Bridgwater (1994) and Hare et al. (2011):
 //
