@@ -22,7 +22,6 @@ rm::BendTestSpec wholeRibbon(rm::Formula f, rm::BondBackend backend) {
   spec.formula = f;
   spec.applyFormulaDefaults();
   spec.bond.backend = backend;
-  spec.frame_interval = 0;
   return spec;
 }
 
@@ -116,7 +115,6 @@ void BM_BendTestStripA_Whole(benchmark::State& state) {
   rm::BendTestSpec spec;
   spec.ribbon.width = 1.8e-3;
   spec.ribbon.length = 28.8e-3;
-  spec.frame_interval = 0;
   rm::BendRunOptions o;
   o.progress = false;
   o.stopOnInterrupt = false;

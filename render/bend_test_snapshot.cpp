@@ -51,8 +51,7 @@ SceneSnapshot bendTestSnapshot(const BendTestScene& scene) {
   return s;
 }
 
-Eigen::AlignedBox3d bendTestViewBounds(const BendTestScene& scene) {
-  const BendTestSpec& spec = scene.spec();
+Eigen::AlignedBox3d bendTestViewBounds(const BendTestSpec& spec) {
   const double h = acrossHalf(spec);
   const double halfX = 0.6 * spec.ribbon.length;
   const double top = spec.support.radius + 2.0 * spec.ribbon.sphere_radius + 4e-3;

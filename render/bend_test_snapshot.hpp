@@ -8,12 +8,13 @@
 namespace rm {
 
 class BendTestScene;
+struct BendTestSpec;
 
 // Spheres coloured by fragment, intact bonds and broken ones (marked), the two supports as
 // bars across the ribbon, the blade as a box.
 SceneSnapshot bendTestSnapshot(const BendTestScene& scene);
 // The world box every frame of a test shows: the ribbon's length with margin, the supports
 // and the blade's face.
-Eigen::AlignedBox3d bendTestViewBounds(const BendTestScene& scene);
+Eigen::AlignedBox3d bendTestViewBounds(const BendTestSpec& spec);
 
 }  // namespace rm

@@ -27,7 +27,6 @@ BendTestSpec strip(Formula f, int rows) {
   // 0.02 m/s: the strip's first bending period is ~6 ms, the loading to the peak ~0.1 s.
   // SpeedAndTimeStepIndependence checks that halving it changes the peak by < 5 %.
   s.blade.speed = 0.02;
-  s.frame_interval = 0;
   return s;
 }
 

@@ -40,7 +40,7 @@ done
 ls "$tmp/good" | grep -q '\.tmp\.' && { echo "FAIL good run: temporary file left"; fail=1; }
 
 # Fig. 11 from a one-row bend test (a few seconds).
-"$scenes/bend_test" --set ribbon.width=1.8e-3 --set blade.speed=0.05 --set run.frame_interval=0 \
+"$scenes/bend_test" --set ribbon.width=1.8e-3 --set blade.speed=0.05 --set render.enabled=false \
   --out "$tmp/bend" --quiet >/dev/null || { echo "FAIL bend run"; fail=1; }
 "$py" "$src/render/plot_bend_test.py" "$tmp/bend" >/dev/null || { echo "FAIL plot_bend_test"; fail=1; }
 [ "$(stat -c %s "$tmp/bend/fig11_force_displacement.png" 2>/dev/null || echo 0)" -gt 10000 ] \

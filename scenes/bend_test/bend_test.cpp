@@ -78,8 +78,6 @@ void BendTestSpec::registerParams(ParamSet& p) {
   p.real("run.max_transient_fraction", &max_transient_fraction, "-",
          "a transient above this fraction of the peak marks the run not quasi-static", 0.0, 10.0);
   p.real("run.sample_interval", &sample_interval, "m", "blade travel per force sample", 1e-8, 1e-3);
-  p.real("run.frame_interval", &frame_interval, "m",
-         "blade travel per side-view frame (0: no frames)", 0.0, 0.05);
   p.seed("run.seed", &seed, "seed of the bond strength draws");
 }
 

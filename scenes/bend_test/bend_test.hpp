@@ -75,7 +75,6 @@ struct BendTestSpec {
                                         // the bending peak, or breaks a bond, is not
                                         // quasi-static: its summary says so
   double sample_interval = 5e-6;        // m of blade travel per force sample (CSV row)
-  double frame_interval = 0.1e-3;       // m of blade travel per side-view frame (0: none)
   std::uint64_t seed = 1;               // bond strength draws
 
   // Stable explicit step for the bond springs: the stiffest mode of a bonded pair has

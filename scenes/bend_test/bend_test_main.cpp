@@ -5,59 +5,55 @@
 #include <memory>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "bend_test/bend_test.hpp"
 #include "bend_test_snapshot.hpp"
 #include "core/config.hpp"
-#include "renderer.hpp"
 #include "run/exit_codes.hpp"
 #include "run/run_io.hpp"
 #include "run/scene_cli.hpp"
+#include "scene_outputs.hpp"
 
 int main(int argc, char** argv) {
   rm::BendTestSpec spec;
+  // The bend test's own defaults for the shared outputs: side-view frames every 5 ms of
+  // simulated time (0.1 mm of travel at the default 0.02 m/s), 1200 x 360.
+  rm::OutputSpec outputs;
+  outputs.frames.enabled = true;
+  outputs.frames.interval = 0.005;
+  outputs.frames.width = 1200;
+  outputs.frames.height = 360;
+  outputs.frames.view_end = false;
+  outputs.frames.view_side = true;
   rm::SceneCommand cmd;
   cmd.name = "bend_test";
   cmd.description =
       "Three-point bend test of a bonded-sphere ribbon (paper 2.3, 3.2): force-displacement "
       "curve, breakage force, broken bonds.";
   cmd.seedKey = "run.seed";
-  cmd.registerParams = [&spec](rm::ParamSet& p) { spec.registerParams(p); };
-  cmd.outputs = {"force_displacement.csv", "broken_bonds.csv", "frames",
+  cmd.registerParams = [&](rm::ParamSet& p) {
+    spec.registerParams(p);
+    outputs.registerParams(p);
+  };
+  cmd.outputs = {"force_displacement.csv", "broken_bonds.csv", "frames", "vtk",
                  "fig11_force_displacement.png"};
   cmd.sphereCount = [&spec] {
     return static_cast<double>(spec.ribbon.spheresLong()) * spec.ribbon.spheresWide();
   };
-  cmd.validate = [&spec] { rm::BendTestScene check(spec); };
-  cmd.run = [&spec](const rm::RunContext& context) {
+  cmd.validate = [&] {
+    rm::BendTestScene check(spec);
+    outputs.validate(spec.contactTimeStep());
+  };
+  cmd.run = [&spec, &outputs](const rm::RunContext& context) {
     const std::string& outDir = context.outDir;
+    // Frames (side view by default: fragments coloured, broken bonds marked) and VTK through
+    // the shared scene outputs, as every scene.
+    rm::SceneOutputs observers(outDir, outputs, rm::bendTestViewBounds(spec));
     rm::BendRunOptions options;
     options.progress = !context.quiet;
-    // Side-view frames (the shared renderer) every run.frame_interval of blade travel from
-    // touching, and the last: fragments coloured, broken bonds marked.
-    const std::filesystem::path frames = std::filesystem::path(outDir) / "frames" / "side";
-    int frame = 0;
-    double nextFrame = 0;
-    std::unique_ptr<rm::Renderer> renderer;
-    if (spec.frame_interval > 0) {
-      rm::prepareOutputDir(frames);
-      options.observer = [&](const rm::BendTestScene& scene) {
-        if (scene.displacement() < nextFrame && !scene.done()) return;
-        if (!renderer) {
-          rm::RenderStyle style;
-          style.width = 1200;
-          style.height = 360;
-          renderer = std::make_unique<rm::Renderer>(rm::bendTestViewBounds(scene), style);
-        }
-        std::vector<unsigned char> png;
-        cv::imencode(".png", renderer->render(rm::bendTestSnapshot(scene), rm::View::Side), png);
-        char name[32];
-        std::snprintf(name, sizeof name, "%06d.png", frame++);
-        rm::writeFileAtomic(frames / name, std::string(png.begin(), png.end()));
-        nextFrame = scene.displacement() + spec.frame_interval;
-      };
-    }
+    options.observer = [&observers](const rm::BendTestScene& scene) {
+      observers.observe(scene.time(), [&scene](double) { return rm::bendTestSnapshot(scene); });
+    };
     const rm::BendTestResult r = rm::runBendTest(spec, options);
     const std::filesystem::path out(outDir);
     rm::writeFileAtomic(out / "force_displacement.csv", rm::forceCsv(r.samples));
@@ -81,6 +77,16 @@ int main(int argc, char** argv) {
     std::printf("  %d bonds broken, %d fragments; dt %.3g s, wall %.1f s, %.3g sphere-steps/s\n",
                 static_cast<int>(r.broken.size()), r.fragments, r.bond_time_step, r.wall_seconds,
                 summary["sphere_steps_per_s"].get<double>());
+    for (const auto& note : observers.finish()) std::printf("  %s\n", note.c_str());
+    if (outputs.plots) {
+      const std::string fig =
+          (std::filesystem::path(outDir) / "fig11_force_displacement.png").string();
+      if (rm::runPlotScript("plot_bend_test.py", {outDir, "--out", fig}) == 0) {
+        std::printf("  plot %s\n", fig.c_str());
+      } else {
+        std::cerr << "bend_test: the plot script failed (results are written)\n";
+      }
+    }
     return rm::runExitCode("bend_test", r);
   };
   return rm::runSceneMain(argc, argv, cmd);

@@ -43,7 +43,6 @@ BendTestSpec trialSpec(const CalibrationSpec& c, double E, double sigma, std::ui
   s.bond.tensile_strength = sigma;
   if (s.bond.set_strengths_equal) s.bond.shear_strength = s.bond.compressive_strength = sigma;
   if (c.rows > 0) s.ribbon.width = c.rows * 2 * s.ribbon.sphere_radius;
-  s.frame_interval = 0;
   s.seed = seed;
   return s;
 }
