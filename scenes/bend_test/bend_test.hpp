@@ -24,6 +24,7 @@
 #include "engine/formula.hpp"
 #include "engine/materials.hpp"
 #include "engine/physics_world.hpp"
+#include "run/run_loop.hpp"
 #include "run/run_record.hpp"
 
 class btCapsuleShape;
@@ -39,7 +40,7 @@ inline constexpr BodyTag kBladeTag = 2;
 
 struct BendSupportSpec {
   double span = 25e-3;   // m, centre-to-centre distance of the support cylinders (paper 2.3)
-  double radius = 1e-3;  // m. Not stated in the paper; a 2 mm rod, as in the shared notes.
+  double radius = 1e-3;  // m. Not stated in the paper; a 2 mm rod (README, Scene 2).
 };
 
 struct BladeSpec {
@@ -190,12 +191,7 @@ struct BendTestResult : RunRecord {
                               // step, bond_time_step * bond.substeps
 };
 
-struct BendRunOptions {
-  bool progress = true;
-  bool stopOnInterrupt = true;
-  // Called after every step (e.g. to write frames); may be empty.
-  std::function<void(const BendTestScene&)> observer;
-};
+using BendRunOptions = SceneRunOptions<BendTestScene>;
 
 BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& options);
 

@@ -39,8 +39,8 @@ btScalar noSpinningFriction(const btCollisionObject*, const btCollisionObject*) 
 }
 
 // Bullet's absolute thresholds, set for bodies of 0.45-0.9 mm in metre units. Each default is
-// meant for bodies of 0.1-10 m; measured effects at our scale are in the shared notes
-// (bullet-at-mm-scale) and re-measured by tests/test_contact_laws.cpp.
+// meant for bodies of 0.1-10 m; the effects measured at our scale are listed in the README
+// ("Numerics: Bullet at millimetre scale") and re-measured by tests/test_contact_laws.cpp.
 void tuneForMillimetreBodies(btDiscreteDynamicsWorld& world) {
   // Contact breaking/processing distance, and the AABB padding of every body. The default
   // 0.02 m creates speculative contacts ~25 um before touching; the solver then removes the
