@@ -8,16 +8,11 @@
 #include <nlohmann/json.hpp>
 
 #include "clumped_mill/clumped_mill.hpp"
+#include "run/run_loop.hpp"
 
 namespace rm {
 
-struct RunOptions {
-  bool progress = true;  // progress lines on stderr
-  bool stopOnInterrupt = true;
-  // Called with the scene once before the first step and after every step; it may only read
-  // the scene (rendering, VTK output), so a run with or without it gives the same numbers.
-  std::function<void(const ClumpedMillScene&)> observer;
-};
+using RunOptions = SceneRunOptions<ClumpedMillScene>;
 
 // The run's record (status, cost; run/run_record.hpp) and the scene's results.
 struct ClumpedMillResult : RunRecord {

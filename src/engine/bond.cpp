@@ -12,6 +12,7 @@
 #include "core/config.hpp"
 #include "core/random.hpp"
 #include "engine/bond_kernel.hpp"
+#include "engine/bullet_convert.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -34,10 +35,6 @@ class BondConstraint : public btGeneric6DofSpring2Constraint {
     }
   }
 };
-
-Eigen::Vector3d toEigen(const btVector3& v) {
-  return {v.x(), v.y(), v.z()};
-}
 
 // Any right-handed basis with x along n.
 btMatrix3x3 basisAlong(const btVector3& n) {

@@ -6,24 +6,11 @@
 #include <btBulletDynamicsCommon.h>
 
 #include "engine/bond.hpp"
+#include "engine/bullet_convert.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
 namespace {
-
-Eigen::Vector3d toEigen(const btVector3& v) {
-  return {v.x(), v.y(), v.z()};
-}
-btVector3 toBullet(const Eigen::Vector3d& v) {
-  return {v.x(), v.y(), v.z()};
-}
-Eigen::Matrix3d toEigen(const btMatrix3x3& m) {
-  Eigen::Matrix3d r;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) r(i, j) = m[i][j];
-  }
-  return r;
-}
 
 // Rotation vector (axis * angle) of a rotation matrix. The bonds' relative rotations are
 // small (a bend-test bond turns by < 0.1 rad before it breaks), so the common case uses the

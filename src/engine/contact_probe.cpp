@@ -5,6 +5,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "engine/bullet_convert.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -48,11 +49,11 @@ void ContactProbe::measure(const PhysicsWorld& world) {
                             pt.m_lateralFrictionDir1 * pt.m_appliedImpulseLateral1 +
                             pt.m_lateralFrictionDir2 * pt.m_appliedImpulseLateral2;
       const btVector3 onProbed = probedIs0 ? on0 : -on0;
-      r.force += Eigen::Vector3d(onProbed.x(), onProbed.y(), onProbed.z()) / dt;
+      r.force += toEigen(onProbed) / dt;
       r.normal_force += pt.m_appliedImpulse / dt;
-      const btVector3& c =
-          (probedIs0 ? man->getBody1() : man->getBody0())->getWorldTransform().getOrigin();
-      r.partner_centre += Eigen::Vector3d(c.x(), c.y(), c.z()) * (pt.m_appliedImpulse / dt);
+      const btCollisionObject* partner = probedIs0 ? man->getBody1() : man->getBody0();
+      r.partner_centre +=
+          toEigen(partner->getWorldTransform().getOrigin()) * (pt.m_appliedImpulse / dt);
       touching = touching || pt.m_appliedImpulse > 0;
     }
     if (touching) ++r.contacts;

@@ -16,6 +16,16 @@
 
 namespace rm {
 
+// What a caller of a scene's run function chooses.
+template <class Scene>
+struct SceneRunOptions {
+  bool progress = true;  // progress lines on stderr
+  bool stopOnInterrupt = true;
+  // Called with the scene once before the first step and after every step; it may only read
+  // the scene (rendering, VTK output), so a run with or without it gives the same numbers.
+  std::function<void(const Scene&)> observer;
+};
+
 template <class Scene>
 struct RunLoop {
   std::string label;     // progress lines, e.g. "clumped_mill"
