@@ -84,12 +84,12 @@ void BM_BulletCeilingA_Steps(benchmark::State& state) {
     const double I = 0.4 * m * spec.ribbon.sphere_radius * spec.ribbon.sphere_radius;
     std::vector<btRigidBody*> bodies;
     const int nw = spec.ribbon.spheresWide();
-    const auto centres = rm::BondedRibbon::gridCentres(spec.ribbon);
-    for (const Eigen::Vector3d& c : centres) {
+    const auto centres = spec.ribbon.centres();
+    for (const Eigen::Vector3d& c : centres) {  // ribbon frame: x across, z along
       bodies.push_back(
           world->addDynamic(&sphere, m, btVector3(I, I, I),
                             btTransform(btQuaternion::getIdentity(),
-                                        btVector3(c.x(), c.y(), spec.ribbon.sphere_radius)),
+                                        btVector3(c.z(), c.x(), spec.ribbon.sphere_radius)),
                             info));
     }
     for (int i = 0; i < static_cast<int>(bodies.size()); ++i) {

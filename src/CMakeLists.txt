@@ -18,6 +18,7 @@ add_library(ribbonmill STATIC
   engine/bond.cpp
   engine/bond_kernel.cpp
   engine/bonded_ribbon.cpp
+  engine/ribbon.cpp
   engine/clump.cpp
   engine/clump_collision.cpp
   engine/contact_probe.cpp

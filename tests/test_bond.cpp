@@ -469,6 +469,45 @@ TEST_P(BondBreakage, BrokenPairCollides) {
   EXPECT_GT(gap, -0.01 * kRadius);
 }
 
+// A ribbon placed at a tilted pose, moving and spinning as one rigid body: its spheres start
+// at pose * (the grid's centres) with v + omega x r, and in free flight (no gravity) the bonds
+// carry it as a rigid body, so after 0.01 s every sphere is where the rigid motion puts it.
+// Spin at 2 rad/s needs a centripetal bond force m omega^2 r (r <= 30 mm): a stretch of
+// m omega^2 r / k_n ~ 2e-11 m, so 1 um is a loose bound for the integration of the rotation.
+TEST_P(BondBreakage, RibbonPlacedAtAnyPoseMovesRigidly) {
+  InteractionSpec contact;
+  SolverSpec solver;
+  solver.time_step = 2e-6;
+  PhysicsWorld world(contact, solver, btVector3(0, 0, 0));
+  RibbonSpec spec;
+  spec.length = 10.8e-3;
+  spec.width = 5.4e-3;  // 6 x 3 spheres
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  pose.translation() = Eigen::Vector3d(0.01, -0.02, 0.03);
+  const Eigen::Vector3d v(0.3, -0.2, -1.0), w(0, 2.0, 0);
+  BondedRibbon ribbon(world, spec, formulaABond(GetParam()), pose, 1, v, w);
+  const std::vector<Eigen::Vector3d> local = spec.centres();
+  ASSERT_EQ(ribbon.sphereCount(), 18);
+  ASSERT_EQ(ribbon.bonds().size(), 6 * 2 + 5 * 3);
+  for (int i = 0; i < ribbon.sphereCount(); ++i) {
+    EXPECT_LT((ribbon.position(i) - pose * local[i]).norm(), 1e-12);
+  }
+  const int steps = 5000;
+  for (int k = 0; k < steps; ++k) {
+    world.step();
+    ribbon.bonds().checkBreakage(world.time());
+  }
+  const double t = steps * solver.time_step;
+  Eigen::Isometry3d later = Eigen::Isometry3d::Identity();
+  later.linear() = Eigen::AngleAxisd(w.norm() * t, w.normalized()) * pose.linear();
+  later.translation() = pose.translation() + v * t;
+  for (int i = 0; i < ribbon.sphereCount(); ++i) {
+    EXPECT_LT((ribbon.position(i) - later * local[i]).norm(), 1e-6) << "sphere " << i;
+  }
+  EXPECT_EQ(ribbon.bonds().liveCount(), ribbon.bonds().size());
+}
+
 INSTANTIATE_TEST_SUITE_P(Backends, BondBreakage, ::testing::ValuesIn(kBackends), backendOnlyName);
 
 }  // namespace

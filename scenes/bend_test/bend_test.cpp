@@ -27,8 +27,8 @@ double BendTestSpec::autoTimeStep() const {
 double BendTestSpec::firstBendingPeriod() const {
   const double k = eulerBernoulliSlope(*this, support.span);
   int between = 0;
-  for (const Eigen::Vector3d& c : BondedRibbon::gridCentres(ribbon)) {
-    if (std::fabs(c.x()) < 0.5 * support.span) ++between;
+  for (const Eigen::Vector3d& c : ribbon.centres()) {
+    if (std::fabs(c.z()) < 0.5 * support.span) ++between;
   }
   const double mEff = 17.0 / 35.0 * between * ribbon.sphereMass();
   return 2 * std::numbers::pi * std::sqrt(mEff / k);
@@ -81,6 +81,16 @@ void BendTestSpec::registerParams(ParamSet& p) {
   p.seed("run.seed", &seed, "seed of the bond strength draws");
 }
 
+Eigen::Isometry3d BendTestSpec::ribbonPose(double z) {
+  // Ribbon frame (ribbon.hpp) to the test's: its length along x, width along y, thickness z.
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() << 0, 0, 1,  //
+      1, 0, 0,               //
+      0, 1, 0;
+  pose.translation() = Eigen::Vector3d(0, 0, z);
+  return pose;
+}
+
 BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   const double r = spec.ribbon.sphere_radius;
   const double R = spec.support.radius;
@@ -116,14 +126,14 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   // overlaps a support. With the grid centred, the supports fall between two sphere centres
   // and only the inner one of each pair touches.
   double z = R;  // at least clear of the supports' tops
-  for (const Eigen::Vector3d& c : BondedRibbon::gridCentres(spec.ribbon)) {
+  for (const Eigen::Vector3d& c : spec.ribbon.centres()) {
     for (double xc : {-half, half}) {
-      const double dx = std::fabs(c.x() - xc);
+      const double dx = std::fabs(c.z() - xc);
       if (dx < r + R) z = std::max(z, std::sqrt((r + R) * (r + R) - dx * dx));
     }
   }
   ribbon_ = std::make_unique<BondedRibbon>(*world_, spec.ribbon, spec.bond,
-                                           Eigen::Vector3d(0, 0, z), spec.seed);
+                                           BendTestSpec::ribbonPose(z), spec.seed);
 
   // Blade: a box whose bottom face (thickness along x) sits start_gap above the highest
   // sphere surface under it. Bullet rounds a box's edges by its margin; a 2 um margin keeps
@@ -132,8 +142,8 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   bladeShape_ = std::make_unique<btBoxShape>(btVector3(t2, 0.5 * across, 0.5 * spec.blade.height));
   bladeShape_->setMargin(std::min(2e-6, 0.5 * t2));
   double top = -1e9;
-  for (const Eigen::Vector3d& c : BondedRibbon::gridCentres(spec.ribbon)) {
-    const double dx = std::max(0.0, std::fabs(c.x()) - t2);
+  for (const Eigen::Vector3d& c : spec.ribbon.centres()) {
+    const double dx = std::max(0.0, std::fabs(c.z()) - t2);
     if (dx < r) top = std::max(top, z + std::sqrt(r * r - dx * dx));
   }
   if (top < -1e8) top = z + r;

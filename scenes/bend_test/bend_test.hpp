@@ -58,7 +58,7 @@ struct BendTestSpec {
   Formula formula = Formula::A;  // sets ribbon size, density and the paper's calibrated bond
                                  // (A: r 0.9 mm, 50 x 20 mm, 4000 kg/m^3, E 60 MPa, 2.9 MPa;
                                  //  B: r 0.45 mm, 50 x 26 mm, 7000 kg/m^3, E 300 MPa, 4.5 MPa)
-  BondedRibbonSpec ribbon;
+  RibbonSpec ribbon;
   BondSpec bond;
   BendSupportSpec support;
   BladeSpec blade;
@@ -99,6 +99,8 @@ struct BendTestSpec {
   double transientTravel() const { return transient_periods * firstBendingPeriod() * blade.speed; }
   void applyFormulaDefaults();
   void registerParams(ParamSet& params);
+  // The ribbon lying flat in the test's frame, its mid-plane at height z (m).
+  static Eigen::Isometry3d ribbonPose(double z);
 };
 
 struct ForceSample {

@@ -6,46 +6,14 @@
 
 #include <btBulletDynamicsCommon.h>
 
-#include "core/config.hpp"
+#include "engine/bullet_convert.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
 
-int BondedRibbonSpec::spheresLong() const {
-  return static_cast<int>(std::lround(length / (2 * sphere_radius)));
-}
-int BondedRibbonSpec::spheresWide() const {
-  return static_cast<int>(std::lround(width / (2 * sphere_radius)));
-}
-double BondedRibbonSpec::sphereMass() const {
-  return density * 4.0 / 3.0 * std::numbers::pi * std::pow(sphere_radius, 3);
-}
-
-void BondedRibbonSpec::registerParams(ParamSet& p, const std::string& prefix) {
-  p.real(prefix + ".sphere_radius", &sphere_radius, "m", "radius of the ribbon's spheres", 1e-5,
-         0.05);
-  p.real(prefix + ".length", &length, "m",
-         "ribbon length; spheres along it = round(length / sphere diameter)", 1e-4, 1.0);
-  p.real(prefix + ".width", &width, "m",
-         "ribbon width; spheres across it = round(width / sphere diameter)", 1e-4, 1.0);
-  p.real(prefix + ".density", &density, "kg/m^3", "ribbon density", 100.0, 30000.0);
-}
-
-std::vector<Eigen::Vector3d> BondedRibbon::gridCentres(const BondedRibbonSpec& spec) {
-  const int nl = spec.spheresLong(), nw = spec.spheresWide();
-  const double d = 2 * spec.sphere_radius;
-  std::vector<Eigen::Vector3d> c;
-  c.reserve(static_cast<std::size_t>(nl) * nw);
-  for (int i = 0; i < nl; ++i) {
-    for (int j = 0; j < nw; ++j) {
-      c.emplace_back((i - 0.5 * (nl - 1)) * d, (j - 0.5 * (nw - 1)) * d, 0.0);
-    }
-  }
-  return c;
-}
-
-BondedRibbon::BondedRibbon(PhysicsWorld& world, const BondedRibbonSpec& spec, const BondSpec& bond,
-                           const Eigen::Vector3d& centre, std::uint64_t seed)
+BondedRibbon::BondedRibbon(PhysicsWorld& world, const RibbonSpec& spec, const BondSpec& bond,
+                           const Eigen::Isometry3d& pose, std::uint64_t seed,
+                           const Eigen::Vector3d& velocity, const Eigen::Vector3d& angularVelocity)
     : world_(world), spec_(spec) {
   const int nl = spec.spheresLong(), nw = spec.spheresWide();
   if (nl < 1 || nw < 1) throw std::invalid_argument("ribbon smaller than one sphere");
@@ -58,12 +26,17 @@ BondedRibbon::BondedRibbon(PhysicsWorld& world, const BondedRibbonSpec& spec, co
   info.tag = kBondedSphereTag;
   info.rolling_radius = spec.sphere_radius;
   int i = 0;
-  for (const Eigen::Vector3d& c : gridCentres(spec)) {
-    const Eigen::Vector3d p = centre + c;
+  // Every sphere keeps the world's axes as its body frame (a sphere's inertia is isotropic);
+  // only the centres follow the ribbon's pose.
+  for (const Eigen::Vector3d& c : spec.centres()) {
+    const Eigen::Vector3d offset = pose.linear() * c;
+    const Eigen::Vector3d p = pose.translation() + offset;
     info.index = i++;
-    spheres_.push_back(world.addDynamic(
-        shape_.get(), m, btVector3(I, I, I),
-        btTransform(btQuaternion::getIdentity(), btVector3(p.x(), p.y(), p.z())), info));
+    btRigidBody* s = world.addDynamic(shape_.get(), m, btVector3(I, I, I),
+                                      btTransform(btQuaternion::getIdentity(), toBullet(p)), info);
+    s->setLinearVelocity(toBullet(velocity + angularVelocity.cross(offset)));
+    s->setAngularVelocity(toBullet(angularVelocity));
+    spheres_.push_back(s);
   }
   bonds_ = std::make_unique<BondNetwork>(world, bond, seed);
   // Along the length first, then across, in grid order: creation order fixes the strength
@@ -85,8 +58,7 @@ BondedRibbon::~BondedRibbon() {
 }
 
 Eigen::Vector3d BondedRibbon::position(int i) const {
-  const btVector3 p = spheres_[i]->getCenterOfMassPosition();
-  return {p.x(), p.y(), p.z()};
+  return toEigen(spheres_[i]->getCenterOfMassPosition());
 }
 
 int BondedRibbon::fragmentCount() const {

@@ -9,9 +9,11 @@
 #include <vector>
 
 #include <Eigen/Dense>
+#include <Eigen/Geometry>
 
 #include "engine/body_tag.hpp"
 #include "engine/bond.hpp"
+#include "engine/ribbon.hpp"
 
 class btRigidBody;
 class btSphereShape;
@@ -24,26 +26,18 @@ class PhysicsWorld;
 // Tag of every bonded-ribbon sphere (physics_world.hpp).
 inline constexpr BodyTag kBondedSphereTag = 104;
 
-struct BondedRibbonSpec {
-  double sphere_radius = 0.9e-3;  // m (formula A; B: 0.45 mm)
-  double length = 50e-3;          // m, cut length; spheres along it = round(length / 2r)
-  double width = 20e-3;           // m (A 20 mm, B 26 mm); spheres across = round(width / 2r)
-  double density = 4000.0;        // kg/m^3 (Table 2: A 4000, B 7000)
-
-  int spheresLong() const;
-  int spheresWide() const;
-  double sphereMass() const;  // kg
-  void registerParams(ParamSet& params, const std::string& prefix);
-};
-
 // The ribbon's bodies live in the world but belong to the ribbon: its destructor removes its
 // bonds and spheres (which use its sphere shape), so the world must outlive it.
-// Ribbon frame: x along the length, y across the width, z through the one layer; centred on
-// `centre`, lying flat (z up in the world).
+// It is placed at any pose (world from the ribbon frame of ribbon.hpp, origin at the grid
+// centre) moving as one rigid body: each sphere gets v + omega x (its offset from the centre).
+// Bond strengths are drawn from `seed` in creation order (along the length, then across, in
+// sphere order), so the same seed gives the same ribbon wherever it is placed.
 class BondedRibbon {
  public:
-  BondedRibbon(PhysicsWorld& world, const BondedRibbonSpec& spec, const BondSpec& bond,
-               const Eigen::Vector3d& centre, std::uint64_t seed);
+  BondedRibbon(PhysicsWorld& world, const RibbonSpec& spec, const BondSpec& bond,
+               const Eigen::Isometry3d& pose, std::uint64_t seed,
+               const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero(),
+               const Eigen::Vector3d& angularVelocity = Eigen::Vector3d::Zero());
   ~BondedRibbon();
   BondedRibbon(const BondedRibbon&) = delete;
   BondedRibbon& operator=(const BondedRibbon&) = delete;
@@ -55,14 +49,12 @@ class BondedRibbon {
   Eigen::Vector3d position(int i) const;
   BondNetwork& bonds() { return *bonds_; }
   const BondNetwork& bonds() const { return *bonds_; }
-  const BondedRibbonSpec& spec() const { return spec_; }
+  const RibbonSpec& spec() const { return spec_; }
   int fragmentCount() const;
-  // Initial sphere centres relative to the ribbon centre.
-  static std::vector<Eigen::Vector3d> gridCentres(const BondedRibbonSpec& spec);
 
  private:
   PhysicsWorld& world_;
-  BondedRibbonSpec spec_;
+  RibbonSpec spec_;
   std::unique_ptr<btSphereShape> shape_;
   std::vector<btRigidBody*> spheres_;
   std::unique_ptr<BondNetwork> bonds_;

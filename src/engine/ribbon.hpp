@@ -1,0 +1,38 @@
+// A ribbon's description, clumped or bonded: one layer of equal spheres in square packing
+// (paper 2.1, 2.2; Figs 5, 6), and the one ribbon frame every scene places it in.
+//
+// Ribbon frame: x across the width, y through the thickness (the one layer), z along the
+// length; the grid is centred on the origin, so for equal spheres the origin is the centre of
+// mass. Sphere k of the grid is cell (along, across) = (k / spheresWide(), k % spheresWide()).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Dense>
+
+namespace rm {
+
+class ParamSet;
+
+struct RibbonSpec {
+  double sphere_radius = 0.9e-3;  // m (formula A; bonded B: 0.45 mm)
+  double length = 50e-3;          // m, cut length; spheres along it = round(length / 2r)
+  double width = 20e-3;           // m; spheres across = round(width / 2r)
+  double density = 4000.0;        // kg/m^3 (Table 2: A 4000, B 7000)
+
+  int spheresLong() const;
+  int spheresWide() const;
+  int sphereCount() const { return spheresLong() * spheresWide(); }
+  double sphereDiameter() const { return 2 * sphere_radius; }   // m
+  double sphereMass() const;                                    // kg
+  double mass() const { return sphereCount() * sphereMass(); }  // kg
+  // The grid's own extents (whole spheres), m.
+  double gridWidth() const { return spheresWide() * sphereDiameter(); }
+  double gridLength() const { return spheresLong() * sphereDiameter(); }
+  // Sphere centres in the ribbon frame, in sphere order.
+  std::vector<Eigen::Vector3d> centres() const;
+  void registerParams(ParamSet& params, const std::string& prefix);
+};
+
+}  // namespace rm
