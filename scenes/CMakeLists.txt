@@ -10,6 +10,7 @@ add_library(ribbonmill_scenes STATIC
   bend_test/bend_test.cpp
   bend_test/calibration.cpp
   bonded_mill/shear_events.cpp
+  common/ribbon_fragments.cpp
 )
 target_include_directories(ribbonmill_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribbonmill_scenes PUBLIC ribbonmill)
