@@ -1,6 +1,7 @@
 # The renderer: an observer of scene state. The core library never links it.
 add_library(ribbonmill_render STATIC
   bend_test_snapshot.cpp
+  bonded_mill_snapshot.cpp
   clumped_mill_snapshot.cpp
   frame_recorder.cpp
   renderer.cpp

@@ -19,6 +19,7 @@ add_library(ribbonmill STATIC
   engine/bond_kernel.cpp
   engine/bonded_ribbon.cpp
   engine/ribbon.cpp
+  engine/soft_contacts.cpp
   engine/clump.cpp
   engine/clump_collision.cpp
   engine/contact_probe.cpp

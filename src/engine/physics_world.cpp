@@ -199,11 +199,17 @@ btRigidBody* PhysicsWorld::addDynamic(btCollisionShape* shape, double mass,
   return add(shape, mass, principalInertia, pose, info, false);
 }
 
+void PhysicsWorld::freeze(btRigidBody* body) {
+  if (frozen_.count(body) != 0) return;
+  world_->removeRigidBody(body);
+  frozen_.insert(body);
+}
+
 void PhysicsWorld::removeBody(btRigidBody* body) {
   auto it = std::find_if(bodies_.begin(), bodies_.end(),
                          [body](const auto& b) { return b.get() == body; });
   if (it == bodies_.end()) throw std::logic_error("removeBody: not a body of this world");
-  world_->removeRigidBody(body);
+  if (frozen_.erase(body) == 0) world_->removeRigidBody(body);
   if (!pairFilter_.excluded.empty()) {
     std::erase_if(pairFilter_.excluded,
                   [body](const PairFilter::Key& k) { return k.first == body || k.second == body; });

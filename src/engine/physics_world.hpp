@@ -71,6 +71,11 @@ class PhysicsWorld {
   btRigidBody* addDynamic(btCollisionShape* shape, double mass, const btVector3& principalInertia,
                           const btTransform& pose, const BodyInfo& info);
   void removeBody(btRigidBody* body);
+  // Takes a body out of the simulation for good (no contacts, no integration) but keeps it,
+  // so whoever holds it (a bond network, a ribbon) can still read its last state: a fragment
+  // that left the mill. removeBody still deletes it.
+  void freeze(btRigidBody* body);
+  bool frozen(const btRigidBody* body) const { return frozen_.count(body) != 0; }
 
   // Pose a kinematic body will have at the end of the next step.
   static void setKinematicPose(btRigidBody* body, const btTransform& pose);
@@ -136,6 +141,7 @@ class PhysicsWorld {
   std::unique_ptr<btDiscreteDynamicsWorld> world_;
   std::vector<std::unique_ptr<btRigidBody>> bodies_;
   std::vector<std::unique_ptr<btDefaultMotionState>> motionStates_;
+  std::unordered_set<const btRigidBody*> frozen_;
   std::deque<BodyInfo> infos_;  // stable addresses: bodies point at them
 };
 

@@ -1,0 +1,520 @@
+#include "bonded_mill/bonded_mill.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "core/config.hpp"
+#include "core/paper_reference.hpp"
+#include "engine/body_state.hpp"
+#include "engine/world_health.hpp"
+#include "pipeline/fragment_shape.hpp"
+#include "pipeline/stage_data.hpp"
+
+namespace rm {
+
+double BondedMillSpec::autoTimeStep() const {
+  const BondSection s = bondSection(bond, ribbon.sphere_radius, 2 * ribbon.sphere_radius);
+  return time_step_factor * std::sqrt(ribbon.sphereMass() / s.k_normal);
+}
+
+double BondedMillSpec::plannedEndTime() const {
+  // From rest a ribbon clears the next one's release height after falling its own vertical
+  // extent plus the spacing: t = sqrt(2 h / g). The estimate only feeds the time-left display.
+  const double h = ribbon.length + 2 * ribbon.sphere_radius + release.spacing;
+  const double fall = std::sqrt(2 * h / 9.81);
+  return release.ribbon_count * fall + duration;
+}
+
+ShearEventRules BondedMillSpec::eventRules() const {
+  ShearEventRules r;
+  r.time_step = timeStep();
+  r.merge_gap = merge_gap;
+  r.sphere_diameter = ribbon.sphereDiameter();
+  r.bar_speed = mill.barSpeed();
+  r.gap = mill.bar_trough_gap;
+  r.cell.sheet_thickness = cell_height;
+  return r;
+}
+
+void BondedMillSpec::applyFormulaDefaults() {
+  const FormulaProperties& f = formulaProperties(formula);
+  ribbon.sphere_radius = f.bonded_sphere_radius;
+  ribbon.width = f.bend_width;
+  ribbon.density = f.density;
+  bond.youngs_modulus = f.bond_youngs_modulus;
+  bond.tensile_strength = bond.shear_strength = bond.compressive_strength = f.bond_strength;
+}
+
+void BondedMillSpec::registerParams(ParamSet& p) {
+  p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
+           "ribbon formula; sets sphere size, width and density and the paper's calibrated bond "
+           "(A: r 0.9 mm, 20 mm wide, E 60 MPa, 2.9 MPa; B: r 0.45 mm, 26 mm wide, E 300 MPa, "
+           "4.5 MPa)");
+  p.then([this] { applyFormulaDefaults(); });
+  ribbon.registerParams(p, "ribbon");
+  bond.registerParams(p, "bond");
+  mill.registerParams(p, "mill");
+  p.integer("release.ribbon_count", &release.ribbon_count, "-", "ribbons released one at a time", 1,
+            1000);
+  p.real("release.tilt_deg", &release.tilt_deg, "deg",
+         "ribbon length from the vertical at release (in the plane across the mill)", 0.0, 90.0);
+  p.real("release.clearance", &release.clearance, "m",
+         "lowest point of a new ribbon above the top of the mill", 0.0, 1.0);
+  p.real("release.initial_speed", &release.initial_speed, "m/s",
+         "downward speed at release (0: at rest)", 0.0, 20.0);
+  p.real("release.spacing", &release.spacing, "m",
+         "the next ribbon is let go once the one before is this far below its lowest point", 0.0,
+         1.0);
+  p.flag("mill.trough_sieve", &trough_sieve.enabled,
+         "the trough is a mesh: fragments below mill.trough_aperture leave when they touch it");
+  p.real("mill.trough_aperture", &trough_sieve.aperture, "m", "square hole side of the trough",
+         1e-5, 0.1);
+  p.real("mill.trough_touch", &trough_sieve.touch, "-",
+         "a sphere within this fraction of its radius of the trough touches it", 0.0, 1.0);
+  contact.registerParams(p, "contact");
+  p.choice("contact.bar_model", &bar_contacts,
+           {{"hertz", BarContactModel::Hertz}, {"rigid", BarContactModel::Rigid}},
+           "sphere-bar contacts: hertz (explicit Hertz-Mindlin from Table 2's moduli, EDEM's law) "
+           "or rigid (Bullet's impulses; forces = impulse / dt)");
+  p.real("solver.time_step", &solver.time_step, "s",
+         "fixed time step; 0 = automatic (solver.time_step_factor * sqrt(m / k_n))", 0.0, 1e-3);
+  p.real("solver.time_step_factor", &time_step_factor, "-",
+         "automatic time step as a fraction of sqrt(sphere mass / bond k_n)", 0.01, 2.0);
+  p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
+  p.real("run.duration", &duration, "s", "simulated time after the last release", 0.0, 1000.0);
+  p.real("run.merge_gap", &merge_gap, "s",
+         "contact runs on a bar separated by at most this gap are one shearing event", 0.0, 1.0);
+  p.real("run.cell_height", &cell_height, "m",
+         "h of Eq. 4 for the equivalent shear-cell rotation (0.9 mm reproduces the paper's)", 1e-6,
+         0.1);
+  p.real("run.series_interval", &series_interval, "s", "per-bar time series row interval", 1e-7,
+         1.0);
+  p.real("run.escape_margin", &escape_margin, "m",
+         "a sphere this far outside the mill has escaped and the run is unstable", 1e-3, 10.0);
+  p.seed("run.seed", &seed, "seed of the bond strength draws");
+}
+
+void BondedMillSpec::validate() const {
+  if (ribbon.spheresLong() < 1 || ribbon.spheresWide() < 1) {
+    throw std::invalid_argument("ribbon.length, ribbon.width: the ribbon is smaller than a sphere");
+  }
+  if (!(mill.bar_trough_gap > 0)) {
+    throw std::invalid_argument(
+        "mill.bar_trough_gap: must be > 0 (Eq. 2 divides by the gap; the paper's is 1 mm)");
+  }
+  if (trough_sieve.enabled && (bond.backend != BondBackend::Kernel || bond.substeps != 1)) {
+    throw std::invalid_argument(
+        "mill.trough_sieve: needs bond.backend kernel and bond.substeps 1 (an exited fragment is "
+        "taken out of the world while its bonds stay)");
+  }
+  if (series_interval < timeStep()) {
+    throw std::invalid_argument("run.series_interval: must be at least one time step");
+  }
+}
+
+namespace {
+
+// Ribbon k's pose at release: its width along the mill axis, its length tilted `tilt` from
+// the vertical towards +y, centred over the axis with its lowest point at `lowest`.
+Eigen::Isometry3d releasePose(const BondedMillSpec& spec, double lowest) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() =
+      Eigen::AngleAxisd(-spec.release.tilt_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitX())
+          .toRotationMatrix();
+  double minZ = 1e9;
+  for (const Eigen::Vector3d& c : spec.ribbon.centres()) {
+    minZ = std::min(minZ, (pose.linear() * c).z());
+  }
+  pose.translation() = Eigen::Vector3d(0, 0, lowest + spec.ribbon.sphere_radius - minZ);
+  return pose;
+}
+
+double highestSphereTop(const BondedRibbon& r) {
+  double top = -1e9;
+  for (int i = 0; i < r.sphereCount(); ++i) top = std::max(top, r.position(i).z());
+  return top + r.spec().sphere_radius;
+}
+
+}  // namespace
+
+BondedMillScene::BondedMillScene(const BondedMillSpec& spec)
+    : spec_(spec), barProbe_(mill_tag::bar, {kBondedSphereTag}, spec.mill.bar_count) {
+  spec.validate();
+  dt_ = spec.timeStep();
+  SolverSpec solver = spec.solver;
+  solver.time_step = dt_;
+  // Exact-AABB sweep and prune over a cube holding the mill and the release height (the
+  // default broadphase pairs every two spheres within 5 cm; physics_world.hpp). Half extent
+  // 0.5 m: 15 um quantisation, under 1 % of a B sphere.
+  const double R = spec.mill.troughRadius();
+  solver.broadphase_half_extent =
+      std::max({0.5, 0.6 * spec.mill.length(), 2 * R + spec.ribbon.length + 0.1});
+  world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
+  mill_ = std::make_unique<Mill>(spec.mill, *world_, 0.0);
+  if (spec.bar_contacts == BarContactModel::Hertz) {
+    // The bars as mill.cpp makes them: capsules along the axis stopping one bar radius short
+    // of each end wall, turning rigidly with the rotor about the mill axis.
+    const MillSpec m = spec.mill;
+    softBars_ = std::make_unique<SoftCapsuleContacts>(
+        *world_, mill_->bars(), Material::Steel, [m](int i, double t) {
+          const Eigen::Vector2d c = m.barCentre(i, t);
+          const double x = 0.5 * m.length() - m.bar_radius;
+          CapsuleState s;
+          s.a = Eigen::Vector3d(-x, c.x(), c.y());
+          s.b = Eigen::Vector3d(x, c.x(), c.y());
+          s.radius = m.bar_radius;
+          s.angular_velocity = Eigen::Vector3d(m.angularSpeed(), 0, 0);
+          return s;
+        });
+  }
+  releaseZ_ = R + spec.release.clearance;
+  bars_.assign(spec.mill.bar_count, {});
+}
+
+BondedMillScene::~BondedMillScene() {
+  softBars_.reset();
+  ribbons_.clear();  // bodies and bonds leave before the world
+}
+
+void BondedMillScene::releaseWhenDue() {
+  const int n = releasedCount();
+  if (n >= spec_.release.ribbon_count) return;
+  if (n > 0 && highestSphereTop(*ribbons_.back()) > releaseZ_ - spec_.release.spacing) return;
+  const Eigen::Isometry3d pose = releasePose(spec_, releaseZ_);
+  // Each ribbon its own strength draws, fixed by the run's seed.
+  const std::uint64_t seed = spec_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(n);
+  ribbons_.push_back(
+      std::make_unique<BondedRibbon>(*world_, spec_.ribbon, spec_.bond, pose, seed,
+                                     Eigen::Vector3d(0, 0, -spec_.release.initial_speed)));
+  releaseTimes_.push_back(time_);
+  exited_.emplace_back(ribbons_.back()->sphereCount(), 0);
+  if (softBars_) {
+    const BondedRibbon& r = *ribbons_.back();
+    for (int i = 0; i < r.sphereCount(); ++i) {
+      softBars_->addSphere(r.sphere(i), spec_.ribbon.sphere_radius, Material::Ribbon);
+    }
+  }
+  fragmentCache_.emplace_back();
+  liveSpheres_ += ribbons_.back()->sphereCount();
+  if (n == 0) firstSampleTime_ = time_;
+  if (releasedCount() == spec_.release.ribbon_count) endTime_ = time_ + spec_.duration;
+}
+
+void BondedMillScene::record(int bar, double force, int contacts) {
+  if (!std::isfinite(force)) {
+    // A non-finite force means a non-finite state: the step was unstable. The record stops
+    // before it (the health check names the body).
+    status_ = RunStatus::Unstable;
+    statusMessage_ = "non-finite contact force on bar " + std::to_string(bar) +
+                     " at t = " + std::to_string(time_) + " s";
+    force = 0;
+    contacts = 0;
+  }
+  bars_[bar].push_back(BarSample{static_cast<float>(force), contacts});
+}
+
+void BondedMillScene::probeBars() {
+  if (ribbons_.empty()) return;
+  if (softBars_) {
+    // The forces of this step's contacts, computed at its start and applied through it.
+    for (int b = 0; b < spec_.mill.bar_count; ++b) {
+      const SoftContactReading& c = softBars_->readings()[b];
+      record(b, c.force.norm(), c.contacts);
+    }
+    return;
+  }
+  barProbe_.measure(*world_);
+  for (int b = 0; b < spec_.mill.bar_count; ++b) {
+    const ContactReading& c = barProbe_.reading(b);
+    record(b, c.force.norm(), c.contacts);
+  }
+}
+
+void BondedMillScene::sieveThroughTrough() {
+  if (!spec_.trough_sieve.enabled) return;
+  const double R = spec_.mill.troughRadius();
+  const double r = spec_.ribbon.sphere_radius;
+  const double halfL = 0.5 * spec_.mill.length();
+  const double reach = R - r - spec_.trough_sieve.touch * r;  // centre farther out: touching
+  for (int k = 0; k < releasedCount(); ++k) {
+    const BondedRibbon& ribbon = *ribbons_[k];
+    std::vector<int> touching;
+    for (int i = 0; i < ribbon.sphereCount(); ++i) {
+      if (exited_[k][i]) continue;
+      const Eigen::Vector3d p = ribbon.position(i);
+      if (p.z() < 0 && std::fabs(p.x()) < halfL && std::hypot(p.y(), p.z()) > reach) {
+        touching.push_back(i);
+      }
+    }
+    if (touching.empty()) continue;
+    // Fragments and their sieve sizes change only when a bond breaks: both are cached per
+    // ribbon until its broken count changes (the direction search of fragment_shape.hpp costs
+    // more than a step for a whole ribbon). A fragment's elastic deformation is ignored.
+    FragmentCache& cache = fragmentCache_[k];
+    const int broken = static_cast<int>(ribbon.bonds().broken().size());
+    if (cache.broken != broken) {
+      cache.broken = broken;
+      cache.label = fragmentLabels(ribbon.bonds(), ribbon.sphereCount(), &cache.count);
+      cache.sieve.assign(cache.count, -1.0);
+    }
+    for (int i : touching) {
+      const int f = cache.label[i];
+      if (exited_[k][i] || cache.sieve[f] >= spec_.trough_sieve.aperture) continue;
+      std::vector<int> members;
+      std::vector<Eigen::Vector3d> centres;
+      for (int j = 0; j < ribbon.sphereCount(); ++j) {
+        if (cache.label[j] == f) {
+          members.push_back(j);
+          centres.push_back(ribbon.position(j));
+        }
+      }
+      if (cache.sieve[f] < 0) cache.sieve[f] = fragmentShape(centres, r).sieve_size;
+      if (cache.sieve[f] >= spec_.trough_sieve.aperture) continue;
+      for (int j : members) {
+        exited_[k][j] = 1;
+        world_->freeze(ribbon.sphere(j));
+        if (softBars_) softBars_->removeSphere(ribbon.sphere(j));
+      }
+      liveSpheres_ -= static_cast<int>(members.size());
+      exits_.push_back(TroughExit{time_, k, releaseTimes_[k], static_cast<int>(members.size()),
+                                  members.size() * spec_.ribbon.sphereMass(), cache.sieve[f]});
+    }
+  }
+}
+
+void BondedMillScene::checkHealth() {
+  const double R = spec_.mill.troughRadius();
+  const double halfL = 0.5 * spec_.mill.length();
+  const double m = spec_.escape_margin;
+  const Eigen::AlignedBox3d inside(
+      Eigen::Vector3d(-halfL - m, -R - m, -R - m),
+      Eigen::Vector3d(halfL + m, R + m, releaseZ_ + spec_.ribbon.length + 0.5));
+  const auto fault = findUnhealthyBody(*world_, inside);
+  if (!fault) return;
+  std::ostringstream msg;
+  msg << "a ribbon sphere (" << fault->index << ")"
+      << (fault->finite ? " escaped the mill" : " has a non-finite state") << " at t = " << time_
+      << " s, centre (" << fault->position.x() << ", " << fault->position.y() << ", "
+      << fault->position.z() << ") m";
+  status_ = RunStatus::Unstable;
+  statusMessage_ = msg.str();
+}
+
+void BondedMillScene::step() {
+  if (done()) return;
+  releaseWhenDue();
+  mill_->driveBars(time_);
+  world_->step();  // the bond kernel's pass runs as its pre-step hook
+  time_ += dt_;
+  ++steps_;
+  sphereSteps_ += liveSpheres_;
+  for (auto& r : ribbons_) r->bonds().checkBreakage(time_);
+  probeBars();
+  sieveThroughTrough();
+  checkHealth();
+  if (status_ == RunStatus::Running && endTime_ >= 0 && time_ >= endTime_ - 0.5 * dt_) {
+    status_ = RunStatus::Finished;
+  }
+}
+
+std::vector<RibbonFragment> BondedMillScene::fragments() const {
+  std::vector<RibbonFragment> all;
+  for (int k = 0; k < releasedCount(); ++k) {
+    for (RibbonFragment& f : ribbonFragments(*ribbons_[k], k)) all.push_back(std::move(f));
+  }
+  return all;
+}
+
+std::string barSeriesCsv(const BondedMillScene& scene) {
+  std::string s = "time_s,bar,max_force_N,contacts_at_max,stress_at_max_Pa,mean_force_N\n";
+  const double dt = scene.dt();
+  const double area = std::pow(scene.spec().ribbon.sphereDiameter(), 2);
+  const auto& bars = scene.barSamples();
+  if (bars.empty() || bars[0].empty()) return s;
+  const long long per = std::max(1LL, std::llround(scene.spec().series_interval / dt));
+  const long long n = static_cast<long long>(bars[0].size());
+  char line[160];
+  for (long long start = 0; start < n; start += per) {
+    const long long end = std::min(n, start + per);
+    for (std::size_t b = 0; b < bars.size(); ++b) {
+      float best = 0;
+      int c = 0;
+      double sum = 0;
+      for (long long i = start; i < end; ++i) {
+        const BarSample& x = bars[b][i];
+        sum += x.force;
+        if (x.force > best) {
+          best = x.force;
+          c = x.contacts;
+        }
+      }
+      const double sigma = c > 0 ? best / (c * area) : 0.0;
+      std::snprintf(line, sizeof line, "%.6f,%zu,%.6g,%d,%.6g,%.6g\n",
+                    scene.firstSampleTime() + end * dt, b, best, c, sigma,
+                    sum / static_cast<double>(end - start));
+      s += line;
+    }
+  }
+  return s;
+}
+
+std::string troughExitsCsv(const std::vector<TroughExit>& exits) {
+  std::string s = "ribbon,release_time_s,exit_time_s,residence_s,spheres,mass_kg,sieve_size_m\n";
+  char line[200];
+  for (const TroughExit& e : exits) {
+    std::snprintf(line, sizeof line, "%d,%.6f,%.6f,%.6f,%d,%.9g,%.6g\n", e.ribbon, e.release_time,
+                  e.time, e.time - e.release_time, e.spheres, e.mass, e.sieve_size);
+    s += line;
+  }
+  return s;
+}
+
+std::string conditionName(const BondedMillSpec& spec) {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_%.0frpm_%.0fmm", formulaName(spec.formula),
+                spec.mill.speed_rpm, 1e3 * spec.ribbon.length);
+  return name;
+}
+
+std::string millConditionsCsv(const BondedMillSpec& spec, const ShearEventStats& stats) {
+  const MillCondition c =
+      millCondition(stats, conditionName(spec), formulaName(spec.formula), spec.mill.speed_rpm,
+                    spec.mill.bar_count, spec.ribbon.length);
+  char line[320];
+  std::snprintf(line, sizeof line, "%s,%s,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", c.name.c_str(),
+                c.formula.c_str(), c.speed_rpm, c.bars, c.ribbon_length, c.max_stress, c.avg_stress,
+                c.t_shear, c.strain, stats.theta_deg);
+  return std::string(
+             "condition,formula,speed_rpm,bars,ribbon_length_m,max_stress_Pa,"
+             "avg_stress_Pa,t_shear_s,strain,shear_angle_deg\n") +
+         line;
+}
+
+BondedMillResult runBondedMill(const BondedMillSpec& spec, const BondedMillRunOptions& options) {
+  BondedMillScene scene(spec);
+  RunLoop<BondedMillScene> loop;
+  loop.label = "bonded_mill";
+  loop.end_time = spec.plannedEndTime();
+  loop.progress = options.progress;
+  loop.stop_on_interrupt = options.stopOnInterrupt;
+  loop.observer = options.observer;
+  loop.progress_text = [](const BondedMillScene& s) {
+    char t[96];
+    int broken = 0;
+    for (int k = 0; k < s.releasedCount(); ++k) {
+      broken += static_cast<int>(s.ribbon(k).bonds().broken().size());
+    }
+    std::snprintf(t, sizeof t, "%d ribbons in, %d bonds broken", s.releasedCount(), broken);
+    return std::string(t);
+  };
+  BondedMillResult r;
+  static_cast<RunRecord&>(r) = loop.run(scene);
+  r.seed = spec.seed;
+  r.time_step = scene.dt();
+  r.rules = spec.eventRules();
+
+  // Events per bar: from the first release on, one sample per step. An event still open at
+  // the end is kept in the CSV as truncated and left out of the statistics.
+  std::vector<std::vector<BarContactSample>> bars(scene.barSamples().size());
+  for (std::size_t b = 0; b < bars.size(); ++b) {
+    const auto& src = scene.barSamples()[b];
+    bars[b].reserve(src.size());
+    for (std::size_t i = 0; i < src.size(); ++i) {
+      bars[b].push_back(BarContactSample{scene.firstSampleTime() + (i + 1) * scene.dt(),
+                                         src[i].force, src[i].contacts});
+    }
+    for (const ShearEvent& e : findShearEvents(bars[b], static_cast<int>(b), r.rules)) {
+      r.events.push_back(e);
+    }
+  }
+  r.stats = shearEventStats(r.events, r.rules);
+  std::vector<double> gaps;
+  for (int k : {0, 1, 2, 5, 10}) gaps.push_back(k * scene.dt());
+  r.sensitivity = eventSensitivity(bars, r.rules, gaps);
+
+  r.fragments = scene.fragments();
+  r.exits = scene.troughExits();
+  r.series_csv = barSeriesCsv(scene);
+  r.ribbons_released = scene.releasedCount();
+  r.last_release = scene.lastReleaseTime();
+  for (int k = 0; k < scene.releasedCount(); ++k) {
+    const BondedRibbon& rb = scene.ribbon(k);
+    r.spheres += rb.sphereCount();
+    r.bonds_total += rb.bonds().size();
+    r.bonds_broken += static_cast<int>(rb.bonds().broken().size());
+    r.total_mass += rb.sphereCount() * rb.spec().sphereMass();
+  }
+  for (const RibbonFragment& f : r.fragments) r.fragment_mass += f.mass;
+  return r;
+}
+
+nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMillResult& r) {
+  nlohmann::json j;
+  writeRunRecord(j, r);
+  j["condition"] = conditionName(spec);
+  j["formula"] = formulaName(spec.formula);
+  j["speed_rpm"] = spec.mill.speed_rpm;
+  j["ribbon_length_m"] = spec.ribbon.length;
+  j["bar_trough_gap_m"] = spec.mill.bar_trough_gap;
+  j["bar_speed_m_s"] = spec.mill.barSpeed();
+  j["bar_contact_model"] = spec.bar_contacts == BarContactModel::Hertz ? "hertz" : "rigid";
+  j["ribbons_released"] = r.ribbons_released;
+  j["last_release_s"] = r.last_release;
+  j["spheres"] = r.spheres;
+  j["bonds"] = r.bonds_total;
+  j["bonds_broken"] = r.bonds_broken;
+  j["fragments"] = static_cast<int>(r.fragments.size());
+  j["mass_kg"] = r.total_mass;
+  j["fragment_mass_kg"] = r.fragment_mass;
+  j["events"] = r.stats.events;
+  j["events_truncated"] = r.stats.truncated;
+  j["merge_gap_s"] = spec.merge_gap;
+  j["cell_height_m"] = spec.cell_height;
+  // Table 8's columns.
+  j["max_stress_kPa"] = 1e-3 * r.stats.max_stress;
+  j["average_stress_kPa"] = 1e-3 * r.stats.average_stress;
+  j["t_shear_s"] = r.stats.t_shear;
+  j["strain"] = r.stats.strain;
+  j["theta_deg"] = r.stats.theta_deg;
+  j["sd_max_stress_kPa"] = 1e-3 * r.stats.sd_max_stress;
+  j["sd_average_stress_kPa"] = 1e-3 * r.stats.sd_average_stress;
+  j["sd_t_shear_s"] = r.stats.sd_t_shear;
+  nlohmann::json sens = nlohmann::json::array();
+  for (const SensitivityRow& s : r.sensitivity) {
+    sens.push_back({{"merge_gap_s", s.merge_gap},
+                    {"events", s.stats.events},
+                    {"max_stress_kPa", 1e-3 * s.stats.max_stress},
+                    {"average_stress_kPa", 1e-3 * s.stats.average_stress},
+                    {"t_shear_s", s.stats.t_shear}});
+  }
+  j["merge_gap_sensitivity"] = sens;
+  if (spec.trough_sieve.enabled) {
+    double m = 0;
+    for (const TroughExit& e : r.exits) m += e.mass;
+    j["trough_sieve"] = {{"aperture_m", spec.trough_sieve.aperture},
+                         {"exits", static_cast<int>(r.exits.size())},
+                         {"exited_mass_fraction", r.total_mass > 0 ? m / r.total_mass : 0.0}};
+  }
+  // The paper's row for this case, where it has one (Table 8).
+  const auto rows = readConditionsCsv(paperDataDir() + "/table8_mill_conditions.csv");
+  for (const MillCondition& c : rows) {
+    if (c.formula == formulaName(spec.formula) &&
+        std::fabs(c.speed_rpm - spec.mill.speed_rpm) < 1e-9 &&
+        std::fabs(c.ribbon_length - spec.ribbon.length) < 1e-6) {
+      j["paper"] = {{"max_stress_kPa", 1e-3 * c.max_stress},
+                    {"average_stress_kPa", 1e-3 * c.avg_stress},
+                    {"t_shear_s", c.t_shear},
+                    {"strain", c.strain}};
+    }
+  }
+  return j;
+}
+
+}  // namespace rm

@@ -1,0 +1,222 @@
+// Scene 3: the bonded-sphere mill. The stresses and strains the fragments see on the bars
+// (paper 2.4, 3.4, Eqs 1, 2, 4, Table 8, Figs 12-14).
+//
+// Eight bonded ribbons (bend-test cut, calibrated bonds) fall one at a time into the mill of
+// Scene 1 with a 1 mm bar-trough gap. Each is released at rest above the mill centre, its
+// length inclined release.tilt_deg to the vertical (across the mill, its width along the
+// axis), once every sphere of the ribbon before it is below the new ribbon's lowest point:
+// the paper made all eight at the start, held in boxes, and removed each box in turn (Fig. 7);
+// a held ribbon takes no part in the dynamics, so it is made only when it is let go.
+//
+// Per step, each bar's contact with ribbon spheres is probed (engine/contact_probe.hpp): the
+// magnitude F of the total contact force (normal and friction) and the number c of spheres
+// touching. Those records give the shearing events and Table 8's columns
+// (bonded_mill/shear_events.hpp). Fragments (components of intact bonds) are tracked; with
+// mill.trough_sieve on, a fragment smaller than the trough's apertures leaves the mill when it
+// touches the trough, which gives a residence-time distribution measured in the mill.
+//
+// World frame: mill.hpp's (x along the mill axis, z up).
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "bonded_mill/shear_events.hpp"
+#include "common/ribbon_fragments.hpp"
+#include "engine/bond.hpp"
+#include "engine/bonded_ribbon.hpp"
+#include "engine/contact_probe.hpp"
+#include "engine/formula.hpp"
+#include "engine/materials.hpp"
+#include "engine/mill.hpp"
+#include "engine/physics_world.hpp"
+#include "engine/ribbon.hpp"
+#include "engine/soft_contacts.hpp"
+#include "run/run_loop.hpp"
+#include "run/run_record.hpp"
+
+namespace rm {
+
+class ParamSet;
+
+struct BondedReleaseSpec {
+  int ribbon_count = 8;        // - (paper 2.4: eight per simulation)
+  double tilt_deg = 30.0;      // deg, ribbon length from the vertical (paper 2.4: 30)
+  double clearance = 2e-3;     // m, a new ribbon's lowest point above the top of the mill
+  double initial_speed = 0.0;  // m/s, downward; 0: at rest, as when the paper's box is removed
+  double spacing = 2e-3;       // m: the next ribbon is let go once every sphere of the one
+                               // before is this far below the new ribbon's lowest point
+};
+
+// The trough as a sieve (beyond the paper, whose trough is solid).
+struct TroughSieveSpec {
+  bool enabled = false;    // true: fragments below the aperture leave through the trough
+  double aperture = 3e-3;  // m, square hole side of the trough mesh
+  double touch = 0.05;     // -, a sphere within this fraction of its radius of the trough
+                           // surface is touching it
+};
+
+// How ribbon spheres meet the bars.
+enum class BarContactModel {
+  Hertz,  // explicit Hertz-Mindlin with Tsuji damping (engine/soft_contacts.hpp), EDEM's law:
+          // physical contact durations, forces independent of dt
+  Rigid   // Bullet's impulse contacts: F = impulse / dt, an impact lasts a step or two
+};
+
+struct BondedMillSpec {
+  Formula formula = Formula::A;  // sets ribbon size and density and the paper's calibrated bond
+                                 // (A: r 0.9 mm, 50 x 20 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm,
+                                 //  50 x 26 mm, E 300 MPa, 4.5 MPa); ribbon.length stays 50 or
+                                 //  100 mm as set
+  RibbonSpec ribbon;
+  BondSpec bond;
+  MillSpec mill{.bar_trough_gap = 1e-3};  // 1 mm bar-trough gap (paper 2.4)
+  BondedReleaseSpec release;
+  TroughSieveSpec trough_sieve;
+  InteractionSpec contact;  // Table 3
+  BarContactModel bar_contacts = BarContactModel::Hertz;
+  SolverSpec solver{0.0, 10};     // time_step 0: automatic (timeStep())
+  double time_step_factor = 0.4;  // -, automatic dt = factor * sqrt(m / k_n) (see timeStep())
+  double duration = 2.0;          // s simulated after the last release
+  double merge_gap = 0.0;         // s, contact runs this close on a bar are one event (0: none)
+  double cell_height = 0.9e-3;    // m, h of Eq. 4 (the paper's theta follow from h = 0.9 mm)
+  double series_interval = 1e-3;  // s, per-bar time series: one row per bar per interval
+  double escape_margin = 0.05;    // m: a sphere this far outside the mill has escaped
+  std::uint64_t seed = 1;         // bond strength draws (ribbon k uses seed + k)
+
+  // Stable explicit step for the bonds (bend_test.hpp explains the limit: a three-row strip
+  // is stable up to factor 0.6 and fails at 0.7). 0.4 keeps a margin of 1.5 for the many
+  // contacts of a ribbon in the mill; test_bonded_mill checks that halving it leaves the
+  // event statistics within their scatter. A: 4.8 us, B: 1.4 us.
+  double autoTimeStep() const;
+  double timeStep() const { return solver.time_step > 0 ? solver.time_step : autoTimeStep(); }
+  // Seconds, a safe upper bound on the run's length: the releases (each ribbon falls its
+  // own height plus the spacing from rest) plus the duration.
+  double plannedEndTime() const;
+  ShearEventRules eventRules() const;
+  void applyFormulaDefaults();
+  void registerParams(ParamSet& params);
+  // Throws std::invalid_argument naming the key when the spec cannot run.
+  void validate() const;
+};
+
+// One bar's reading in one step.
+struct BarSample {
+  float force = 0;  // N, |total contact force| from ribbon spheres
+  int contacts = 0;
+};
+
+// A fragment that left through the trough (trough sieve on).
+struct TroughExit {
+  double time = 0;  // s
+  int ribbon = -1;
+  double release_time = 0;  // s, when its ribbon was let go
+  int spheres = 0;
+  double mass = 0;        // kg
+  double sieve_size = 0;  // m
+};
+
+class BondedMillScene {
+ public:
+  explicit BondedMillScene(const BondedMillSpec& spec);
+  ~BondedMillScene();
+
+  // One fixed step: release the next ribbon when due -> drive the bars -> Bullet step and
+  // bonds -> probe the bars -> trough sieve -> health check -> end.
+  void step();
+  bool done() const { return status_ != RunStatus::Running; }
+  RunStatus status() const { return status_; }
+  const std::string& statusMessage() const { return statusMessage_; }
+
+  double time() const { return time_; }
+  double dt() const { return dt_; }
+  long long steps() const { return steps_; }
+  long long sphereSteps() const { return sphereSteps_; }
+  const BondedMillSpec& spec() const { return spec_; }
+  const Mill& mill() const { return *mill_; }
+  int releasedCount() const { return static_cast<int>(ribbons_.size()); }
+  const BondedRibbon& ribbon(int k) const { return *ribbons_[k]; }
+  double releaseTime(int k) const { return releaseTimes_[k]; }
+  // Whether sphere i of ribbon k has left through the trough.
+  bool exited(int k, int i) const { return exited_[k][i] != 0; }
+  double lastReleaseTime() const { return releaseTimes_.empty() ? 0.0 : releaseTimes_.back(); }
+  // Per bar, one sample per step since the first release.
+  const std::vector<std::vector<BarSample>>& barSamples() const { return bars_; }
+  double firstSampleTime() const { return firstSampleTime_; }
+  const std::vector<TroughExit>& troughExits() const { return exits_; }
+  // Fragments of every released ribbon now (exited ones included), with shapes.
+  std::vector<RibbonFragment> fragments() const;
+  int liveSpheres() const { return liveSpheres_; }
+
+ private:
+  void releaseWhenDue();
+  void probeBars();
+  void record(int bar, double force, int contacts);
+  void sieveThroughTrough();
+  void checkHealth();
+
+  BondedMillSpec spec_;
+  double dt_ = 0;
+  std::unique_ptr<PhysicsWorld> world_;
+  std::unique_ptr<Mill> mill_;
+  std::vector<std::unique_ptr<BondedRibbon>> ribbons_;
+  std::vector<double> releaseTimes_;
+  std::vector<std::vector<std::uint8_t>> exited_;  // per ribbon, per sphere
+  std::vector<TroughExit> exits_;
+  struct FragmentCache {
+    int broken = -1;            // the ribbon's broken bonds when the labels were made
+    int count = 0;              // fragments
+    std::vector<int> label;     // per sphere
+    std::vector<double> sieve;  // m per fragment; -1: not computed
+  };
+  std::vector<FragmentCache> fragmentCache_;       // per ribbon (trough sieve)
+  ContactProbe barProbe_;                          // rigid bar contacts
+  std::unique_ptr<SoftCapsuleContacts> softBars_;  // Hertz bar contacts
+  std::vector<std::vector<BarSample>> bars_;
+  double firstSampleTime_ = 0;
+  double releaseZ_ = 0;  // m, lowest point of a ribbon at its release
+  double endTime_ = -1;  // s, set at the last release
+  double time_ = 0;
+  long long steps_ = 0;
+  long long sphereSteps_ = 0;
+  int liveSpheres_ = 0;
+  RunStatus status_ = RunStatus::Running;
+  std::string statusMessage_;
+};
+
+// The whole case: the run's record, the events and Table 8's columns.
+struct BondedMillResult : RunRecord {
+  ShearEventRules rules;
+  std::vector<ShearEvent> events;  // every bar's, complete and truncated
+  ShearEventStats stats;
+  std::vector<SensitivityRow> sensitivity;  // merge gaps 0, 1, 2, 5, 10 steps
+  std::vector<RibbonFragment> fragments;    // at the end
+  std::vector<TroughExit> exits;
+  std::string series_csv;  // per-bar time series (Figs 12-14)
+  int ribbons_released = 0;
+  int spheres = 0;
+  int bonds_total = 0, bonds_broken = 0;
+  double total_mass = 0, fragment_mass = 0;  // kg: made, and in the fragments at the end
+  double last_release = 0;                   // s
+};
+
+using BondedMillRunOptions = SceneRunOptions<BondedMillScene>;
+BondedMillResult runBondedMill(const BondedMillSpec& spec, const BondedMillRunOptions& options);
+
+// Per-bar time series: per series_interval and bar, the step of largest F in it with its c
+// and sigma (Eq. 1), and the mean F over the interval.
+// time_s,bar,max_force_N,contacts_at_max,stress_at_max_Pa,mean_force_N
+std::string barSeriesCsv(const BondedMillScene& scene);
+// ribbon,release_time_s,exit_time_s,residence_s,spheres,mass_kg,sieve_size_m
+std::string troughExitsCsv(const std::vector<TroughExit>& exits);
+// condition,formula,speed_rpm,bars,ribbon_length_m,max_stress_Pa,avg_stress_Pa,t_shear_s,
+// strain,shear_angle_deg: the row `predict --conditions` reads.
+std::string millConditionsCsv(const BondedMillSpec& spec, const ShearEventStats& stats);
+std::string conditionName(const BondedMillSpec& spec);  // e.g. "A_50rpm_50mm"
+nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMillResult& r);
+
+}  // namespace rm

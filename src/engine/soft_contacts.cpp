@@ -1,0 +1,154 @@
+#include "engine/soft_contacts.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include <btBulletDynamicsCommon.h>
+
+#include "engine/bullet_convert.hpp"
+#include "engine/physics_world.hpp"
+
+namespace rm {
+
+SoftCapsuleContacts::SoftCapsuleContacts(PhysicsWorld& world,
+                                         std::vector<btRigidBody*> capsuleBodies,
+                                         Material capsuleMaterial, CapsulePath capsules)
+    : world_(world),
+      capsuleBodies_(std::move(capsuleBodies)),
+      capsuleMaterial_(capsuleMaterial),
+      capsules_(std::move(capsules)),
+      readings_(capsuleBodies_.size()),
+      state_(capsuleBodies_.size()) {
+  hook_ = world_.addPreStepHook([this](double dt) { beforeStep(dt); });
+}
+
+SoftCapsuleContacts::~SoftCapsuleContacts() {
+  world_.removeHook(hook_);
+}
+
+void SoftCapsuleContacts::addSphere(btRigidBody* sphere, double radius, Material material) {
+  int law = -1;
+  for (std::size_t k = 0; k < lawMaterial_.size(); ++k) {
+    if (lawMaterial_[k] == material) law = static_cast<int>(k);
+  }
+  if (law < 0) {
+    const MaterialSpec& s = materialProperties(material);
+    const MaterialSpec& c = materialProperties(capsuleMaterial_);
+    const ContactPairSpec& pair = world_.interactions().pair(material, capsuleMaterial_);
+    Law l;
+    l.e_star = 1.0 / ((1 - s.poisson_ratio * s.poisson_ratio) / s.youngsModulus() +
+                      (1 - c.poisson_ratio * c.poisson_ratio) / c.youngsModulus());
+    l.g_star =
+        1.0 / ((2 - s.poisson_ratio) / s.shear_modulus + (2 - c.poisson_ratio) / c.shear_modulus);
+    const double e = std::clamp(pair.restitution, 1e-6, 1.0);
+    const double lne = std::log(e);
+    l.beta = -lne / std::sqrt(lne * lne + std::numbers::pi * std::numbers::pi);  // >= 0
+    l.friction = pair.sliding_friction;
+    l.rolling = pair.rolling_friction;
+    laws_.push_back(l);
+    lawMaterial_.push_back(material);
+    law = static_cast<int>(laws_.size()) - 1;
+  }
+  spheres_.push_back(sphere);
+  radius_.push_back(radius);
+  mass_.push_back(1.0 / sphere->getInvMass());
+  law_.push_back(law);
+  for (btRigidBody* c : capsuleBodies_) world_.setPairCollides(sphere, c, false);
+}
+
+void SoftCapsuleContacts::removeSphere(btRigidBody* sphere) {
+  const auto it = std::find(spheres_.begin(), spheres_.end(), sphere);
+  if (it == spheres_.end()) return;
+  const std::size_t i = static_cast<std::size_t>(it - spheres_.begin());
+  // Swap-remove; histories of the moved sphere are keyed by index, so drop both's.
+  const std::size_t last = spheres_.size() - 1;
+  const int nc = capsuleCount();
+  for (int c = 0; c < nc; ++c) {
+    history_.erase(static_cast<std::int64_t>(i) * nc + c);
+    history_.erase(static_cast<std::int64_t>(last) * nc + c);
+  }
+  spheres_[i] = spheres_[last];
+  radius_[i] = radius_[last];
+  mass_[i] = mass_[last];
+  law_[i] = law_[last];
+  spheres_.pop_back();
+  radius_.pop_back();
+  mass_.pop_back();
+  law_.pop_back();
+}
+
+void SoftCapsuleContacts::beforeStep(double dt) {
+  const double t = world_.time();
+  const int nc = capsuleCount();
+  for (int c = 0; c < nc; ++c) {
+    state_[c] = capsules_(c, t);
+    readings_[c] = SoftContactReading();
+  }
+  const double kDamp = 2.0 * std::sqrt(5.0 / 6.0);
+  for (std::size_t i = 0; i < spheres_.size(); ++i) {
+    btRigidBody* body = spheres_[i];
+    const Eigen::Vector3d x = toEigen(body->getCenterOfMassPosition());
+    const double r = radius_[i];
+    for (int c = 0; c < nc; ++c) {
+      const CapsuleState& cap = state_[c];
+      const std::int64_t key = static_cast<std::int64_t>(i) * nc + c;
+      // Closest point of the segment to the sphere's centre.
+      const Eigen::Vector3d ab = cap.b - cap.a;
+      const double s = std::clamp((x - cap.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      const Eigen::Vector3d q = cap.a + s * ab;
+      const Eigen::Vector3d d = x - q;
+      const double dist = d.norm();
+      const double overlap = r + cap.radius - dist;
+      if (overlap <= 0 || dist <= 0) {
+        if (!history_.empty()) history_.erase(key);
+        continue;
+      }
+      const Law& law = laws_[law_[i]];
+      const Eigen::Vector3d n = d / dist;  // from the capsule to the sphere
+      const double rStar = 1.0 / (1.0 / r + 1.0 / cap.radius);
+      const double root = std::sqrt(rStar * overlap);
+      const double sn = 2.0 * law.e_star * root;
+      const double st = 8.0 * law.g_star * root;
+      const double m = mass_[i];
+      // Relative velocity of the sphere's surface over the capsule's at the contact point.
+      const Eigen::Vector3d arm = -(r - 0.5 * overlap) * n;  // centre to contact point
+      const Eigen::Vector3d w = toEigen(body->getAngularVelocity());
+      const Eigen::Vector3d v =
+          toEigen(body->getLinearVelocity()) + w.cross(arm) - cap.velocityAt(x + arm);
+      const double vn = v.dot(n);
+      const Eigen::Vector3d vt = v - vn * n;
+      double fn = 2.0 / 3.0 * sn * overlap - kDamp * law.beta * std::sqrt(sn * m) * vn;
+      fn = std::max(0.0, fn);  // no pull at separation: the damping only resists approach
+      // Tangential spring: the displacement of earlier steps turned into today's tangent
+      // plane (keeping its length), plus this step's slip.
+      Eigen::Vector3d& xi = history_.try_emplace(key, Eigen::Vector3d::Zero()).first->second;
+      const double len = xi.norm();
+      xi -= xi.dot(n) * n;
+      const double proj = xi.norm();
+      if (proj > 0) xi *= len / proj;
+      xi += vt * dt;
+      Eigen::Vector3d ft = -st * xi - kDamp * law.beta * std::sqrt(st * m) * vt;
+      const double limit = law.friction * fn;
+      const double ftn = ft.norm();
+      if (ftn > limit) {
+        ft *= limit / ftn;
+        xi = -ft / st;  // sliding: the spring holds what friction allows
+      }
+      const Eigen::Vector3d force = fn * n + ft;
+      Eigen::Vector3d torque = arm.cross(ft);
+      const Eigen::Vector3d wRel = w - cap.angular_velocity;
+      const double wn = wRel.norm();
+      if (wn > 1e-9 && law.rolling > 0) torque -= law.rolling * r * fn * wRel / wn;
+      body->applyCentralForce(toBullet(force));
+      body->applyTorque(toBullet(torque));
+      SoftContactReading& rd = readings_[c];
+      rd.force -= force;
+      rd.normal_force += fn;
+      if (fn > 0) ++rd.contacts;
+    }
+  }
+}
+
+}  // namespace rm

@@ -1,0 +1,106 @@
+// Soft, explicit Hertz-Mindlin contacts between spheres and moving capsules (the mill's bars),
+// in place of Bullet's rigid ones for those pairs.
+//
+// Why: Bullet's contacts are rigid and impulse-based; a contact's force is its impulse over dt,
+// and an impact is resolved in one or two steps, so the peak force of an impact (and the
+// stress of Eq. 1) grows as 1/dt and an impact's duration is one step whatever the materials.
+// Here each sphere-capsule contact is the Hertz-Mindlin law with the damping of Tsuji et al.
+// (1992), which is also EDEM's default model (the paper's code):
+//   normal:     F_n = 4/3 E* sqrt(R* d) d  -  2 sqrt(5/6) beta sqrt(S_n m*) v_n,
+//               S_n = 2 E* sqrt(R* d),
+//   tangential: F_t = -S_t xi  -  2 sqrt(5/6) beta sqrt(S_t m*) v_t,  |F_t| <= mu F_n,
+//               S_t = 8 G* sqrt(R* d), xi the tangential displacement accumulated over the
+//               contact (rotated into the current tangent plane each step),
+//   rolling:    a torque mu_r R F_n against the relative rolling (EDEM's constant model),
+//   beta = ln e / sqrt(ln^2 e + pi^2), e the restitution, with the contact's overlap d, the
+//   effective radius R* = (1/r_s + 1/r_c)^-1, E* and G* from both materials (Table 2) and m*
+//   the sphere's mass (a bar moves on its path, whatever the load).
+// A formula A sphere meeting a bar at 2 m/s overlaps it by ~32 um for ~58 us (12 steps of
+// 4.8 us); its peak contact stiffness (~9e4 N/m) is that of a bond, so the bond's stable step
+// (bond_kernel.hpp) also holds for the contact.
+//
+// The forces are computed from the state at the start of each step, before Bullet's step (a
+// pre-step hook, as the bond kernel's) and integrated by Bullet with everything else. Each
+// sphere added here is filtered from Bullet's collision with every capsule.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "engine/materials.hpp"
+
+class btRigidBody;
+
+namespace rm {
+
+class PhysicsWorld;
+
+// A capsule's state at the start of a step: its segment, radius, and the rigid motion of its
+// surface (angular velocity about a pivot, plus a translation velocity).
+struct CapsuleState {
+  Eigen::Vector3d a = Eigen::Vector3d::Zero(), b = Eigen::Vector3d::Zero();  // m
+  double radius = 0;                                                         // m
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();                // rad/s
+  Eigen::Vector3d pivot = Eigen::Vector3d::Zero();                           // m
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();                        // m/s
+  Eigen::Vector3d velocityAt(const Eigen::Vector3d& p) const {
+    return velocity + angular_velocity.cross(p - pivot);
+  }
+};
+
+// One capsule's contacts in the last step.
+struct SoftContactReading {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();  // N, on the capsule from the spheres
+  double normal_force = 0;                          // N, sum of the normal components
+  int contacts = 0;                                 // spheres touching it
+};
+
+class SoftCapsuleContacts {
+ public:
+  // `capsules(i, t)` gives capsule i's state at time t. The capsules' Bullet bodies (to be
+  // filtered from the spheres) and materials are given here; the contact law is the
+  // sphere material's pair with the capsule material in `interactions`.
+  using CapsulePath = std::function<CapsuleState(int i, double t)>;
+  SoftCapsuleContacts(PhysicsWorld& world, std::vector<btRigidBody*> capsuleBodies,
+                      Material capsuleMaterial, CapsulePath capsules);
+  ~SoftCapsuleContacts();
+  SoftCapsuleContacts(const SoftCapsuleContacts&) = delete;
+  SoftCapsuleContacts& operator=(const SoftCapsuleContacts&) = delete;
+
+  // A sphere that meets the capsules through this law from now on.
+  void addSphere(btRigidBody* sphere, double radius, Material material);
+  // Stops computing a sphere's contacts (e.g. it left the world); it stays filtered.
+  void removeSphere(btRigidBody* sphere);
+
+  const std::vector<SoftContactReading>& readings() const { return readings_; }
+  int capsuleCount() const { return static_cast<int>(capsuleBodies_.size()); }
+
+ private:
+  struct Law {
+    double e_star = 0, g_star = 0;  // Pa
+    double beta = 0;                // -, from the restitution
+    double friction = 0, rolling = 0;
+  };
+  void beforeStep(double dt);
+
+  PhysicsWorld& world_;
+  std::vector<btRigidBody*> capsuleBodies_;
+  Material capsuleMaterial_;
+  CapsulePath capsules_;
+  int hook_ = -1;
+  std::vector<btRigidBody*> spheres_;
+  std::vector<double> radius_, mass_;
+  std::vector<int> law_;  // index into laws_, per sphere
+  std::vector<Law> laws_;
+  std::vector<Material> lawMaterial_;
+  // Tangential displacement per (sphere index * capsules + capsule) in contact.
+  std::unordered_map<std::int64_t, Eigen::Vector3d> history_;
+  std::vector<SoftContactReading> readings_;
+  std::vector<CapsuleState> state_;
+};
+
+}  // namespace rm

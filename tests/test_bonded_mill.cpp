@@ -1,0 +1,192 @@
+// The bonded mill (Scene 3) on reduced cases: the release rule, mass conservation in every
+// fragment and trough exit, determinism, health, and the event record's consistency with the
+// per-step bar record. The paper comparison is test_bonded_mill_paper.cpp.
+//
+// Reduced for CI: small ribbons (A spheres, 7 x 14 = 98 spheres, 12.6 x 25.2 mm) thrown in
+// at 2.5 m/s (the clumped feeder's speed; the full case releases them at rest) and short
+// runs; the scene code is the same as the full case's.
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "bonded_mill/bonded_mill.hpp"
+
+namespace rm {
+namespace {
+
+BondedMillSpec small(int ribbons, double duration) {
+  BondedMillSpec s;
+  s.formula = Formula::A;
+  s.applyFormulaDefaults();
+  s.ribbon.width = 12.6e-3;
+  s.ribbon.length = 25.2e-3;
+  s.release.ribbon_count = ribbons;
+  s.release.initial_speed = 2.5;
+  s.duration = duration;
+  return s;
+}
+
+BondedMillResult run(const BondedMillSpec& s) {
+  BondedMillRunOptions o;
+  o.progress = false;
+  o.stopOnInterrupt = false;
+  BondedMillResult r = runBondedMill(s, o);
+  EXPECT_EQ(r.status, RunStatus::Finished) << r.message;
+  return r;
+}
+
+// Each ribbon is let go only once every sphere of the one before is release.spacing below the
+// new ribbon's lowest point (the paper's boxes, Fig. 7), and at rest.
+TEST(BondedMill, ReleasesOneAtATimeBelowTheRest) {
+  BondedMillSpec s = small(3, 0.01);
+  BondedMillScene scene(s);
+  const double releaseLowest = s.mill.troughRadius() + s.release.clearance;
+  int seen = 0;
+  while (!scene.done()) {
+    scene.step();
+    if (scene.releasedCount() > seen) {
+      const int k = scene.releasedCount() - 1;
+      // The new ribbon: lowest sphere surface at the release height, at rest.
+      double lo = 1e9;
+      for (int i = 0; i < scene.ribbon(k).sphereCount(); ++i) {
+        lo = std::min(lo, scene.ribbon(k).position(i).z());
+      }
+      // It has taken one step already (gravity: 0.5 g dt^2 ~ 1e-10 m).
+      EXPECT_NEAR(lo - s.ribbon.sphere_radius, releaseLowest, 1e-8);
+      if (k > 0) {
+        double top = -1e9;
+        for (int i = 0; i < scene.ribbon(k - 1).sphereCount(); ++i) {
+          top = std::max(top, scene.ribbon(k - 1).position(i).z());
+        }
+        // The previous ribbon was below the new one's lowest point by the spacing when it was
+        // let go (one step of fall since, at most 3 m/s * dt).
+        EXPECT_LT(top + s.ribbon.sphere_radius,
+                  releaseLowest - s.release.spacing + 3.0 * scene.dt());
+        EXPECT_GT(scene.releaseTime(k), scene.releaseTime(k - 1));
+      }
+      seen = scene.releasedCount();
+    }
+  }
+  EXPECT_EQ(seen, 3);
+  EXPECT_EQ(scene.status(), RunStatus::Finished);
+  // It ran `duration` past the last release.
+  EXPECT_NEAR(scene.time() - scene.lastReleaseTime(), s.duration, 1.5 * scene.dt());
+}
+
+// Every sphere made is in exactly one fragment, whatever broke; the fragments' masses add up
+// to the ribbons' (sphere counts exactly, masses to rounding). The run must also stay healthy
+// (the scene's own check ends it as unstable otherwise) and hit the bars.
+// Two ribbons for 0.15 s after the second's release: both reach the bars and the trough.
+const BondedMillSpec& twoRibbons() {
+  static const BondedMillSpec s = small(2, 0.15);
+  return s;
+}
+const BondedMillResult& twoRibbonsRun() {
+  static const BondedMillResult r = run(twoRibbons());
+  return r;
+}
+
+TEST(BondedMill, MassConservedInFragmentsAndHealthy) {
+  const BondedMillSpec& s = twoRibbons();
+  const BondedMillResult& r = twoRibbonsRun();
+  int spheres = 0;
+  std::set<std::pair<int, int>> seen;
+  for (const RibbonFragment& f : r.fragments) {
+    spheres += f.spheres;
+    for (int id : f.sphere_ids) EXPECT_TRUE(seen.insert({f.ribbon, id}).second);
+    EXPECT_GE(f.sieve_size, 2 * s.ribbon.sphere_radius * (1 - 1e-6));
+    EXPECT_DOUBLE_EQ(f.mass, f.spheres * s.ribbon.sphereMass());
+  }
+  EXPECT_EQ(spheres, 2 * s.ribbon.sphereCount());
+  EXPECT_NEAR(r.fragment_mass, r.total_mass, 1e-12 * r.total_mass);
+  EXPECT_GT(r.events.size(), 0u) << "no ribbon touched a bar";
+}
+
+// The same seed gives the same run, step for step: events and fragments identical.
+TEST(BondedMill, SameSeedSameRun) {
+  BondedMillSpec s = twoRibbons();
+  s.duration = 0.05;
+  s.bond.strength_cov = 0.2;
+  const BondedMillResult a = run(s), b = run(s);
+  ASSERT_EQ(a.events.size(), b.events.size());
+  for (std::size_t i = 0; i < a.events.size(); ++i) {
+    EXPECT_EQ(a.events[i].start, b.events[i].start);
+    EXPECT_EQ(a.events[i].max_force, b.events[i].max_force);
+  }
+  ASSERT_EQ(a.fragments.size(), b.fragments.size());
+  for (std::size_t i = 0; i < a.fragments.size(); ++i) {
+    EXPECT_EQ(a.fragments[i].sphere_ids, b.fragments[i].sphere_ids);
+    EXPECT_EQ(a.fragments[i].centre, b.fragments[i].centre);
+  }
+  EXPECT_EQ(a.series_csv, b.series_csv);
+}
+
+// The events are the bar record's: every event's maximum force is a sample's, and the
+// Table 8 columns are the means over the complete events (shear_events.hpp's rules).
+TEST(BondedMill, EventsFollowTheBarRecord) {
+  const BondedMillSpec& s = twoRibbons();
+  const BondedMillResult& r = twoRibbonsRun();
+  ASSERT_GT(r.stats.events, 0);
+  double sumMax = 0;
+  int n = 0;
+  for (const ShearEvent& e : r.events) {
+    EXPECT_GT(e.duration, 0);
+    EXPECT_GE(e.max_stress, e.mean_stress);
+    EXPECT_NEAR(e.strain, s.mill.barSpeed() * e.duration / s.mill.bar_trough_gap, 1e-9 * e.strain);
+    if (!e.truncated) {
+      sumMax += e.max_stress;
+      ++n;
+    }
+  }
+  EXPECT_EQ(n, r.stats.events);
+  EXPECT_NEAR(r.stats.max_stress, sumMax / n, 1e-9 * r.stats.max_stress);
+}
+
+// The trough as a sieve: with an aperture larger than any fragment, everything that touches
+// the trough leaves through it, and exited plus remaining mass is what was made; with an
+// aperture below one sphere nothing leaves. Exits come after their ribbon's release.
+TEST(BondedMill, TroughSieveConservesMass) {
+  BondedMillSpec s = small(2, 0.15);
+  s.trough_sieve.enabled = true;
+  s.trough_sieve.aperture = 0.2;  // m: larger than any ribbon
+  const BondedMillResult open = run(s);
+  ASSERT_GT(open.exits.size(), 0u);
+  double exited = 0;
+  int exitedSpheres = 0;
+  for (const TroughExit& e : open.exits) {
+    exited += e.mass;
+    exitedSpheres += e.spheres;
+    EXPECT_GT(e.time, e.release_time);
+  }
+  int remaining = 0;
+  for (const RibbonFragment& f : open.fragments) remaining += f.spheres;
+  // fragments() lists every sphere, exited ones included.
+  EXPECT_EQ(remaining, 2 * s.ribbon.sphereCount());
+  EXPECT_LE(exitedSpheres, remaining);
+  EXPECT_LE(exited, open.total_mass * (1 + 1e-12));
+
+  s.trough_sieve.aperture = 1.5e-3;  // below one 1.8 mm sphere
+  const BondedMillResult closed = run(s);
+  EXPECT_EQ(closed.exits.size(), 0u);
+}
+
+TEST(BondedMill, BadSpecNamesTheKey) {
+  BondedMillSpec s = small(1, 0.1);
+  s.mill.bar_trough_gap = 0;
+  try {
+    s.validate();
+    FAIL() << "a zero gap was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mill.bar_trough_gap"), std::string::npos);
+  }
+  s = small(1, 0.1);
+  s.trough_sieve.enabled = true;
+  s.bond.backend = BondBackend::Constraint;
+  EXPECT_THROW(s.validate(), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace rm
