@@ -7,3 +7,7 @@ ribbonmill_warnings(bench_clumped_mill)
 add_executable(bench_bend_test bench_bend_test.cpp)
 target_link_libraries(bench_bend_test PRIVATE ribbonmill_scenes benchmark::benchmark)
 ribbonmill_warnings(bench_bend_test)
+
+add_executable(bench_bonded_mill bench_bonded_mill.cpp)
+target_link_libraries(bench_bonded_mill PRIVATE ribbonmill_scenes benchmark::benchmark)
+ribbonmill_warnings(bench_bonded_mill)

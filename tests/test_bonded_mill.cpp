@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 
 #include "bonded_mill/bonded_mill.hpp"
+#include "pipeline/stage_data.hpp"
+#include "scratch_dir.hpp"
 
 namespace rm {
 namespace {
@@ -25,6 +27,9 @@ BondedMillSpec small(int ribbons, double duration) {
   s.ribbon.length = 25.2e-3;
   s.release.ribbon_count = ribbons;
   s.release.initial_speed = 2.5;
+  // Bar 0 passes the bottom of the trough (-90 deg) 0.12 s in, as the first ribbon lands
+  // there (50 rpm: 36 deg in 0.12 s): the short runs see a bar sweep a ribbon.
+  s.mill.initial_phase_deg = -126.0;
   s.duration = duration;
   return s;
 }
@@ -54,8 +59,9 @@ TEST(BondedMill, ReleasesOneAtATimeBelowTheRest) {
       for (int i = 0; i < scene.ribbon(k).sphereCount(); ++i) {
         lo = std::min(lo, scene.ribbon(k).position(i).z());
       }
-      // It has taken one step already (gravity: 0.5 g dt^2 ~ 1e-10 m).
-      EXPECT_NEAR(lo - s.ribbon.sphere_radius, releaseLowest, 1e-8);
+      // It has taken one step already, at the release speed (gravity: g dt^2 ~ 1e-10 m).
+      EXPECT_NEAR(lo - s.ribbon.sphere_radius, releaseLowest - s.release.initial_speed * scene.dt(),
+                  1e-8);
       if (k > 0) {
         double top = -1e9;
         for (int i = 0; i < scene.ribbon(k - 1).sphereCount(); ++i) {
@@ -171,6 +177,32 @@ TEST(BondedMill, TroughSieveConservesMass) {
   s.trough_sieve.aperture = 1.5e-3;  // below one 1.8 mm sphere
   const BondedMillResult closed = run(s);
   EXPECT_EQ(closed.exits.size(), 0u);
+}
+
+// mill_conditions.csv is what `predict --conditions` reads: the row written for a case reads
+// back with the pipeline's own reader, values and condition name intact.
+TEST(BondedMill, MillConditionsReadByPredict) {
+  BondedMillSpec s = small(1, 0.1);
+  s.mill.speed_rpm = 65;
+  s.ribbon.length = 0.1;
+  ShearEventStats st;
+  st.events = 12;
+  st.max_stress = 27.3e3;
+  st.average_stress = 6.4e3;
+  st.t_shear = 0.08;
+  st.strain = millShearStrain(s.mill.barSpeed(), st.t_shear, s.mill.bar_trough_gap);
+  st.theta_deg = cellRotationForStrain(st.strain, s.eventRules().cell);
+  const std::string path = testing::writeScratch("mill_conditions.csv", millConditionsCsv(s, st));
+  const std::vector<MillCondition> rows = readConditionsCsv(path);
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].name, "A_65rpm_100mm");
+  EXPECT_EQ(rows[0].formula, "A");
+  EXPECT_DOUBLE_EQ(rows[0].speed_rpm, 65);
+  EXPECT_EQ(rows[0].bars, 4);
+  EXPECT_NEAR(rows[0].max_stress, st.max_stress, 1e-5 * st.max_stress);
+  EXPECT_NEAR(rows[0].avg_stress, st.average_stress, 1e-5 * st.average_stress);
+  EXPECT_NEAR(rows[0].t_shear, st.t_shear, 1e-9);
+  EXPECT_NEAR(rows[0].strain, st.strain, 1e-5 * st.strain);
 }
 
 TEST(BondedMill, BadSpecNamesTheKey) {
