@@ -53,7 +53,11 @@ def read_run(folder):
     try:
         ribbon, mill = cfg["ribbon"], cfg["mill"]
         formula = str(ribbon["formula"])
-        length_mm = ribbon["spheres_long"] * ribbon["sphere_diameter"] * 1e3
+        if "length" in ribbon:  # the grid's length: whole spheres of 2 sphere_radius
+            d = 2 * float(ribbon["sphere_radius"])
+            length_mm = round(float(ribbon["length"]) / d) * d * 1e3
+        else:  # outputs written before the ribbon took length and sphere_radius
+            length_mm = ribbon["spheres_long"] * ribbon["sphere_diameter"] * 1e3
         rpm = float(mill["speed_rpm"])
     except (KeyError, TypeError) as e:
         fail(f"{paths['config.yaml']}: missing key {e}")

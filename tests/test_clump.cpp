@@ -29,13 +29,13 @@ GridInertia analyticGrid(int nw, int nl, double r, double rho) {
 class ClumpGrid : public ::testing::TestWithParam<int> {};
 
 TEST_P(ClumpGrid, MassCentreAndInertiaMatchAnalyticSums) {
-  SphereGridSpec spec;
-  spec.spheres_long = GetParam();
-  const double r = 0.5 * spec.sphere_diameter;
+  RibbonSpec spec{0.9e-3, 0, 25.2e-3, 4000.0};  // the clumped ribbon: 14 spheres across
+  spec.length = GetParam() * spec.sphereDiameter();
+  const double r = spec.sphere_radius;
   const auto c = spec.centres();
   const MassProperties p =
       sphereUnionMassProperties(c, std::vector<double>(c.size(), r), spec.density);
-  const GridInertia a = analyticGrid(spec.spheres_wide, spec.spheres_long, r, spec.density);
+  const GridInertia a = analyticGrid(spec.spheresWide(), spec.spheresLong(), r, spec.density);
   EXPECT_NEAR(p.mass, a.mass, 1e-14 * a.mass);
   EXPECT_LT(p.centre.norm(), 1e-15);
   EXPECT_NEAR(p.inertia(0, 0), a.ixx, 1e-12 * a.iyy);

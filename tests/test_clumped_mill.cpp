@@ -91,7 +91,7 @@ TEST_P(DemVersusKinematics, SameFirstImpacts) {
   ClumpedMillSpec spec = smallSpec(60);
   spec.feeder.position = s.position;
   spec.feeder.orientation = s.orientation;
-  spec.ribbon.spheres_long = s.spheres_long;
+  spec.ribbon.length = s.spheres_long * spec.ribbon.sphereDiameter();
   spec.mill.speed_rpm = s.rpm;
   spec.seed = 2024;
   ClumpedMillScene scene(spec);
@@ -167,8 +167,7 @@ TEST(ClumpedMill, DirectClumpContactsMatchBulletsCompoundAlgorithm) {
   std::set<Partner> seen;
   for (std::uint64_t seed = 1; seed < 40 && seen.size() < 2; ++seed) {
     ClumpedMillSpec one;
-    one.ribbon.spheres_wide = 1;
-    one.ribbon.spheres_long = 1;
+    one.ribbon.width = one.ribbon.length = one.ribbon.sphereDiameter();  // one sphere
     one.feeder.ribbon_count = 1;
     one.mode = ImpactMode::Kept;
     one.min_duration = 3.0;  // keep stepping after the first impact

@@ -47,7 +47,7 @@ std::vector<CaseResult> runEightCases(ImpactMode mode, ReleasePosition position,
         ClumpedMillSpec spec;
         spec.formula = f;
         spec.ribbon.density = formulaProperties(f).density;
-        spec.ribbon.spheres_long = n;
+        spec.ribbon.length = n * spec.ribbon.sphereDiameter();
         spec.mill.speed_rpm = rpm;
         spec.feeder.ribbon_count = ribbons;
         spec.feeder.position = position;
@@ -126,7 +126,7 @@ void expectTroughImpactsAreFreeFall(const std::vector<CaseResult>& cases) {
     for (const FirstImpact& im : c.impacts) {
       if (!im.hit || im.partner != Partner::Trough) continue;
       const RibbonRelease& rel = releases.at(im.ribbon);
-      const double lowest = rel.centre.z() - 0.5 * c.spec.ribbon.length();  // vertical ribbon
+      const double lowest = rel.centre.z() - 0.5 * c.spec.ribbon.gridLength();  // vertical ribbon
       const double v0 = rel.velocity.norm();
       const double expected = std::sqrt(v0 * v0 + 2 * g * (lowest - im.point.z()));
       EXPECT_NEAR(im.speed, expected, 2 * g * dt) << formulaName(c.formula) << " " << c.spheres_long

@@ -16,12 +16,7 @@ void ClumpedMillSpec::registerParams(ParamSet& p) {
   p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
            "ribbon formula; sets ribbon.density to Table 2's value (A 4000, B 7000 kg/m^3)");
   p.then([this] { ribbon.density = formulaProperties(formula).density; });
-  p.real("ribbon.density", &ribbon.density, "kg/m^3", "ribbon density", 100.0, 30000.0);
-  p.real("ribbon.sphere_diameter", &ribbon.sphere_diameter, "m", "clump sphere diameter", 1e-4,
-         0.05);
-  p.integer("ribbon.spheres_wide", &ribbon.spheres_wide, "-", "spheres across the width", 1, 200);
-  p.integer("ribbon.spheres_long", &ribbon.spheres_long, "-",
-            "spheres along the length (28: 50.4 mm, 56: 100.8 mm)", 1, 400);
+  ribbon.registerParams(p, "ribbon");
   mill.registerParams(p, "mill");
   feeder.registerParams(p, "feeder");
   contact.registerParams(p, "contact");
@@ -116,10 +111,9 @@ void ClumpedMillScene::releaseDueRibbons() {
     pose.setOrigin(btVector3(com.x(), com.y(), com.z()));
     pose.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
     const Eigen::Vector3d I = mp.principal_moments;
-    btRigidBody* body =
-        world_->addDynamic(clump_->shape(), mp.mass, btVector3(I.x(), I.y(), I.z()), pose,
-                           BodyInfo{nullptr, Material::Ribbon, kClumpTag, r.index,
-                                    0.5 * spec_.ribbon.sphere_diameter});
+    btRigidBody* body = world_->addDynamic(
+        clump_->shape(), mp.mass, btVector3(I.x(), I.y(), I.z()), pose,
+        BodyInfo{nullptr, Material::Ribbon, kClumpTag, r.index, spec_.ribbon.sphere_radius});
     body->setLinearVelocity(btVector3(r.velocity.x(), r.velocity.y(), r.velocity.z()));
     live_.push_back(Live{r.index, body});
     awaitingImpact_[r.index] = 1;

@@ -34,8 +34,8 @@ enum class ImpactMode {
 
 struct ClumpedMillSpec {
   Formula formula = Formula::A;  // sets ribbon.density from Table 2 (A 4000, B 7000 kg/m^3)
-  SphereGridSpec ribbon;         // 14 x 28 spheres of 1.8 mm
-  MillSpec mill;                 // zero bar-trough clearance
+  RibbonSpec ribbon{0.9e-3, 50.4e-3, 25.2e-3, 4000.0};  // 14 x 28 spheres of 1.8 mm
+  MillSpec mill;                                        // zero bar-trough clearance
   FeederSpec feeder;
   InteractionSpec contact;  // Table 3
   SolverSpec solver;

@@ -53,14 +53,14 @@ Gap smallestGap(const MillSpec& mill, const std::vector<Eigen::Vector3d>& c, dou
 
 }  // namespace
 
-FirstImpact kinematicFirstImpact(const MillSpec& mill, const SphereGridSpec& ribbon,
+FirstImpact kinematicFirstImpact(const MillSpec& mill, const RibbonSpec& ribbon,
                                  const RibbonRelease& release, const KinematicOptions& o) {
   FirstImpact rec;
   rec.ribbon = release.index;
   rec.release_time = release.time;
   rec.release_y = release.centre.y();
   rec.yaw_deg = release.yaw_deg;
-  const double r = 0.5 * ribbon.sphere_diameter;
+  const double r = ribbon.sphere_radius;
   std::vector<Eigen::Vector3d> local;
   for (const auto& p : ribbon.centres()) local.push_back(release.orientation * p);
   const Eigen::Vector3d g(0, 0, -o.gravity);
@@ -102,7 +102,7 @@ FirstImpact kinematicFirstImpact(const MillSpec& mill, const SphereGridSpec& rib
   return rec;  // a miss
 }
 
-std::vector<FirstImpact> kinematicFirstImpacts(const MillSpec& mill, const SphereGridSpec& ribbon,
+std::vector<FirstImpact> kinematicFirstImpacts(const MillSpec& mill, const RibbonSpec& ribbon,
                                                const std::vector<RibbonRelease>& releases,
                                                const KinematicOptions& options) {
   std::vector<FirstImpact> out;

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "clumped_mill/first_impact.hpp"
-#include "engine/clump.hpp"
 #include "engine/feeder.hpp"
 #include "engine/mill.hpp"
+#include "engine/ribbon.hpp"
 
 namespace rm {
 
@@ -22,10 +22,10 @@ struct KinematicOptions {
   double gap_tolerance = 1e-9;  // m: contact when the smallest gap falls below this
 };
 
-FirstImpact kinematicFirstImpact(const MillSpec& mill, const SphereGridSpec& ribbon,
+FirstImpact kinematicFirstImpact(const MillSpec& mill, const RibbonSpec& ribbon,
                                  const RibbonRelease& release, const KinematicOptions& options);
 
-std::vector<FirstImpact> kinematicFirstImpacts(const MillSpec& mill, const SphereGridSpec& ribbon,
+std::vector<FirstImpact> kinematicFirstImpacts(const MillSpec& mill, const RibbonSpec& ribbon,
                                                const std::vector<RibbonRelease>& releases,
                                                const KinematicOptions& options);
 

@@ -7,18 +7,6 @@
 
 namespace rm {
 
-std::vector<Eigen::Vector3d> SphereGridSpec::centres() const {
-  std::vector<Eigen::Vector3d> out;
-  out.reserve(static_cast<std::size_t>(spheres_wide) * spheres_long);
-  for (int j = 0; j < spheres_long; ++j) {
-    for (int i = 0; i < spheres_wide; ++i) {
-      out.emplace_back((i - 0.5 * (spheres_wide - 1)) * sphere_diameter, 0.0,
-                       (j - 0.5 * (spheres_long - 1)) * sphere_diameter);
-    }
-  }
-  return out;
-}
-
 MassProperties sphereUnionMassProperties(const std::vector<Eigen::Vector3d>& centres,
                                          const std::vector<double>& radii, double density) {
   if (centres.size() != radii.size() || centres.empty()) {
@@ -53,12 +41,12 @@ MassProperties sphereUnionMassProperties(const std::vector<Eigen::Vector3d>& cen
   return p;
 }
 
-ClumpTemplate::ClumpTemplate(const SphereGridSpec& spec) : spec_(spec) {
-  if (spec.spheres_wide < 1 || spec.spheres_long < 1 || !(spec.sphere_diameter > 0)) {
+ClumpTemplate::ClumpTemplate(const RibbonSpec& spec) : spec_(spec) {
+  if (!(spec.sphere_radius > 0) || spec.spheresWide() < 1 || spec.spheresLong() < 1) {
     throw std::invalid_argument("ClumpTemplate: empty sphere grid");
   }
   const auto centres = spec.centres();
-  const double r = 0.5 * spec.sphere_diameter;
+  const double r = spec.sphere_radius;
   props_ = sphereUnionMassProperties(centres, std::vector<double>(centres.size(), r), spec.density);
   sphere_ = std::make_unique<btSphereShape>(r);
   // Children are placed in the principal frame, so the body frame is the principal frame.

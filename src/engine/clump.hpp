@@ -1,8 +1,9 @@
 // Rigid clumps of spheres: the clumped-sphere ribbon (paper 2.1, Fig. 5).
 //
-// A ribbon is one rigid body whose shape is a btCompoundShape of touching, non-overlapping
-// spheres in a single-layer square grid. Its mass, centre and principal inertia are computed
-// exactly from the spheres here (Bullet's compound inertia is a bounding-box estimate).
+// A ribbon (its spheres and frame: engine/ribbon.hpp) is one rigid body whose shape is a
+// btCompoundShape of touching, non-overlapping spheres in a single-layer square grid. Its mass,
+// centre and principal inertia are computed exactly from the spheres here (Bullet's compound
+// inertia is a bounding-box estimate).
 #pragma once
 
 #include <memory>
@@ -10,26 +11,12 @@
 
 #include <Eigen/Dense>
 
+#include "engine/ribbon.hpp"
+
 class btCompoundShape;
 class btSphereShape;
 
 namespace rm {
-
-class ParamSet;
-
-// Ribbon frame: x along the width, z along the length, y through the thickness (one layer).
-struct SphereGridSpec {
-  double sphere_diameter = 1.8e-3;  // m
-  int spheres_wide = 14;            // - (25.2 mm)
-  int spheres_long = 28;            // - (50.4 mm; 56 for 100.8 mm)
-  double density = 4000.0;          // kg/m^3
-
-  double width() const { return spheres_wide * sphere_diameter; }   // m
-  double length() const { return spheres_long * sphere_diameter; }  // m
-  double thickness() const { return sphere_diameter; }              // m
-  // Sphere centres in the ribbon frame, grid centred on the origin.
-  std::vector<Eigen::Vector3d> centres() const;
-};
 
 struct MassProperties {
   double mass = 0;                                               // kg
@@ -48,21 +35,21 @@ MassProperties sphereUnionMassProperties(const std::vector<Eigen::Vector3d>& cen
 // One shape shared by every ribbon of a kind (Bullet bodies can share shapes).
 class ClumpTemplate {
  public:
-  explicit ClumpTemplate(const SphereGridSpec& spec);
+  explicit ClumpTemplate(const RibbonSpec& spec);
   ~ClumpTemplate();
   ClumpTemplate(const ClumpTemplate&) = delete;
   ClumpTemplate& operator=(const ClumpTemplate&) = delete;
 
   btCompoundShape* shape() const { return compound_.get(); }
   const MassProperties& massProperties() const { return props_; }
-  const SphereGridSpec& spec() const { return spec_; }
+  const RibbonSpec& spec() const { return spec_; }
   // Sphere centres in the body (principal) frame, the frame Bullet's body uses.
   const std::vector<Eigen::Vector3d>& bodyFrameCentres() const { return bodyCentres_; }
   // Rotation from the body (principal) frame to the ribbon frame.
   const Eigen::Matrix3d& ribbonFromBody() const { return props_.principal_axes; }
 
  private:
-  SphereGridSpec spec_;
+  RibbonSpec spec_;
   MassProperties props_;
   std::vector<Eigen::Vector3d> bodyCentres_;
   std::unique_ptr<btSphereShape> sphere_;

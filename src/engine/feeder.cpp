@@ -6,8 +6,8 @@
 
 #include "core/config.hpp"
 #include "core/random.hpp"
-#include "engine/clump.hpp"
 #include "engine/mill.hpp"
+#include "engine/ribbon.hpp"
 
 namespace rm {
 
@@ -31,11 +31,11 @@ void FeederSpec::registerParams(ParamSet& p, const std::string& prefix) {
 }
 
 std::vector<RibbonRelease> planReleases(const FeederSpec& feeder, const MillSpec& mill,
-                                        const SphereGridSpec& ribbon, std::uint64_t seed) {
+                                        const RibbonSpec& ribbon, std::uint64_t seed) {
   Rng rng(seed);
   const double R = mill.troughRadius();
-  const double halfWidth = 0.5 * ribbon.width();
-  const double halfThickness = 0.5 * ribbon.thickness();
+  const double halfWidth = 0.5 * ribbon.gridWidth();
+  const double halfThickness = ribbon.sphere_radius;
   std::vector<RibbonRelease> out;
   out.reserve(feeder.ribbon_count);
   for (int k = 0; k < feeder.ribbon_count; ++k) {
@@ -73,7 +73,7 @@ std::vector<RibbonRelease> planReleases(const FeederSpec& feeder, const MillSpec
       y = -room + 2.0 * room * positionDraw;
     }
     const double bottom = R + feeder.clearance;  // lowest sphere surface
-    r.centre = Eigen::Vector3d(0.0, y, bottom + 0.5 * ribbon.length());
+    r.centre = Eigen::Vector3d(0.0, y, bottom + 0.5 * ribbon.gridLength());
     r.velocity = Eigen::Vector3d(0.0, 0.0, -feeder.initial_speed);
     out.push_back(r);
   }

@@ -11,7 +11,7 @@ namespace rm {
 
 class ParamSet;
 struct MillSpec;
-struct SphereGridSpec;
+struct RibbonSpec;
 
 enum class ReleasePosition { Centre, Spread };
 // Which way the ribbon's width (its 25 mm side) points while it falls long side vertical.
@@ -50,6 +50,6 @@ struct RibbonRelease {
 
 // The release schedule, drawn from the seed; the same seed gives the same schedule.
 std::vector<RibbonRelease> planReleases(const FeederSpec& feeder, const MillSpec& mill,
-                                        const SphereGridSpec& ribbon, std::uint64_t seed);
+                                        const RibbonSpec& ribbon, std::uint64_t seed);
 
 }  // namespace rm

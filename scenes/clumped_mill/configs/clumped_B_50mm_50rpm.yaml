@@ -3,6 +3,6 @@
 # Keys not given here take the scene defaults (see 'clumped_mill --print-config').
 ribbon:
   formula: B
-  spheres_long: 28
+  length: 0.0504  # m, 28 spheres of 1.8 mm
 mill:
   speed_rpm: 50

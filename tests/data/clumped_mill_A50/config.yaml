@@ -2,10 +2,10 @@
 # Every key with its resolved value; comment: unit, allowed values, meaning.
 ribbon:
   formula: "A"  # -; one of: A | B; ribbon formula; sets ribbon.density to Table 2's value (A 4000, B 7000 kg/m^3)
+  sphere_radius: 0.0009  # m; [1e-05, 0.05]; radius of the ribbon's spheres
+  length: 0.0504  # m; [1e-04, 1]; ribbon length; spheres along it = round(length / sphere diameter)
+  width: 0.0252  # m; [1e-04, 1]; ribbon width; spheres across it = round(width / sphere diameter)
   density: 4000  # kg/m^3; [100, 30000]; ribbon density
-  sphere_diameter: 0.0018  # m; [1e-04, 0.05]; clump sphere diameter
-  spheres_wide: 14  # -; [1, 200]; spheres across the width
-  spheres_long: 28  # -; [1, 400]; spheres along the length (28: 50.4 mm, 56: 100.8 mm)
 mill:
   bar_radius: 0.01  # m; [0.001, 0.1]; bar radius (20 mm bars)
   bar_centre_radius: 0.175  # m; [0.02, 2]; radius of the bar centres about the mill axis
