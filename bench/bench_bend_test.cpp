@@ -20,7 +20,6 @@ namespace {
 rm::BendTestSpec wholeRibbon(rm::Formula f, rm::BondBackend backend) {
   rm::BendTestSpec spec;
   spec.formula = f;
-  spec.applyFormulaDefaults();
   spec.bond.backend = backend;
   return spec;
 }
@@ -62,7 +61,8 @@ BENCHMARK(BM_BendTestRibbon_Steps)
 // Whatever a bond kernel adds comes on top of this.
 void BM_BulletCeilingA_Steps(benchmark::State& state) {
   const int steps = static_cast<int>(state.range(0));
-  rm::BendTestSpec spec;  // formula A
+  const rm::BendTestSpec spec;  // formula A
+  const rm::RibbonSpec ribbon = spec.resolvedRibbon();
   long long sphereSteps = 0;
   for (auto _ : state) {
     state.PauseTiming();
@@ -75,22 +75,21 @@ void BM_BulletCeilingA_Steps(benchmark::State& state) {
     btStaticPlaneShape floorShape(btVector3(0, 0, 1), 0);
     rm::BodyInfo steel;
     world->addStatic(&floorShape, btTransform::getIdentity(), steel);
-    btSphereShape sphere(spec.ribbon.sphere_radius);
+    btSphereShape sphere(ribbon.sphere_radius);
     rm::BodyInfo info;
     info.material = rm::Material::Ribbon;
     info.tag = rm::kBondedSphereTag;
-    info.rolling_radius = spec.ribbon.sphere_radius;
-    const double m = spec.ribbon.sphereMass();
-    const double I = 0.4 * m * spec.ribbon.sphere_radius * spec.ribbon.sphere_radius;
+    info.rolling_radius = ribbon.sphere_radius;
+    const double m = ribbon.sphereMass();
+    const double I = 0.4 * m * ribbon.sphere_radius * ribbon.sphere_radius;
     std::vector<btRigidBody*> bodies;
-    const int nw = spec.ribbon.spheresWide();
-    const auto centres = spec.ribbon.centres();
+    const int nw = ribbon.spheresWide();
+    const auto centres = ribbon.centres();
     for (const Eigen::Vector3d& c : centres) {  // ribbon frame: x across, z along
-      bodies.push_back(
-          world->addDynamic(&sphere, m, btVector3(I, I, I),
-                            btTransform(btQuaternion::getIdentity(),
-                                        btVector3(c.z(), c.x(), spec.ribbon.sphere_radius)),
-                            info));
+      bodies.push_back(world->addDynamic(
+          &sphere, m, btVector3(I, I, I),
+          btTransform(btQuaternion::getIdentity(), btVector3(c.z(), c.x(), ribbon.sphere_radius)),
+          info));
     }
     for (int i = 0; i < static_cast<int>(bodies.size()); ++i) {
       if ((i + 1) % nw != 0) world->setPairCollides(bodies[i], bodies[i + 1], false);

@@ -12,7 +12,7 @@ namespace {
 
 rm::ClumpedMillSpec caseSpec(int spheresLong, rm::ImpactMode mode, int ribbons) {
   rm::ClumpedMillSpec s;
-  s.ribbon.length = spheresLong * s.ribbon.sphereDiameter();
+  s.ribbon.length = spheresLong * s.resolvedRibbon().sphereDiameter();
   s.mode = mode;
   s.feeder.ribbon_count = ribbons;
   return s;

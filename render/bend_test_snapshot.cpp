@@ -8,7 +8,7 @@ namespace rm {
 
 namespace {
 double acrossHalf(const BendTestSpec& spec) {
-  return 0.5 * spec.ribbon.width + 2e-3;
+  return 0.5 * spec.resolvedRibbon().width + 2e-3;
 }
 }  // namespace
 
@@ -23,7 +23,7 @@ SceneSnapshot bendTestSnapshot(const BendTestScene& scene) {
   for (int i = 0; i < ribbon.sphereCount(); ++i) {
     SphereSnapshot sp;
     sp.centre = ribbon.position(i);
-    sp.radius = spec.ribbon.sphere_radius;
+    sp.radius = ribbon.spec().sphere_radius;
     sp.group = label[i];
     sp.velocity = bodyState(ribbon.sphere(i)).velocity;
     s.spheres.push_back(sp);
@@ -53,8 +53,9 @@ SceneSnapshot bendTestSnapshot(const BendTestScene& scene) {
 
 Eigen::AlignedBox3d bendTestViewBounds(const BendTestSpec& spec) {
   const double h = acrossHalf(spec);
-  const double halfX = 0.6 * spec.ribbon.length;
-  const double top = spec.support.radius + 2.0 * spec.ribbon.sphere_radius + 4e-3;
+  const RibbonSpec ribbon = spec.resolvedRibbon();
+  const double halfX = 0.6 * ribbon.length;
+  const double top = spec.support.radius + 2.0 * ribbon.sphere_radius + 4e-3;
   return Eigen::AlignedBox3d(Eigen::Vector3d(-halfX, -h, -top), Eigen::Vector3d(halfX, h, top));
 }
 

@@ -28,7 +28,7 @@ Eigen::AlignedBox3d clumpedMillViewBounds(const ClumpedMillSpec& spec) {
   const double h = 0.5 * spec.mill.length();
   // Ribbons are created with their lowest point `clearance` above the mill top, long side
   // vertical; show them whole, plus a little air.
-  const double top = R + spec.feeder.clearance + spec.ribbon.gridLength() + 0.01;
+  const double top = R + spec.feeder.clearance + spec.resolvedRibbon().gridLength() + 0.01;
   return Eigen::AlignedBox3d(Eigen::Vector3d(-h, -R, -R), Eigen::Vector3d(h, R, top));
 }
 
@@ -45,7 +45,7 @@ SceneSnapshot clumpedMillSnapshot(const ClumpedMillScene& scene, double t) {
   for (int i = 0; i < spec.mill.bar_count; ++i) s.bars.push_back(barSnapshot(spec.mill, i, s.time));
 
   const auto& local = scene.clump().bodyFrameCentres();
-  const double radius = spec.ribbon.sphere_radius;
+  const double radius = scene.clump().spec().sphere_radius;
   for (const auto& l : scene.live()) {
     if (!now && scene.releases()[l.id].time > t) continue;  // not yet released at t
     const BodyState body = bodyState(l.body);

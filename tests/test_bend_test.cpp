@@ -20,8 +20,7 @@ namespace {
 BendTestSpec strip(Formula f, int rows) {
   BendTestSpec s;
   s.formula = f;
-  s.applyFormulaDefaults();
-  s.ribbon.width = rows * 2 * s.ribbon.sphere_radius;
+  s.ribbon.width = rows * 2 * s.resolvedRibbon().sphere_radius;
   s.ribbon.length = 28.8e-3;  // 16 (A) or 32 (B) spheres: an even count, as in the whole
                               // ribbon, so the supports and blade meet the same sphere pattern
   // 0.02 m/s: the strip's first bending period is ~6 ms, the loading to the peak ~0.1 s.
@@ -33,8 +32,7 @@ BendTestSpec strip(Formula f, int rows) {
 int fullRows(Formula f) {
   BendTestSpec s;
   s.formula = f;
-  s.applyFormulaDefaults();
-  return s.ribbon.spheresWide();
+  return s.resolvedRibbon().spheresWide();
 }
 
 BendTestResult run(const BendTestSpec& s) {
@@ -58,8 +56,8 @@ TEST(BendTest, ElasticSlopeMatchesEulerBernoulli) {
   BendTestSpec s = strip(Formula::A, 3);
   s.contact.pair(Material::Ribbon, Material::Steel).sliding_friction = 0;
   s.contact.pair(Material::Ribbon, Material::Steel).rolling_friction = 0;
-  s.bond.tensile_strength = s.bond.shear_strength = s.bond.compressive_strength = 1e12;
-  s.max_displacement = 0.6e-3;  // small deflection: the fit covers 0.06-0.3 mm
+  s.bond_overrides.tensile_strength = 1e12;  // shear and compressive follow it
+  s.max_displacement = 0.6e-3;               // small deflection: the fit covers 0.06-0.3 mm
   const BendTestResult r = run(s);
   ASSERT_GT(r.effective_span, 0);
   EXPECT_NEAR(r.effective_span, 23.4e-3, 0.5e-3);
@@ -135,7 +133,7 @@ TEST(BendTest, PeakForceFormulaBFollowsBeamEstimate) {
   const BendTestResult r = run(s);
   const double whole = r.peak_force * fullRows(Formula::B);
   BendTestSpec full = s;
-  full.applyFormulaDefaults();
+  full.ribbon.width.reset();  // the formula's whole width
   const double beam = beamEstimatePeak(full, r.effective_span);
   EXPECT_NEAR(whole, beam, 0.15 * beam);
   std::printf(
@@ -196,7 +194,7 @@ TEST_P(BackendAgreement, PeakSlopeAndBrokenBonds) {
     ++modesK[static_cast<int>(k.broken[i].mode)];
     ++modesC[static_cast<int>(c.broken[i].mode)];
     // Location: the same bond, i.e. within half a sphere spacing.
-    EXPECT_NEAR(xk[i], xc[i], s.ribbon.sphere_radius) << "broken bond " << i;
+    EXPECT_NEAR(xk[i], xc[i], s.resolvedRibbon().sphere_radius) << "broken bond " << i;
   }
   for (int m = 0; m < 3; ++m) EXPECT_EQ(modesK[m], modesC[m]) << breakModeName(BreakMode(m));
   std::printf("%s: kernel peak %.4f N, slope %.2f N/m; constraint %.4f N, %.2f N/m; %zu broken\n",

@@ -45,5 +45,22 @@ ls "$tmp/good" | grep -q '\.tmp\.' && { echo "FAIL good run: temporary file left
 "$py" "$src/render/plot_bend_test.py" "$tmp/bend" >/dev/null || { echo "FAIL plot_bend_test"; fail=1; }
 [ "$(stat -c %s "$tmp/bend/fig11_force_displacement.png" 2>/dev/null || echo 0)" -gt 10000 ] \
   || { echo "FAIL plot_bend_test: no PNG"; fail=1; }
+# A run's config.yaml read back with another formula gives that formula's ribbon and bond (the
+# formula's values are written as comments), and keeps what the first run set.
+json() { "$py" -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }
+"$scenes/bend_test" --config "$tmp/bend/config.yaml" --set ribbon.formula=B \
+  --set run.max_displacement=1e-5 --out "$tmp/bend_b" --quiet >/dev/null \
+  || { echo "FAIL bend run from a written config"; fail=1; }
+for check in "['sphere_radius_m'] 0.00045" "['ribbon_density_kg_m3'] 7000.0" \
+  "['bond_youngs_modulus_Pa'] 300000000.0" "['bond_tensile_strength_Pa'] 4500000.0" \
+  "['spheres_wide'] 2"; do
+  set -- $check
+  [ "$(json "$tmp/bend_b/summary.json" "$1")" = "$2" ] \
+    || { echo "FAIL formula B from A's config: $1 is $(json "$tmp/bend_b/summary.json" "$1"), not $2"; fail=1; }
+done
+"$scenes/clumped_mill" --config "$tmp/good/config.yaml" --set ribbon.formula=B --out "$tmp/good_b" \
+  --quiet >/dev/null || { echo "FAIL clumped run from a written config"; fail=1; }
+[ "$(json "$tmp/good_b/summary.json" "['ribbon_density_kg_m3']")" = 7000.0 ] \
+  || { echo "FAIL clumped formula B from A's config: density not 7000"; fail=1; }
 [ $fail -eq 0 ] && echo "all CLI checks passed"
 exit $fail

@@ -91,7 +91,7 @@ TEST_P(DemVersusKinematics, SameFirstImpacts) {
   ClumpedMillSpec spec = smallSpec(60);
   spec.feeder.position = s.position;
   spec.feeder.orientation = s.orientation;
-  spec.ribbon.length = s.spheres_long * spec.ribbon.sphereDiameter();
+  spec.ribbon.length = s.spheres_long * spec.resolvedRibbon().sphereDiameter();
   spec.mill.speed_rpm = s.rpm;
   spec.seed = 2024;
   ClumpedMillScene scene(spec);
@@ -101,7 +101,7 @@ TEST_P(DemVersusKinematics, SameFirstImpacts) {
   }
   ASSERT_EQ(scene.status(), RunStatus::Finished) << scene.statusMessage();
   KinematicOptions ko;
-  const auto kin = kinematicFirstImpacts(spec.mill, spec.ribbon, scene.releases(), ko);
+  const auto kin = kinematicFirstImpacts(spec.mill, spec.resolvedRibbon(), scene.releases(), ko);
   const auto& dem = scene.impacts();
   ASSERT_EQ(kin.size(), dem.size());
   int sameZone = 0, demTop = 0, kinTop = 0;
@@ -167,7 +167,7 @@ TEST(ClumpedMill, DirectClumpContactsMatchBulletsCompoundAlgorithm) {
   std::set<Partner> seen;
   for (std::uint64_t seed = 1; seed < 40 && seen.size() < 2; ++seed) {
     ClumpedMillSpec one;
-    one.ribbon.width = one.ribbon.length = one.ribbon.sphereDiameter();  // one sphere
+    one.ribbon.width = one.ribbon.length = one.resolvedRibbon().sphereDiameter();  // one sphere
     one.feeder.ribbon_count = 1;
     one.mode = ImpactMode::Kept;
     one.min_duration = 3.0;  // keep stepping after the first impact

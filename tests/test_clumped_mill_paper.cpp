@@ -46,8 +46,7 @@ std::vector<CaseResult> runEightCases(ImpactMode mode, ReleasePosition position,
       for (double rpm : {50.0, 65.0}) {
         ClumpedMillSpec spec;
         spec.formula = f;
-        spec.ribbon.density = formulaProperties(f).density;
-        spec.ribbon.length = n * spec.ribbon.sphereDiameter();
+        spec.ribbon.length = n * spec.resolvedRibbon().sphereDiameter();
         spec.mill.speed_rpm = rpm;
         spec.feeder.ribbon_count = ribbons;
         spec.feeder.position = position;
@@ -121,12 +120,13 @@ void expectTroughImpactsAreFreeFall(const std::vector<CaseResult>& cases) {
   int checked = 0;
   for (const auto& c : cases) {
     const std::vector<RibbonRelease> releases =
-        planReleases(c.spec.feeder, c.spec.mill, c.spec.ribbon, c.spec.seed);
+        planReleases(c.spec.feeder, c.spec.mill, c.spec.resolvedRibbon(), c.spec.seed);
     const double dt = c.spec.solver.time_step;
     for (const FirstImpact& im : c.impacts) {
       if (!im.hit || im.partner != Partner::Trough) continue;
       const RibbonRelease& rel = releases.at(im.ribbon);
-      const double lowest = rel.centre.z() - 0.5 * c.spec.ribbon.gridLength();  // vertical ribbon
+      const double lowest =
+          rel.centre.z() - 0.5 * c.spec.resolvedRibbon().gridLength();  // vertical ribbon
       const double v0 = rel.velocity.norm();
       const double expected = std::sqrt(v0 * v0 + 2 * g * (lowest - im.point.z()));
       EXPECT_NEAR(im.speed, expected, 2 * g * dt) << formulaName(c.formula) << " " << c.spheres_long

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "bend_test/bend_test.hpp"
 #include "clumped_mill/clumped_mill.hpp"
 #include "core/config.hpp"
 #include "scratch_dir.hpp"
@@ -30,9 +31,9 @@ TEST(Config, YamlAndSetOverrideDefaultsInRegistrationOrder) {
   p.readYamlFile(file);
   p.readAssignment("feeder.position=spread");
   p.apply();
-  // formula B is applied first (registration order) and then the explicit density wins.
+  // The explicit density wins over formula B's, whatever the order in the file.
   EXPECT_EQ(spec.formula, Formula::B);
-  EXPECT_DOUBLE_EQ(spec.ribbon.density, 5000.0);
+  EXPECT_DOUBLE_EQ(spec.resolvedRibbon().density, 5000.0);
   EXPECT_DOUBLE_EQ(spec.mill.speed_rpm, 65.0);
   EXPECT_EQ(spec.feeder.position, ReleasePosition::Spread);
 }
@@ -43,7 +44,67 @@ TEST(Config, FormulaSetsTable2Density) {
   spec.registerParams(p);
   p.readAssignment("ribbon.formula=B");
   p.apply();
-  EXPECT_DOUBLE_EQ(spec.ribbon.density, 7000.0);
+  EXPECT_DOUBLE_EQ(spec.resolvedRibbon().density, 7000.0);
+}
+
+// The formula's values follow it in code, without any other call: the scene resolves them.
+TEST(Config, FormulaInCodeGivesItsValues) {
+  ClumpedMillSpec mill;
+  mill.formula = Formula::B;
+  EXPECT_DOUBLE_EQ(mill.resolvedRibbon().density, 7000.0);
+  mill.feeder.ribbon_count = 1;
+  EXPECT_DOUBLE_EQ(ClumpedMillScene(mill).clump().spec().density, 7000.0);
+  mill.ribbon.density = 5000.0;  // set: kept whatever the formula
+  EXPECT_DOUBLE_EQ(mill.resolvedRibbon().density, 5000.0);
+
+  BendTestSpec bend;
+  bend.formula = Formula::B;
+  const RibbonSpec r = bend.resolvedRibbon();
+  EXPECT_DOUBLE_EQ(r.sphere_radius, 0.45e-3);
+  EXPECT_DOUBLE_EQ(r.width, 26e-3);
+  EXPECT_DOUBLE_EQ(r.density, 7000.0);
+  EXPECT_DOUBLE_EQ(bend.resolvedBond().youngs_modulus, 300e6);
+  EXPECT_DOUBLE_EQ(bend.resolvedBond().compressive_strength, 4.5e6);
+  bend.ribbon.width = 1.8e-3;
+  bend.bond_overrides.tensile_strength = 1e7;
+  EXPECT_DOUBLE_EQ(bend.resolvedRibbon().sphere_radius, 0.45e-3);
+  EXPECT_DOUBLE_EQ(bend.resolvedRibbon().width, 1.8e-3);
+  EXPECT_DOUBLE_EQ(bend.resolvedBond().shear_strength, 1e7);  // follows the tensile strength
+  BendTestScene scene(bend);
+  EXPECT_DOUBLE_EQ(scene.ribbon().spec().sphere_radius, 0.45e-3);
+  EXPECT_EQ(scene.ribbon().spec().spheresWide(), 2);
+  // A value put in the bond itself would be replaced by the formula's: refused.
+  bend.bond.youngs_modulus = 1e8;
+  EXPECT_THROW(bend.resolvedBond(), std::logic_error);
+}
+
+// A written config lists the formula's values as comments, so read back with another formula
+// it gives that formula's values, and keeps what the user set.
+TEST(Config, WrittenConfigDoesNotPinFormulaValues) {
+  BendTestSpec a;
+  std::string yaml;
+  {
+    ParamSet p;
+    a.registerParams(p);
+    p.readAssignment("ribbon.length=0.03");
+    p.apply();
+    yaml = p.toYaml("test");
+  }
+  EXPECT_NE(yaml.find("  # sphere_radius: 9e-04  # m;"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("unset: follows ribbon.formula"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("\n  length: 0.03  # m;"), std::string::npos) << yaml;
+  const auto file = writeScratch("rm_cfg_written.yaml", yaml);
+  BendTestSpec b;
+  ParamSet p;
+  b.registerParams(p);
+  p.readYamlFile(file);
+  p.readAssignment("ribbon.formula=B");
+  p.apply();
+  EXPECT_DOUBLE_EQ(b.resolvedRibbon().sphere_radius, 0.45e-3);
+  EXPECT_DOUBLE_EQ(b.resolvedRibbon().density, 7000.0);
+  EXPECT_DOUBLE_EQ(b.resolvedRibbon().length, 0.03);
+  EXPECT_DOUBLE_EQ(b.resolvedBond().youngs_modulus, 300e6);
+  EXPECT_DOUBLE_EQ(b.resolvedBond().tensile_strength, 4.5e6);
 }
 
 TEST(Config, BadInputNamesFileKeyAndRange) {

@@ -20,38 +20,75 @@
 namespace rm {
 
 double BendTestSpec::autoTimeStep() const {
-  const BondSection s = bondSection(bond, ribbon.sphere_radius, 2 * ribbon.sphere_radius);
-  return time_step_factor * std::sqrt(ribbon.sphereMass() / s.k_normal);
+  const RibbonSpec rb = resolvedRibbon();
+  const BondSection s = bondSection(resolvedBond(), rb.sphere_radius, 2 * rb.sphere_radius);
+  return time_step_factor * std::sqrt(rb.sphereMass() / s.k_normal);
 }
 
 double BendTestSpec::firstBendingPeriod() const {
   const double k = eulerBernoulliSlope(*this, support.span);
+  const RibbonSpec rb = resolvedRibbon();
   int between = 0;
-  for (const Eigen::Vector3d& c : ribbon.centres()) {
+  for (const Eigen::Vector3d& c : rb.centres()) {
     if (std::fabs(c.z()) < 0.5 * support.span) ++between;
   }
-  const double mEff = 17.0 / 35.0 * between * ribbon.sphereMass();
+  const double mEff = 17.0 / 35.0 * between * rb.sphereMass();
   return 2 * std::numbers::pi * std::sqrt(mEff / k);
 }
 
-void BendTestSpec::applyFormulaDefaults() {
+RibbonSpec BendTestSpec::formulaRibbon(Formula which) {
+  const FormulaProperties& f = formulaProperties(which);
+  return RibbonSpec{f.bonded_sphere_radius, f.bend_length, f.bend_width, f.density};
+}
+
+RibbonSpec BendTestSpec::resolvedRibbon() const {
+  return ribbon.over(formulaRibbon(formula));
+}
+
+BondSpec BendTestSpec::resolvedBond() const {
   const FormulaProperties& f = formulaProperties(formula);
-  ribbon.sphere_radius = f.bonded_sphere_radius;
-  ribbon.width = f.bend_width;
-  ribbon.length = f.bend_length;
-  ribbon.density = f.density;
-  bond.youngs_modulus = f.bond_youngs_modulus;
-  bond.tensile_strength = bond.shear_strength = bond.compressive_strength = f.bond_strength;
+  const BondSpec unset;
+  if (bond.youngs_modulus != unset.youngs_modulus ||
+      bond.tensile_strength != unset.tensile_strength ||
+      bond.shear_strength != unset.shear_strength ||
+      bond.compressive_strength != unset.compressive_strength) {
+    throw std::logic_error(
+        "BendTestSpec: the bond's modulus and strengths are set in bond_overrides (the "
+        "formula's values replace those in bond)");
+  }
+  const BondOverrides& o = bond_overrides;
+  BondSpec b = bond;
+  b.youngs_modulus = o.youngs_modulus.value_or(f.bond_youngs_modulus);
+  b.tensile_strength = o.tensile_strength.value_or(f.bond_strength);
+  const double follow = bond.set_strengths_equal ? b.tensile_strength : f.bond_strength;
+  b.shear_strength = o.shear_strength.value_or(follow);
+  b.compressive_strength = o.compressive_strength.value_or(follow);
+  return b;
 }
 
 void BendTestSpec::registerParams(ParamSet& p) {
   p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
-           "ribbon formula; sets ribbon size and density and the paper's calibrated bond "
-           "(A: r 0.9 mm, 50 x 20 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, 50 x 26 mm, E 300 MPa, "
-           "4.5 MPa)");
-  p.then([this] { applyFormulaDefaults(); });
-  ribbon.registerParams(p, "ribbon");
+           "ribbon formula; the ribbon's size and density and the paper's calibrated bond follow "
+           "it unless set (A: r 0.9 mm, 50 x 20 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, 50 x 26 mm, "
+           "E 300 MPa, 4.5 MPa)");
+  ribbon.registerParams(
+      p, "ribbon", [this] { return formulaRibbon(formula); }, "ribbon.formula");
   bond.registerParams(p, "bond");
+  BondOverrides& o = bond_overrides;
+  const std::string from = "ribbon.formula";
+  p.derive(
+      "bond.youngs_modulus", &o.youngs_modulus, [this] { return resolvedBond().youngs_modulus; },
+      from);
+  p.derive(
+      "bond.tensile_strength", &o.tensile_strength,
+      [this] { return resolvedBond().tensile_strength; }, from);
+  p.derive(
+      "bond.shear_strength", &o.shear_strength, [this] { return resolvedBond().shear_strength; },
+      "bond.tensile_strength (bond.set_strengths_equal) or ribbon.formula");
+  p.derive(
+      "bond.compressive_strength", &o.compressive_strength,
+      [this] { return resolvedBond().compressive_strength; },
+      "bond.tensile_strength (bond.set_strengths_equal) or ribbon.formula");
   p.real("support.span", &support.span, "m", "distance between the support axes", 1e-3, 1.0);
   p.real("support.radius", &support.radius, "m", "radius of the support cylinders", 1e-5, 0.05);
   p.real("blade.thickness", &blade.thickness, "m", "blade face extent along the ribbon", 1e-5,
@@ -92,10 +129,11 @@ Eigen::Isometry3d BendTestSpec::ribbonPose(double z) {
 }
 
 BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
-  const double r = spec.ribbon.sphere_radius;
+  const RibbonSpec ribbonSpec = spec.resolvedRibbon();
+  const double r = ribbonSpec.sphere_radius;
   const double R = spec.support.radius;
   const double half = 0.5 * spec.support.span;
-  if (spec.ribbon.spheresLong() * 2 * r < spec.support.span + 2 * r) {
+  if (ribbonSpec.spheresLong() * 2 * r < spec.support.span + 2 * r) {
     throw std::invalid_argument("ribbon.length: the ribbon must be longer than support.span");
   }
   dt_ = spec.contactTimeStep();
@@ -103,14 +141,14 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   solver.time_step = dt_;
   // Exact-AABB broadphase over a box holding the test (the default one pairs every two
   // spheres of the ribbon; physics_world.hpp).
-  solver.broadphase_half_extent = std::max(0.1, spec.ribbon.length);
+  solver.broadphase_half_extent = std::max(0.1, ribbonSpec.length);
   // Nothing in the test moves more than a micrometre a step: AABBs of the current poses.
   solver.swept_aabbs = false;
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
 
   // Supports: capsules along y (a capsule is a segment plus a radius, so contacts with
   // spheres are exact; a btCylinderShape would carry Bullet's 4 cm default margin).
-  const double across = spec.ribbon.spheresWide() * 2 * r + 4e-3;
+  const double across = ribbonSpec.spheresWide() * 2 * r + 4e-3;
   supportShape_ = std::make_unique<btCapsuleShape>(R, across);
   BodyInfo steel;
   steel.material = Material::Steel;
@@ -126,13 +164,13 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   // overlaps a support. With the grid centred, the supports fall between two sphere centres
   // and only the inner one of each pair touches.
   double z = R;  // at least clear of the supports' tops
-  for (const Eigen::Vector3d& c : spec.ribbon.centres()) {
+  for (const Eigen::Vector3d& c : ribbonSpec.centres()) {
     for (double xc : {-half, half}) {
       const double dx = std::fabs(c.z() - xc);
       if (dx < r + R) z = std::max(z, std::sqrt((r + R) * (r + R) - dx * dx));
     }
   }
-  ribbon_ = std::make_unique<BondedRibbon>(*world_, spec.ribbon, spec.bond,
+  ribbon_ = std::make_unique<BondedRibbon>(*world_, ribbonSpec, spec.resolvedBond(),
                                            BendTestSpec::ribbonPose(z), spec.seed);
 
   // Blade: a box whose bottom face (thickness along x) sits start_gap above the highest
@@ -142,7 +180,7 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   bladeShape_ = std::make_unique<btBoxShape>(btVector3(t2, 0.5 * across, 0.5 * spec.blade.height));
   bladeShape_->setMargin(std::min(2e-6, 0.5 * t2));
   double top = -1e9;
-  for (const Eigen::Vector3d& c : spec.ribbon.centres()) {
+  for (const Eigen::Vector3d& c : ribbonSpec.centres()) {
     const double dx = std::max(0.0, std::fabs(c.z()) - t2);
     if (dx < r) top = std::max(top, z + std::sqrt(r * r - dx * dx));
   }
@@ -337,16 +375,18 @@ BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& optio
 }
 
 double eulerBernoulliSlope(const BendTestSpec& spec, double span) {
-  const BondSection s =
-      bondSection(spec.bond, spec.ribbon.sphere_radius, 2 * spec.ribbon.sphere_radius);
-  const double I = spec.ribbon.spheresWide() * s.inertia;
-  return 48.0 * spec.bond.youngs_modulus * I / (span * span * span);
+  const RibbonSpec ribbon = spec.resolvedRibbon();
+  const BondSpec bond = spec.resolvedBond();
+  const BondSection s = bondSection(bond, ribbon.sphere_radius, 2 * ribbon.sphere_radius);
+  const double I = ribbon.spheresWide() * s.inertia;
+  return 48.0 * bond.youngs_modulus * I / (span * span * span);
 }
 
 double beamEstimatePeak(const BendTestSpec& spec, double span) {
-  const double Rb = spec.bond.radius_multiplier * spec.ribbon.sphere_radius;
-  return spec.ribbon.spheresWide() * spec.bond.tensile_strength * std::numbers::pi * Rb * Rb * Rb /
-         span;
+  const RibbonSpec ribbon = spec.resolvedRibbon();
+  const BondSpec bond = spec.resolvedBond();
+  const double Rb = bond.radius_multiplier * ribbon.sphere_radius;
+  return ribbon.spheresWide() * bond.tensile_strength * std::numbers::pi * Rb * Rb * Rb / span;
 }
 
 double paperSimulatedPeak(Formula f) {
@@ -404,11 +444,17 @@ nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResul
       {"tension", modes[0]}, {"shear", modes[1]}, {"compression", modes[2]}};
   j["fragments"] = r.fragments;
   j["spheres"] = r.spheres;
-  j["spheres_long"] = spec.ribbon.spheresLong();
-  j["spheres_wide"] = spec.ribbon.spheresWide();
+  const RibbonSpec ribbon = spec.resolvedRibbon();
+  const BondSpec bond = spec.resolvedBond();
+  j["spheres_long"] = ribbon.spheresLong();
+  j["spheres_wide"] = ribbon.spheresWide();
+  j["sphere_radius_m"] = ribbon.sphere_radius;
+  j["ribbon_density_kg_m3"] = ribbon.density;
+  j["bond_youngs_modulus_Pa"] = bond.youngs_modulus;
+  j["bond_tensile_strength_Pa"] = bond.tensile_strength;
   j["bond_time_step_s"] = r.bond_time_step;
-  j["bond_backend"] = spec.bond.backend == BondBackend::Kernel ? "kernel" : "constraint";
-  j["bond_substeps"] = spec.bond.substeps;
+  j["bond_backend"] = bond.backend == BondBackend::Kernel ? "kernel" : "constraint";
+  j["bond_substeps"] = bond.substeps;
   j["effective_span_m"] = r.effective_span;
   j["reference"] = {
       {"euler_bernoulli_slope_nominal_span_N_per_m", eulerBernoulliSlope(spec, spec.support.span)},

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,12 +55,23 @@ struct BladeSpec {
   double start_gap = 20e-6;   // m, clearance between blade and ribbon at t = 0
 };
 
+// The bond values the formula gives (the paper's calibrated bond) unless set here: keys
+// bond.youngs_modulus and bond.*_strength. The shear and compressive strengths, unset, follow
+// the tensile strength while bond.set_strengths_equal (the paper's choice).
+struct BondOverrides {
+  std::optional<double> youngs_modulus;        // Pa
+  std::optional<double> tensile_strength;      // Pa
+  std::optional<double> shear_strength;        // Pa
+  std::optional<double> compressive_strength;  // Pa
+};
+
 struct BendTestSpec {
-  Formula formula = Formula::A;  // sets ribbon size, density and the paper's calibrated bond
+  Formula formula = Formula::A;  // the ribbon and bond the fields below leave unset
                                  // (A: r 0.9 mm, 50 x 20 mm, 4000 kg/m^3, E 60 MPa, 2.9 MPa;
                                  //  B: r 0.45 mm, 50 x 26 mm, 7000 kg/m^3, E 300 MPa, 4.5 MPa)
-  RibbonSpec ribbon;
-  BondSpec bond;
+  RibbonOverrides ribbon;        // each unset field: the formula's (formulaRibbon)
+  BondSpec bond;  // its youngs_modulus and strengths are not read: set bond_overrides
+  BondOverrides bond_overrides;
   BendSupportSpec support;
   BladeSpec blade;
   InteractionSpec contact;         // Table 3; supports and blade are steel (the ribbon-steel pair)
@@ -97,7 +109,11 @@ struct BendTestSpec {
   double firstBendingPeriod() const;
   // Blade travel after touching within which forces are the contact transient.
   double transientTravel() const { return transient_periods * firstBendingPeriod() * blade.speed; }
-  void applyFormulaDefaults();
+  // What the test runs: the fields set, the formula's values for the rest. A value put in
+  // `bond` itself for a formula's field would be lost, so resolvedBond() refuses it.
+  RibbonSpec resolvedRibbon() const;
+  BondSpec resolvedBond() const;
+  static RibbonSpec formulaRibbon(Formula which);
   void registerParams(ParamSet& params);
   // The ribbon lying flat in the test's frame, its mid-plane at height z (m).
   static Eigen::Isometry3d ribbonPose(double z);

@@ -37,9 +37,7 @@ int main(int argc, char** argv) {
   };
   cmd.outputs = {"force_displacement.csv", "broken_bonds.csv", "frames", "vtk",
                  "fig11_force_displacement.png"};
-  cmd.sphereCount = [&spec] {
-    return static_cast<double>(spec.ribbon.spheresLong()) * spec.ribbon.spheresWide();
-  };
+  cmd.sphereCount = [&spec] { return static_cast<double>(spec.resolvedRibbon().sphereCount()); };
   cmd.validate = [&] {
     rm::BendTestScene check(spec);
     outputs.validate(spec.contactTimeStep());

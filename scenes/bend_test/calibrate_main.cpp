@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   cmd.registerParams = [&spec](rm::ParamSet& p) { spec.registerParams(p); };
   cmd.outputs = {"trials.csv", "calibrated_bond.yaml", "calibration.png"};
   cmd.sphereCount = [&spec] {
-    const auto& ribbon = spec.bend.ribbon;
+    const rm::RibbonSpec ribbon = spec.bend.resolvedRibbon();
     const int rows =
         spec.rows > 0 ? std::min(spec.rows, ribbon.spheresWide()) : ribbon.spheresWide();
     return static_cast<double>(ribbon.spheresLong()) * rows;

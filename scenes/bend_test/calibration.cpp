@@ -39,16 +39,18 @@ namespace {
 
 BendTestSpec trialSpec(const CalibrationSpec& c, double E, double sigma, std::uint64_t seed) {
   BendTestSpec s = c.bend;
-  s.bond.youngs_modulus = E;
-  s.bond.tensile_strength = sigma;
-  if (s.bond.set_strengths_equal) s.bond.shear_strength = s.bond.compressive_strength = sigma;
-  if (c.rows > 0) s.ribbon.width = c.rows * 2 * s.ribbon.sphere_radius;
+  s.bond_overrides.youngs_modulus = E;
+  s.bond_overrides.tensile_strength = sigma;
+  if (s.bond.set_strengths_equal) {
+    s.bond_overrides.shear_strength = s.bond_overrides.compressive_strength = sigma;
+  }
+  if (c.rows > 0) s.ribbon.width = c.rows * 2 * s.resolvedRibbon().sphere_radius;
   s.seed = seed;
   return s;
 }
 
 double rowScale(const CalibrationSpec& c) {
-  return c.rows > 0 ? static_cast<double>(c.bend.ribbon.spheresWide()) / c.rows : 1.0;
+  return c.rows > 0 ? static_cast<double>(c.bend.resolvedRibbon().spheresWide()) / c.rows : 1.0;
 }
 
 }  // namespace
@@ -60,9 +62,10 @@ CalibrationResult runCalibration(const CalibrationSpec& c, bool progress) {
   o.progress = false;
   double wall = 0;
   double bestErr = 1e300;
+  const BondSpec start = c.bend.resolvedBond();
   for (int k = 0; k < c.modulus_count; ++k) {
-    const double E = c.bend.bond.youngs_modulus * std::pow(c.modulus_ratio, k);
-    double sigma = c.bend.bond.tensile_strength;
+    const double E = start.youngs_modulus * std::pow(c.modulus_ratio, k);
+    double sigma = start.tensile_strength;
     for (int t = 0; t < c.max_trials; ++t) {
       const BendTestResult b = runBendTest(trialSpec(c, E, sigma, c.bend.seed), o);
       wall += b.wall_seconds;
@@ -144,20 +147,19 @@ std::string chosenBondYaml(const CalibrationSpec& c, const CalibrationResult& r)
   out << "# Bond calibrated by `calibrate` to a breakage force of " << formatReal(c.target())
       << " N (formula " << formulaName(c.bend.formula) << "): simulated "
       << formatReal(t.peak_force) << " N.\n";
+  const BondSpec bond = c.bend.resolvedBond();
   out << "bond:\n";
   out << "  youngs_modulus: " << formatReal(t.youngs_modulus) << "  # Pa\n";
-  out << "  poisson_ratio: " << formatReal(c.bend.bond.poisson_ratio) << "  # -\n";
-  out << "  radius_multiplier: " << formatReal(c.bend.bond.radius_multiplier) << "  # -\n";
+  out << "  poisson_ratio: " << formatReal(bond.poisson_ratio) << "  # -\n";
+  out << "  radius_multiplier: " << formatReal(bond.radius_multiplier) << "  # -\n";
   out << "  tensile_strength: " << formatReal(t.strength) << "  # Pa\n";
-  const double ratioS = c.bend.bond.set_strengths_equal
-                            ? 1.0
-                            : c.bend.bond.shear_strength / c.bend.bond.tensile_strength;
-  const double ratioC = c.bend.bond.set_strengths_equal
-                            ? 1.0
-                            : c.bend.bond.compressive_strength / c.bend.bond.tensile_strength;
+  const double ratioS =
+      bond.set_strengths_equal ? 1.0 : bond.shear_strength / bond.tensile_strength;
+  const double ratioC =
+      bond.set_strengths_equal ? 1.0 : bond.compressive_strength / bond.tensile_strength;
   out << "  shear_strength: " << formatReal(t.strength * ratioS) << "  # Pa\n";
   out << "  compressive_strength: " << formatReal(t.strength * ratioC) << "  # Pa\n";
-  out << "  strength_cov: " << formatReal(c.bend.bond.strength_cov) << "  # -\n";
+  out << "  strength_cov: " << formatReal(bond.strength_cov) << "  # -\n";
   return out.str();
 }
 

@@ -12,11 +12,20 @@
 
 namespace rm {
 
+RibbonSpec ClumpedMillSpec::clumpedRibbon(Formula which) {
+  return RibbonSpec{0.9e-3, 50.4e-3, 25.2e-3, formulaProperties(which).density};
+}
+
+RibbonSpec ClumpedMillSpec::resolvedRibbon() const {
+  return ribbon.over(clumpedRibbon(formula));
+}
+
 void ClumpedMillSpec::registerParams(ParamSet& p) {
   p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
-           "ribbon formula; sets ribbon.density to Table 2's value (A 4000, B 7000 kg/m^3)");
-  p.then([this] { ribbon.density = formulaProperties(formula).density; });
-  ribbon.registerParams(p, "ribbon");
+           "ribbon formula; ribbon.density follows it unless set (Table 2: A 4000, B 7000 "
+           "kg/m^3)");
+  ribbon.registerParams(
+      p, "ribbon", [this] { return clumpedRibbon(formula); }, "ribbon.formula");
   mill.registerParams(p, "mill");
   feeder.registerParams(p, "feeder");
   contact.registerParams(p, "contact");
@@ -82,10 +91,10 @@ ClumpedMillSummary summarize(const std::vector<FirstImpact>& impacts) {
 }
 
 ClumpedMillScene::ClumpedMillScene(const ClumpedMillSpec& spec) : spec_(spec) {
-  clump_ = std::make_unique<ClumpTemplate>(spec.ribbon);
+  clump_ = std::make_unique<ClumpTemplate>(spec.resolvedRibbon());
   world_ = std::make_unique<PhysicsWorld>(spec.contact, spec.solver);
   mill_ = std::make_unique<Mill>(spec.mill, *world_, 0.0);
-  releases_ = planReleases(spec.feeder, spec.mill, spec.ribbon, spec.seed);
+  releases_ = planReleases(spec.feeder, spec.mill, clump_->spec(), spec.seed);
   awaitingImpact_.assign(releases_.size(), 0);
   impacts_.reserve(releases_.size());
   endTime_ = std::max(spec.min_duration,
@@ -113,7 +122,7 @@ void ClumpedMillScene::releaseDueRibbons() {
     const Eigen::Vector3d I = mp.principal_moments;
     btRigidBody* body = world_->addDynamic(
         clump_->shape(), mp.mass, btVector3(I.x(), I.y(), I.z()), pose,
-        BodyInfo{nullptr, Material::Ribbon, kClumpTag, r.index, spec_.ribbon.sphere_radius});
+        BodyInfo{nullptr, Material::Ribbon, kClumpTag, r.index, clump_->spec().sphere_radius});
     body->setLinearVelocity(btVector3(r.velocity.x(), r.velocity.y(), r.velocity.z()));
     live_.push_back(Live{r.index, body});
     awaitingImpact_[r.index] = 1;

@@ -33,9 +33,10 @@ enum class ImpactMode {
 };
 
 struct ClumpedMillSpec {
-  Formula formula = Formula::A;  // sets ribbon.density from Table 2 (A 4000, B 7000 kg/m^3)
-  RibbonSpec ribbon{0.9e-3, 50.4e-3, 25.2e-3, 4000.0};  // 14 x 28 spheres of 1.8 mm
-  MillSpec mill;                                        // zero bar-trough clearance
+  Formula formula = Formula::A;  // the ribbon's density unless set (Table 2: A 4000, B 7000)
+  // 14 x 28 spheres of 1.8 mm; each field unset follows clumpedRibbon(formula).
+  RibbonOverrides ribbon{0.9e-3, 50.4e-3, 25.2e-3, std::nullopt};
+  MillSpec mill;  // zero bar-trough clearance
   FeederSpec feeder;
   InteractionSpec contact;  // Table 3
   SolverSpec solver;
@@ -46,6 +47,10 @@ struct ClumpedMillSpec {
                                 // ribbons after their first impacts)
   std::uint64_t seed = 1;
 
+  // The ribbon the scene drops: the fields set in `ribbon`, the formula's for the rest.
+  RibbonSpec resolvedRibbon() const;
+  // The paper's clumped ribbon of a formula: 14 x 28 spheres of 1.8 mm, Table 2's density.
+  static RibbonSpec clumpedRibbon(Formula which);
   void registerParams(ParamSet& params);
 };
 

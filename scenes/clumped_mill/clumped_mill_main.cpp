@@ -32,7 +32,7 @@ int main(int argc, char** argv) {
   cmd.sphereCount = [&] {
     // Kept mode holds every ribbon; first-impact mode those released within one follow time
     // of each other; kinematic mode follows one ribbon at a time.
-    const double perRibbon = spec.ribbon.sphereCount();
+    const double perRibbon = spec.resolvedRibbon().sphereCount();
     const double all = spec.feeder.ribbon_count;
     const double overlapping = std::ceil(spec.follow_time / spec.feeder.interval) + 1.0;
     const double ribbons = spec.mode == rm::ImpactMode::Kept          ? all

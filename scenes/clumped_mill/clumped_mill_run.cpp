@@ -18,7 +18,8 @@ ClumpedMillResult runKinematic(const ClumpedMillSpec& spec, const RunOptions& op
   const std::clock_t cpu0 = std::clock();
   KinematicOptions ko;
   ko.follow_time = spec.follow_time;
-  const auto releases = planReleases(spec.feeder, spec.mill, spec.ribbon, spec.seed);
+  const RibbonSpec ribbon = spec.resolvedRibbon();
+  const auto releases = planReleases(spec.feeder, spec.mill, ribbon, spec.seed);
   const double endTime = releases.empty() ? 0.0 : releases.back().time + spec.follow_time;
   Progress progress("clumped_mill", endTime, options.progress);
   ClumpedMillResult r;
@@ -30,7 +31,7 @@ ClumpedMillResult runKinematic(const ClumpedMillSpec& spec, const RunOptions& op
       r.message = "interrupted by a signal";
       break;
     }
-    r.impacts.push_back(kinematicFirstImpact(spec.mill, spec.ribbon, release, ko));
+    r.impacts.push_back(kinematicFirstImpact(spec.mill, ribbon, release, ko));
     progress.update(release.time, std::to_string(r.impacts.size()) + "/" +
                                       std::to_string(releases.size()) + " ribbons");
   }
@@ -102,6 +103,7 @@ nlohmann::json clumpedMillSummaryJson(const ClumpedMillSpec& spec, const Clumped
   j["mode"] = spec.mode == ImpactMode::Kept          ? "kept"
               : spec.mode == ImpactMode::FirstImpact ? "first_impact"
                                                      : "kinematic";
+  j["ribbon_density_kg_m3"] = spec.resolvedRibbon().density;
   j["n_released"] = s.n_released;
   j["n_hit"] = s.n_hit;
   j["n_missed"] = s.n_missed;

@@ -107,6 +107,13 @@ const ParamSet::Param* ParamSet::find(const std::string& key) const {
   return nullptr;
 }
 
+ParamSet::Param* ParamSet::find(const std::string& key) {
+  for (auto& p : params_) {
+    if (p.key == key) return &p;
+  }
+  return nullptr;
+}
+
 bool ParamSet::has(const std::string& key) const {
   return find(key) != nullptr;
 }
@@ -124,16 +131,29 @@ void ParamSet::real(const std::string& key, double* value, const std::string& un
   p.unit = unit;
   p.help = help;
   p.allowed = "[" + formatReal(min) + ", " + formatReal(max) + "]";
-  p.parse = [value, min, max, unit](const std::string& text) {
+  p.readReal = [min, max, unit](const std::string& text) {
     const double v = parseReal(text);
     if (v < min || v > max) {
       throw std::invalid_argument(text + " is out of range [" + formatReal(min) + ", " +
                                   formatReal(max) + "] " + unit);
     }
-    *value = v;
+    return v;
   };
+  p.parse = [value, read = p.readReal](const std::string& text) { *value = read(text); };
   p.format = [value]() { return formatReal(*value); };
   add(std::move(p));
+}
+
+void ParamSet::derive(const std::string& key, std::optional<double>* value,
+                      std::function<double()> derived, const std::string& from) {
+  Param* p = find(key);
+  if (p == nullptr || !p->readReal) throw std::logic_error("derive: no real key " + key);
+  p->parse = [value, read = p->readReal](const std::string& text) { *value = read(text); };
+  p->format = [value, derived = std::move(derived)]() {
+    return formatReal(value->has_value() ? **value : derived());
+  };
+  p->isSet = [value]() { return value->has_value(); };
+  p->from = from;
 }
 
 void ParamSet::integer(const std::string& key, int* value, const std::string& unit,
@@ -274,8 +294,11 @@ std::string ParamSet::toYaml(const std::string& title) const {
     }
     std::string value = p.format();
     if (p.quoted) value = "\"" + value + "\"";
-    out << std::string(2 * depth, ' ') << parts.back() << ": " << value << "  # " << p.unit << "; "
-        << p.allowed << "; " << p.help << "\n";
+    // An unset derived key is shown, not set: reading the file back leaves it following.
+    const bool unset = p.isSet && !p.isSet();
+    out << std::string(2 * depth, ' ') << (unset ? "# " : "") << parts.back() << ": " << value
+        << "  # " << p.unit << "; " << p.allowed << "; " << p.help
+        << (unset ? "; unset: follows " + p.from : "") << "\n";
   }
   return out.str();
 }

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -34,6 +35,15 @@ class ParamSet {
   void flag(const std::string& key, bool* value, const std::string& help);
   void seed(const std::string& key, std::uint64_t* value, const std::string& help);
 
+  // Makes the registered real key `key` a derived key: a value that, unless the input sets
+  // it, follows other keys (a formula's density, say). Input then sets *value (the field
+  // given at registration is left alone); *value stays empty unless the input sets it, and
+  // `derived` gives the value an empty one stands for, `from` names what it follows. toYaml
+  // writes an unset derived key as a comment with that value, so a written config read back
+  // with another formula does not pin this one's values.
+  void derive(const std::string& key, std::optional<double>* value, std::function<double()> derived,
+              const std::string& from);
+
   // A key whose value is one of a fixed list of names, stored as an enum.
   template <class E>
   void choice(const std::string& key, E* value, std::vector<std::pair<std::string, E>> options,
@@ -51,7 +61,8 @@ class ParamSet {
   // defaults for others, such as a formula, is applied before the keys it defaults).
   void apply();
 
-  // The resolved configuration as nested YAML, every key with its value, unit and range.
+  // The resolved configuration as nested YAML, every key with its value, unit and range (an
+  // unset derived key as a comment).
   std::string toYaml(const std::string& title) const;
   nlohmann::json toJson() const;
   bool has(const std::string& key) const;
@@ -65,7 +76,10 @@ class ParamSet {
     std::string allowed;                                 // human-readable range or list of choices
     std::function<void(const std::string& text)> parse;  // throws std::invalid_argument
     std::function<std::string()> format;
-    bool quoted = false;  // written as a YAML string
+    std::function<double(const std::string& text)> readReal;  // real keys: parse, range check
+    std::function<bool()> isSet;  // derived keys: whether the input set it; empty otherwise
+    std::string from;             // derived keys: what an unset one follows
+    bool quoted = false;          // written as a YAML string
     std::function<void()> hook;
   };
   struct Pending {
@@ -74,6 +88,7 @@ class ParamSet {
   };
   void add(Param p);
   const Param* find(const std::string& key) const;
+  Param* find(const std::string& key);
   [[noreturn]] void unknownKey(const std::string& key, const std::string& source) const;
 
   std::vector<Param> params_;

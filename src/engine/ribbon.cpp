@@ -40,4 +40,25 @@ void RibbonSpec::registerParams(ParamSet& p, const std::string& prefix) {
   p.real(prefix + ".density", &density, "kg/m^3", "ribbon density", 100.0, 30000.0);
 }
 
+RibbonSpec RibbonOverrides::over(const RibbonSpec& d) const {
+  return RibbonSpec{sphere_radius.value_or(d.sphere_radius), length.value_or(d.length),
+                    width.value_or(d.width), density.value_or(d.density)};
+}
+
+void RibbonOverrides::registerParams(ParamSet& p, const std::string& prefix,
+                                     std::function<RibbonSpec()> defaults,
+                                     const std::string& from) {
+  RibbonSpec keys;  // its keys' units, help and ranges; derive() rebinds each one here
+  keys.registerParams(p, prefix);
+  p.derive(
+      prefix + ".sphere_radius", &sphere_radius, [defaults] { return defaults().sphere_radius; },
+      from);
+  p.derive(
+      prefix + ".length", &length, [defaults] { return defaults().length; }, from);
+  p.derive(
+      prefix + ".width", &width, [defaults] { return defaults().width; }, from);
+  p.derive(
+      prefix + ".density", &density, [defaults] { return defaults().density; }, from);
+}
+
 }  // namespace rm

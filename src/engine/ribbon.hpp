@@ -6,6 +6,8 @@
 // mass. Sphere k of the grid is cell (along, across) = (k / spheresWide(), k % spheresWide()).
 #pragma once
 
+#include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,19 @@ struct RibbonSpec {
   // Sphere centres in the ribbon frame, in sphere order.
   std::vector<Eigen::Vector3d> centres() const;
   void registerParams(ParamSet& params, const std::string& prefix);
+};
+
+// A ribbon as a scene spec holds it: each field set overrides, each one unset follows the
+// defaults it is resolved with (the scene's formula), so setting only the formula, in code or
+// in a config, gives that formula's ribbon.
+struct RibbonOverrides {
+  std::optional<double> sphere_radius, length, width, density;  // m, m, m, kg/m^3
+
+  RibbonSpec over(const RibbonSpec& defaults) const;
+  // RibbonSpec's keys, as derived keys (core/config.hpp) following `defaults()`, which
+  // follows the key named `from`.
+  void registerParams(ParamSet& params, const std::string& prefix,
+                      std::function<RibbonSpec()> defaults, const std::string& from);
 };
 
 }  // namespace rm
