@@ -72,7 +72,7 @@ TEST_P(TimeSteps, FreeFallToTroughBottom) {
   for (int n = 0; n < static_cast<int>(1.0 / dt) && !hit; ++n) {
     before = s->getLinearVelocity().length();
     rig.world.step();
-    const auto hits = scanRibbonContacts(*rig.world.bullet().getDispatcher(), wanted);
+    const auto hits = scanRibbonContacts(rig.world, wanted);
     if (!hits.empty()) {
       EXPECT_EQ(hits[0].partner, Partner::Trough);
       hit = true;
@@ -166,7 +166,7 @@ TEST(ContactLaws, RotatingMillBarStrike) {
     mill.driveBars(time);
     rig.world.step();
     time += dt;
-    const auto hits = scanRibbonContacts(*rig.world.bullet().getDispatcher(), wanted);
+    const auto hits = scanRibbonContacts(rig.world, wanted);
     if (!hits.empty()) {
       struck = true;
       const Eigen::Vector2d c = ms.barCentre(0, time);

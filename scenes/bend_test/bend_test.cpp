@@ -8,7 +8,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <btBulletDynamicsCommon.h>
 #include <nlohmann/json.hpp>
 
 #include "core/config.hpp"
@@ -18,6 +17,12 @@
 #include "run/run_loop.hpp"
 
 namespace rm {
+namespace {
+// A pose of the test's frame moved by (x, y, z), m.
+Eigen::Isometry3d at(double x, double y, double z) {
+  return Eigen::Isometry3d(Eigen::Translation3d(x, y, z));
+}
+}  // namespace
 
 double BendTestSpec::autoTimeStep() const {
   const RibbonSpec rb = resolvedRibbon();
@@ -147,17 +152,15 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
 
   // Supports: capsules along y (a capsule is a segment plus a radius, so contacts with
-  // spheres are exact; a btCylinderShape would carry Bullet's 4 cm default margin).
+  // spheres are exact; a cylinder shape would carry Bullet's 4 cm default margin).
   const double across = ribbonSpec.spheresWide() * 2 * r + 4e-3;
-  supportShape_ = std::make_unique<btCapsuleShape>(R, across);
+  btCollisionShape* supportShape = world_->capsuleShape(R, across);
   BodyInfo steel;
   steel.material = Material::Steel;
   steel.tag = kSupportTag;
   for (int k = 0; k < 2; ++k) {
     steel.index = k;
-    supports_[k] = world_->addStatic(
-        supportShape_.get(),
-        btTransform(btQuaternion::getIdentity(), btVector3(k == 0 ? -half : half, 0, 0)), steel);
+    supports_[k] = world_->addStatic(supportShape, at(k == 0 ? -half : half, 0, 0), steel);
   }
 
   // The ribbon rests on the supports: its mid-plane at the lowest height where no sphere
@@ -177,8 +180,8 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   // sphere surface under it. Bullet rounds a box's edges by its margin; a 2 um margin keeps
   // the face flat to that (the default 4 cm margin is larger than the blade).
   const double t2 = 0.5 * spec.blade.thickness;
-  bladeShape_ = std::make_unique<btBoxShape>(btVector3(t2, 0.5 * across, 0.5 * spec.blade.height));
-  bladeShape_->setMargin(std::min(2e-6, 0.5 * t2));
+  btCollisionShape* bladeShape = world_->boxShape(
+      Eigen::Vector3d(t2, 0.5 * across, 0.5 * spec.blade.height), std::min(2e-6, 0.5 * t2));
   double top = -1e9;
   for (const Eigen::Vector3d& c : ribbonSpec.centres()) {
     const double dx = std::max(0.0, std::fabs(c.z()) - t2);
@@ -190,10 +193,7 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   steel.tag = kBladeTag;
   steel.index = 0;
   blade_ =
-      world_->addKinematic(bladeShape_.get(),
-                           btTransform(btQuaternion::getIdentity(),
-                                       btVector3(0, 0, bladeStartZ_ + 0.5 * spec.blade.height)),
-                           steel);
+      world_->addKinematic(bladeShape, at(0, 0, bladeStartZ_ + 0.5 * spec.blade.height), steel);
   nextSampleTravel_ = spec.sample_interval;
 }
 
@@ -215,9 +215,7 @@ double BendTestScene::effectiveHalfSpan() const {
 
 void BendTestScene::moveBlade() {
   const double zNext = bladeStartZ_ - spec_.blade.speed * (time_ + dt_);
-  PhysicsWorld::setKinematicPose(
-      blade_,
-      btTransform(btQuaternion::getIdentity(), btVector3(0, 0, zNext + 0.5 * spec_.blade.height)));
+  PhysicsWorld::setKinematicPose(blade_, at(0, 0, zNext + 0.5 * spec_.blade.height));
 }
 
 void BendTestScene::measureContacts() {

@@ -28,9 +28,6 @@
 #include "run/run_loop.hpp"
 #include "run/run_record.hpp"
 
-class btCapsuleShape;
-class btBoxShape;
-
 namespace rm {
 
 class ParamSet;
@@ -163,8 +160,6 @@ class BendTestScene {
 
   BendTestSpec spec_;
   double dt_ = 0;
-  std::unique_ptr<btCapsuleShape> supportShape_;
-  std::unique_ptr<btBoxShape> bladeShape_;
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<BondedRibbon> ribbon_;
   btRigidBody* blade_ = nullptr;

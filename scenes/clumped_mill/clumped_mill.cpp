@@ -4,10 +4,9 @@
 #include <cmath>
 #include <sstream>
 
-#include <btBulletDynamicsCommon.h>
-
 #include "core/config.hpp"
 #include "core/stats.hpp"
+#include "engine/body_state.hpp"
 #include "engine/world_health.hpp"
 
 namespace rm {
@@ -113,17 +112,13 @@ void ClumpedMillScene::releaseDueRibbons() {
     RibbonRelease& r = releases_[nextRelease_++];
     r.time = time_;
     const MassProperties& mp = clump_->massProperties();
-    const Eigen::Matrix3d worldFromBody = r.orientation * clump_->ribbonFromBody();
-    const Eigen::Vector3d com = r.centre + r.orientation * mp.centre;
-    const Eigen::Quaterniond q(worldFromBody);
-    btTransform pose;
-    pose.setOrigin(btVector3(com.x(), com.y(), com.z()));
-    pose.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
-    const Eigen::Vector3d I = mp.principal_moments;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // the body (principal) frame
+    pose.linear() = r.orientation * clump_->ribbonFromBody();
+    pose.translation() = r.centre + r.orientation * mp.centre;
     btRigidBody* body = world_->addDynamic(
-        clump_->shape(), mp.mass, btVector3(I.x(), I.y(), I.z()), pose,
-        BodyInfo{nullptr, Material::Ribbon, kClumpTag, r.index, clump_->spec().sphere_radius});
-    body->setLinearVelocity(btVector3(r.velocity.x(), r.velocity.y(), r.velocity.z()));
+        clump_->shape(), mp.mass, mp.principal_moments, pose,
+        BodyInfo{nullptr, Material::Ribbon, kClumpTag, r.index, clump_->spec().sphere_radius},
+        r.velocity);
     live_.push_back(Live{r.index, body});
     awaitingImpact_[r.index] = 1;
     FirstImpact rec;
@@ -139,7 +134,7 @@ void ClumpedMillScene::probeFirstImpacts(const std::vector<Eigen::Vector3d>& pre
   // The velocity "just before the contact" is the one the ribbon had entering this step:
   // contacts are generated at touching (no speculative margin, see physics_world.cpp), so the
   // step that first applies a contact impulse starts from the free-fall velocity.
-  const auto hits = scanRibbonContacts(*world_->bullet().getDispatcher(), awaitingImpact_);
+  const auto hits = scanRibbonContacts(*world_, awaitingImpact_);
   for (const auto& h : hits) {
     FirstImpact& rec = impacts_[h.ribbon];
     rec.hit = true;
@@ -209,8 +204,7 @@ void ClumpedMillScene::step() {
 
   std::vector<Eigen::Vector3d> preStepVelocity(live_.size());
   for (std::size_t k = 0; k < live_.size(); ++k) {
-    const btVector3 v = live_[k].body->getLinearVelocity();
-    preStepVelocity[k] = Eigen::Vector3d(v.x(), v.y(), v.z());
+    preStepVelocity[k] = bodyState(live_[k].body).velocity;
   }
   world_->step();
   time_ += dt;

@@ -1,9 +1,7 @@
 #include "clumped_mill/first_impact.hpp"
 
-#include <btBulletDynamicsCommon.h>
-
+#include "engine/contact_probe.hpp"
 #include "engine/mill.hpp"
-#include "engine/physics_world.hpp"
 
 namespace rm {
 
@@ -40,45 +38,18 @@ Partner partnerOf(BodyTag t) {
 }
 }  // namespace
 
-std::vector<ContactHit> scanRibbonContacts(btDispatcher& dispatcher,
+std::vector<ContactHit> scanRibbonContacts(const PhysicsWorld& world,
                                            const std::vector<char>& wanted) {
   std::vector<ContactHit> hits;
-  auto record = [&](const btCollisionObject* self, const btCollisionObject* other,
-                    const btManifoldPoint& cp, const btVector3& point) {
-    const BodyInfo& si = bodyInfo(self);
-    if (si.tag != kClumpTag || si.index < 0 || si.index >= static_cast<int>(wanted.size()) ||
-        !wanted[si.index]) {
-      return;
-    }
-    ContactHit* slot = nullptr;
-    for (auto& h : hits) {
-      if (h.ribbon == si.index) slot = &h;
-    }
-    if (slot != nullptr && cp.getAppliedImpulse() <= slot->impulse) return;
-    if (slot == nullptr) slot = &hits.emplace_back();
-    const BodyInfo& oi = bodyInfo(other);
-    slot->ribbon = si.index;
-    slot->partner = partnerOf(oi.tag);
-    slot->partner_index = oi.index;
-    slot->point = Eigen::Vector3d(point.x(), point.y(), point.z());
-    slot->partner_velocity.setZero();
-    if (const btRigidBody* rb = btRigidBody::upcast(other)) {
-      const btVector3 v = rb->getVelocityInLocalPoint(point - rb->getCenterOfMassPosition());
-      slot->partner_velocity = Eigen::Vector3d(v.x(), v.y(), v.z());
-    }
-    slot->impulse = cp.getAppliedImpulse();
-  };
-  const int n = dispatcher.getNumManifolds();
-  for (int m = 0; m < n; ++m) {
-    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
-    const btCollisionObject* a = manifold->getBody0();
-    const btCollisionObject* b = manifold->getBody1();
-    for (int c = 0; c < manifold->getNumContacts(); ++c) {
-      const btManifoldPoint& cp = manifold->getContactPoint(c);
-      if (!(cp.getAppliedImpulse() > 0)) continue;
-      record(a, b, cp, cp.getPositionWorldOnA());
-      record(b, a, cp, cp.getPositionWorldOnB());
-    }
+  for (const StrongestContact& c : strongestContacts(world, kClumpTag, wanted)) {
+    ContactHit h;
+    h.ribbon = c.index;
+    h.partner = partnerOf(c.partner_tag);
+    h.partner_index = c.partner_index;
+    h.point = c.point;
+    h.partner_velocity = c.partner_velocity;
+    h.impulse = c.impulse;
+    hits.push_back(h);
   }
   return hits;
 }

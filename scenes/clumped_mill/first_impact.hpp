@@ -1,4 +1,4 @@
-// First-impact records and the probe that finds them in Bullet's contact manifolds.
+// First-impact records and the probe that finds them among the world's contacts.
 #pragma once
 
 #include <string>
@@ -8,10 +8,9 @@
 
 #include "engine/body_tag.hpp"
 
-class btDispatcher;
-class btRigidBody;
-
 namespace rm {
+
+class PhysicsWorld;
 
 // Tag of the clumped ribbons (physics_world.hpp); their index is the ribbon id.
 inline constexpr BodyTag kClumpTag = 1;
@@ -38,7 +37,7 @@ struct FirstImpact {
   double partner_speed = 0;  // m/s, speed of the partner's surface at the contact point
 };
 
-// Candidate contact for one ribbon found in this step's manifolds.
+// Candidate contact for one ribbon found in this step's contacts.
 struct ContactHit {
   int ribbon = -1;
   Partner partner = Partner::None;
@@ -51,7 +50,8 @@ struct ContactHit {
 // Every ribbon's strongest contact in the last step: a ribbon touches something when the
 // solver applied a normal impulse to one of its contact points (a speculative point with
 // zero impulse is not a contact). Only ribbons with wanted[id] != 0 are reported.
-std::vector<ContactHit> scanRibbonContacts(btDispatcher& dispatcher,
+// (engine/contact_probe.hpp: strongestContacts.)
+std::vector<ContactHit> scanRibbonContacts(const PhysicsWorld& world,
                                            const std::vector<char>& wanted);
 
 }  // namespace rm

@@ -14,4 +14,10 @@ BodyState bodyState(const btRigidBody* body) {
   return s;
 }
 
+void setBodyVelocity(btRigidBody* body, const Eigen::Vector3d& velocity,
+                     const Eigen::Vector3d& angularVelocity) {
+  body->setLinearVelocity(toBullet(velocity));
+  body->setAngularVelocity(toBullet(angularVelocity));
+}
+
 }  // namespace rm

@@ -21,5 +21,8 @@ struct BodyState {
 };
 
 BodyState bodyState(const btRigidBody* body);
+// Sets a dynamic body's centre-of-mass and angular velocities.
+void setBodyVelocity(btRigidBody* body, const Eigen::Vector3d& velocity,
+                     const Eigen::Vector3d& angularVelocity = Eigen::Vector3d::Zero());
 
 }  // namespace rm

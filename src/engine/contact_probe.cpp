@@ -64,6 +64,51 @@ void ContactProbe::measure(const PhysicsWorld& world) {
   }
 }
 
+std::vector<StrongestContact> strongestContacts(const PhysicsWorld& world, BodyTag tag,
+                                                const std::vector<char>& wanted) {
+  std::vector<StrongestContact> hits;
+  auto record = [&](const btCollisionObject* self, const btCollisionObject* other,
+                    const btManifoldPoint& cp, const btVector3& point) {
+    const BodyInfo& si = bodyInfo(self);
+    if (si.tag != tag || si.index < 0 || si.index >= static_cast<int>(wanted.size()) ||
+        !wanted[si.index]) {
+      return;
+    }
+    StrongestContact* slot = nullptr;
+    for (auto& h : hits) {
+      if (h.index == si.index) slot = &h;
+    }
+    if (slot != nullptr && cp.getAppliedImpulse() <= slot->impulse) return;
+    if (slot == nullptr) slot = &hits.emplace_back();
+    const BodyInfo& oi = bodyInfo(other);
+    slot->index = si.index;
+    slot->partner_tag = oi.tag;
+    slot->partner_index = oi.index;
+    slot->point = toEigen(point);
+    slot->partner_velocity.setZero();
+    if (const btRigidBody* rb = btRigidBody::upcast(other)) {
+      slot->partner_velocity =
+          toEigen(rb->getVelocityInLocalPoint(point - rb->getCenterOfMassPosition()));
+    }
+    slot->impulse = cp.getAppliedImpulse();
+  };
+  const btDispatcher* dispatcher = world.bullet().getDispatcher();
+  const int n = dispatcher->getNumManifolds();
+  for (int m = 0; m < n; ++m) {
+    const btPersistentManifold* manifold =
+        const_cast<btDispatcher*>(dispatcher)->getManifoldByIndexInternal(m);
+    const btCollisionObject* a = manifold->getBody0();
+    const btCollisionObject* b = manifold->getBody1();
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      const btManifoldPoint& cp = manifold->getContactPoint(c);
+      if (!(cp.getAppliedImpulse() > 0)) continue;
+      record(a, b, cp, cp.getPositionWorldOnA());
+      record(b, a, cp, cp.getPositionWorldOnB());
+    }
+  }
+  return hits;
+}
+
 ContactReading ContactProbe::total() const {
   ContactReading t;
   for (const ContactReading& r : readings_) {

@@ -46,4 +46,23 @@ class ContactProbe {
   std::vector<ContactReading> readings_;
 };
 
+// One body's strongest contact in the step the world just took: a body touches something when
+// the solver applied a normal impulse to one of its contact points (a speculative point with
+// zero impulse is not a contact); of those, the point with the largest impulse.
+struct StrongestContact {
+  int index = -1;  // the body's BodyInfo::index
+  BodyTag partner_tag = kUntagged;
+  int partner_index = -1;                                      // the partner's BodyInfo::index
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();             // m, on the body (world frame)
+  Eigen::Vector3d partner_velocity = Eigen::Vector3d::Zero();  // m/s, of the partner's surface
+                                                               // at the point (zero if static)
+  double impulse = 0;                                          // N s, that point's normal impulse
+};
+
+// The strongest contact of each body tagged `tag` whose index i has wanted[i] != 0 and that
+// touched something in the last step (call after PhysicsWorld::step); one per body, in the
+// order the bodies are first met in Bullet's manifolds. E.g. the clumped mill's first impacts.
+std::vector<StrongestContact> strongestContacts(const PhysicsWorld& world, BodyTag tag,
+                                                const std::vector<char>& wanted);
+
 }  // namespace rm

@@ -1,5 +1,6 @@
 #include "engine/physics_world.hpp"
 
+#include "engine/bullet_convert.hpp"
 #include "engine/clump_collision.hpp"
 #include "engine/trough_shape.hpp"
 
@@ -197,6 +198,60 @@ btRigidBody* PhysicsWorld::addDynamic(btCollisionShape* shape, double mass,
                                       const BodyInfo& info) {
   if (!(mass > 0)) throw std::invalid_argument("dynamic body needs a positive mass");
   return add(shape, mass, principalInertia, pose, info, false);
+}
+
+namespace {
+// The rotation as Bullet builds it from a quaternion (btTransform::setRotation), the form the
+// scenes' poses always took.
+btTransform bulletPose(const Eigen::Isometry3d& pose) {
+  const Eigen::Quaterniond q(pose.linear());
+  btTransform t;
+  t.setOrigin(toBullet(Eigen::Vector3d(pose.translation())));
+  t.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
+  return t;
+}
+}  // namespace
+
+btRigidBody* PhysicsWorld::addStatic(btCollisionShape* shape, const Eigen::Isometry3d& pose,
+                                     const BodyInfo& info) {
+  return addStatic(shape, bulletPose(pose), info);
+}
+
+btRigidBody* PhysicsWorld::addKinematic(btCollisionShape* shape, const Eigen::Isometry3d& pose,
+                                        const BodyInfo& info) {
+  return addKinematic(shape, bulletPose(pose), info);
+}
+
+btRigidBody* PhysicsWorld::addDynamic(btCollisionShape* shape, double mass,
+                                      const Eigen::Vector3d& principalInertia,
+                                      const Eigen::Isometry3d& pose, const BodyInfo& info,
+                                      const Eigen::Vector3d& velocity,
+                                      const Eigen::Vector3d& angularVelocity) {
+  btRigidBody* body = addDynamic(shape, mass, toBullet(principalInertia), bulletPose(pose), info);
+  body->setLinearVelocity(toBullet(velocity));
+  body->setAngularVelocity(toBullet(angularVelocity));
+  return body;
+}
+
+void PhysicsWorld::setKinematicPose(btRigidBody* body, const Eigen::Isometry3d& pose) {
+  setKinematicPose(body, bulletPose(pose));
+}
+
+btCollisionShape* PhysicsWorld::sphereShape(double radius) {
+  shapes_.push_back(std::make_unique<btSphereShape>(radius));
+  return shapes_.back().get();
+}
+
+btCollisionShape* PhysicsWorld::capsuleShape(double radius, double height) {
+  shapes_.push_back(std::make_unique<btCapsuleShape>(radius, height));
+  return shapes_.back().get();
+}
+
+btCollisionShape* PhysicsWorld::boxShape(const Eigen::Vector3d& half, double margin) {
+  auto box = std::make_unique<btBoxShape>(toBullet(half));
+  box->setMargin(margin);
+  shapes_.push_back(std::move(box));
+  return shapes_.back().get();
 }
 
 void PhysicsWorld::removeBody(btRigidBody* body) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <btBulletDynamicsCommon.h>
+#include <Eigen/Geometry>
 
 #include "engine/body_tag.hpp"
 #include "engine/materials.hpp"
@@ -71,6 +72,30 @@ class PhysicsWorld {
   btRigidBody* addDynamic(btCollisionShape* shape, double mass, const btVector3& principalInertia,
                           const btTransform& pose, const BodyInfo& info);
   void removeBody(btRigidBody* body);
+
+  // The same in SI and Eigen, for scenes (which never see Bullet's types): a pose is the body
+  // frame in the world; Bullet takes its rotation as the pose's quaternion. A dynamic body
+  // starts with the given centre-of-mass and angular velocities.
+  btRigidBody* addStatic(btCollisionShape* shape, const Eigen::Isometry3d& pose,
+                         const BodyInfo& info);
+  btRigidBody* addKinematic(btCollisionShape* shape, const Eigen::Isometry3d& pose,
+                            const BodyInfo& info);
+  btRigidBody* addDynamic(btCollisionShape* shape, double mass,
+                          const Eigen::Vector3d& principalInertia, const Eigen::Isometry3d& pose,
+                          const BodyInfo& info,
+                          const Eigen::Vector3d& velocity = Eigen::Vector3d::Zero(),
+                          const Eigen::Vector3d& angularVelocity = Eigen::Vector3d::Zero());
+  static void setKinematicPose(btRigidBody* body, const Eigen::Isometry3d& pose);
+
+  // Shapes owned by the world (they live as long as it; bodies may share one), in m.
+  btCollisionShape* sphereShape(double radius);
+  // A cylinder with hemispherical caps, its axis along the body's y; `height` is the length
+  // of the axis segment between the two caps' centres. Contacts with spheres are exact (a
+  // segment plus a radius, no margin).
+  btCollisionShape* capsuleShape(double radius, double height);
+  // A box of half extents `half` whose edges are rounded by `margin` (Bullet's default margin,
+  // 4 cm, would round a millimetre box away).
+  btCollisionShape* boxShape(const Eigen::Vector3d& half, double margin);
 
   // Pose a kinematic body will have at the end of the next step.
   static void setKinematicPose(btRigidBody* body, const btTransform& pose);
@@ -134,6 +159,7 @@ class PhysicsWorld {
   std::unique_ptr<btBroadphaseInterface> broadphase_;
   std::unique_ptr<btSequentialImpulseConstraintSolver> constraintSolver_;
   std::unique_ptr<btDiscreteDynamicsWorld> world_;
+  std::vector<std::unique_ptr<btCollisionShape>> shapes_;  // before bodies_: outlives them
   std::vector<std::unique_ptr<btRigidBody>> bodies_;
   std::vector<std::unique_ptr<btDefaultMotionState>> motionStates_;
   std::deque<BodyInfo> infos_;  // stable addresses: bodies point at them
