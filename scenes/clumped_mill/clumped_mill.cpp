@@ -4,24 +4,27 @@
 #include <cmath>
 #include <sstream>
 
-#include <btBulletDynamicsCommon.h>
-
 #include "core/config.hpp"
 #include "core/stats.hpp"
+#include "engine/body_state.hpp"
 #include "engine/world_health.hpp"
 
 namespace rm {
 
+RibbonSpec ClumpedMillSpec::clumpedRibbon(Formula which) {
+  return RibbonSpec{0.9e-3, 50.4e-3, 25.2e-3, formulaProperties(which).density};
+}
+
+RibbonSpec ClumpedMillSpec::resolvedRibbon() const {
+  return ribbon.over(clumpedRibbon(formula));
+}
+
 void ClumpedMillSpec::registerParams(ParamSet& p) {
   p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
-           "ribbon formula; sets ribbon.density to Table 2's value (A 4000, B 7000 kg/m^3)");
-  p.then([this] { ribbon.density = formulaProperties(formula).density; });
-  p.real("ribbon.density", &ribbon.density, "kg/m^3", "ribbon density", 100.0, 30000.0);
-  p.real("ribbon.sphere_diameter", &ribbon.sphere_diameter, "m", "clump sphere diameter", 1e-4,
-         0.05);
-  p.integer("ribbon.spheres_wide", &ribbon.spheres_wide, "-", "spheres across the width", 1, 200);
-  p.integer("ribbon.spheres_long", &ribbon.spheres_long, "-",
-            "spheres along the length (28: 50.4 mm, 56: 100.8 mm)", 1, 400);
+           "ribbon formula; ribbon.density follows it unless set (Table 2: A 4000, B 7000 "
+           "kg/m^3)");
+  ribbon.registerParams(
+      p, "ribbon", [this] { return clumpedRibbon(formula); }, "ribbon.formula");
   mill.registerParams(p, "mill");
   feeder.registerParams(p, "feeder");
   contact.registerParams(p, "contact");
@@ -87,10 +90,10 @@ ClumpedMillSummary summarize(const std::vector<FirstImpact>& impacts) {
 }
 
 ClumpedMillScene::ClumpedMillScene(const ClumpedMillSpec& spec) : spec_(spec) {
-  clump_ = std::make_unique<ClumpTemplate>(spec.ribbon);
+  clump_ = std::make_unique<ClumpTemplate>(spec.resolvedRibbon());
   world_ = std::make_unique<PhysicsWorld>(spec.contact, spec.solver);
   mill_ = std::make_unique<Mill>(spec.mill, *world_, 0.0);
-  releases_ = planReleases(spec.feeder, spec.mill, spec.ribbon, spec.seed);
+  releases_ = planReleases(spec.feeder, spec.mill, clump_->spec(), spec.seed);
   awaitingImpact_.assign(releases_.size(), 0);
   impacts_.reserve(releases_.size());
   endTime_ = std::max(spec.min_duration,
@@ -109,18 +112,13 @@ void ClumpedMillScene::releaseDueRibbons() {
     RibbonRelease& r = releases_[nextRelease_++];
     r.time = time_;
     const MassProperties& mp = clump_->massProperties();
-    const Eigen::Matrix3d worldFromBody = r.orientation * clump_->ribbonFromBody();
-    const Eigen::Vector3d com = r.centre + r.orientation * mp.centre;
-    const Eigen::Quaterniond q(worldFromBody);
-    btTransform pose;
-    pose.setOrigin(btVector3(com.x(), com.y(), com.z()));
-    pose.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
-    const Eigen::Vector3d I = mp.principal_moments;
-    btRigidBody* body =
-        world_->addDynamic(clump_->shape(), mp.mass, btVector3(I.x(), I.y(), I.z()), pose,
-                           BodyInfo{nullptr, Material::Ribbon, kClumpTag, r.index,
-                                    0.5 * spec_.ribbon.sphere_diameter});
-    body->setLinearVelocity(btVector3(r.velocity.x(), r.velocity.y(), r.velocity.z()));
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // the body (principal) frame
+    pose.linear() = r.orientation * clump_->ribbonFromBody();
+    pose.translation() = r.centre + r.orientation * mp.centre;
+    btRigidBody* body = world_->addDynamic(
+        clump_->shape(), mp.mass, mp.principal_moments, pose,
+        BodyInfo{nullptr, Material::Ribbon, kClumpTag, r.index, clump_->spec().sphere_radius},
+        r.velocity);
     live_.push_back(Live{r.index, body});
     awaitingImpact_[r.index] = 1;
     FirstImpact rec;
@@ -136,7 +134,7 @@ void ClumpedMillScene::probeFirstImpacts(const std::vector<Eigen::Vector3d>& pre
   // The velocity "just before the contact" is the one the ribbon had entering this step:
   // contacts are generated at touching (no speculative margin, see physics_world.cpp), so the
   // step that first applies a contact impulse starts from the free-fall velocity.
-  const auto hits = scanRibbonContacts(*world_->bullet().getDispatcher(), awaitingImpact_);
+  const auto hits = scanRibbonContacts(*world_, awaitingImpact_);
   for (const auto& h : hits) {
     FirstImpact& rec = impacts_[h.ribbon];
     rec.hit = true;
@@ -206,8 +204,7 @@ void ClumpedMillScene::step() {
 
   std::vector<Eigen::Vector3d> preStepVelocity(live_.size());
   for (std::size_t k = 0; k < live_.size(); ++k) {
-    const btVector3 v = live_[k].body->getLinearVelocity();
-    preStepVelocity[k] = Eigen::Vector3d(v.x(), v.y(), v.z());
+    preStepVelocity[k] = bodyState(live_[k].body).velocity;
   }
   world_->step();
   time_ += dt;
