@@ -12,7 +12,6 @@ namespace {
 rm::BondedMillSpec spec(int ribbons, rm::BarContactModel bars) {
   rm::BondedMillSpec s;
   s.formula = rm::Formula::A;
-  s.applyFormulaDefaults();
   s.release.ribbon_count = ribbons;
   s.bar_contacts = bars;
   return s;

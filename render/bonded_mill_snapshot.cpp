@@ -10,7 +10,7 @@ namespace rm {
 Eigen::AlignedBox3d bondedMillViewBounds(const BondedMillSpec& spec) {
   const double R = spec.mill.troughRadius();
   const double h = 0.5 * spec.mill.length();
-  const double top = R + spec.release.clearance + spec.ribbon.length + 0.01;
+  const double top = R + spec.release.clearance + spec.resolvedRibbon().length + 0.01;
   return Eigen::AlignedBox3d(Eigen::Vector3d(-h, -R, -R), Eigen::Vector3d(h, R, top));
 }
 
@@ -32,7 +32,7 @@ SceneSnapshot bondedMillSnapshot(const BondedMillScene& scene) {
       SphereSnapshot sp;
       const BodyState b = bodyState(ribbon.sphere(i));
       sp.centre = b.pose.translation();
-      sp.radius = spec.ribbon.sphere_radius;
+      sp.radius = scene.ribbonSpec().sphere_radius;
       sp.group = offset + label[i];
       sp.velocity = b.velocity;
       s.spheres.push_back(sp);

@@ -12,6 +12,7 @@ add_library(ribbonmill_scenes STATIC
   bonded_mill/shear_events.cpp
   bonded_mill/bonded_mill.cpp
   common/ribbon_fragments.cpp
+  common/formula_bond.cpp
 )
 target_include_directories(ribbonmill_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribbonmill_scenes PUBLIC ribbonmill)

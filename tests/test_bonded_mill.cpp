@@ -22,7 +22,6 @@ namespace {
 BondedMillSpec small(int ribbons, double duration) {
   BondedMillSpec s;
   s.formula = Formula::A;
-  s.applyFormulaDefaults();
   s.ribbon.width = 12.6e-3;
   s.ribbon.length = 25.2e-3;
   s.release.ribbon_count = ribbons;
@@ -60,8 +59,8 @@ TEST(BondedMill, ReleasesOneAtATimeBelowTheRest) {
         lo = std::min(lo, scene.ribbon(k).position(i).z());
       }
       // It has taken one step already, at the release speed (gravity: g dt^2 ~ 1e-10 m).
-      EXPECT_NEAR(lo - s.ribbon.sphere_radius, releaseLowest - s.release.initial_speed * scene.dt(),
-                  1e-8);
+      EXPECT_NEAR(lo - s.resolvedRibbon().sphere_radius,
+                  releaseLowest - s.release.initial_speed * scene.dt(), 1e-8);
       if (k > 0) {
         double top = -1e9;
         for (int i = 0; i < scene.ribbon(k - 1).sphereCount(); ++i) {
@@ -69,7 +68,7 @@ TEST(BondedMill, ReleasesOneAtATimeBelowTheRest) {
         }
         // The previous ribbon was below the new one's lowest point by the spacing when it was
         // let go (one step of fall since, at most 3 m/s * dt).
-        EXPECT_LT(top + s.ribbon.sphere_radius,
+        EXPECT_LT(top + s.resolvedRibbon().sphere_radius,
                   releaseLowest - s.release.spacing + 3.0 * scene.dt());
         EXPECT_GT(scene.releaseTime(k), scene.releaseTime(k - 1));
       }
@@ -103,10 +102,10 @@ TEST(BondedMill, MassConservedInFragmentsAndHealthy) {
   for (const RibbonFragment& f : r.fragments) {
     spheres += f.spheres;
     for (int id : f.sphere_ids) EXPECT_TRUE(seen.insert({f.ribbon, id}).second);
-    EXPECT_GE(f.sieve_size, 2 * s.ribbon.sphere_radius * (1 - 1e-6));
-    EXPECT_DOUBLE_EQ(f.mass, f.spheres * s.ribbon.sphereMass());
+    EXPECT_GE(f.sieve_size, 2 * s.resolvedRibbon().sphere_radius * (1 - 1e-6));
+    EXPECT_DOUBLE_EQ(f.mass, f.spheres * s.resolvedRibbon().sphereMass());
   }
-  EXPECT_EQ(spheres, 2 * s.ribbon.sphereCount());
+  EXPECT_EQ(spheres, 2 * s.resolvedRibbon().sphereCount());
   EXPECT_NEAR(r.fragment_mass, r.total_mass, 1e-12 * r.total_mass);
   EXPECT_GT(r.events.size(), 0u) << "no ribbon touched a bar";
 }
@@ -170,7 +169,7 @@ TEST(BondedMill, TroughSieveConservesMass) {
   int remaining = 0;
   for (const RibbonFragment& f : open.fragments) remaining += f.spheres;
   // fragments() lists every sphere, exited ones included.
-  EXPECT_EQ(remaining, 2 * s.ribbon.sphereCount());
+  EXPECT_EQ(remaining, 2 * s.resolvedRibbon().sphereCount());
   EXPECT_LE(exitedSpheres, remaining);
   EXPECT_LE(exited, open.total_mass * (1 + 1e-12));
 

@@ -51,24 +51,7 @@ RibbonSpec BendTestSpec::resolvedRibbon() const {
 }
 
 BondSpec BendTestSpec::resolvedBond() const {
-  const FormulaProperties& f = formulaProperties(formula);
-  const BondSpec unset;
-  if (bond.youngs_modulus != unset.youngs_modulus ||
-      bond.tensile_strength != unset.tensile_strength ||
-      bond.shear_strength != unset.shear_strength ||
-      bond.compressive_strength != unset.compressive_strength) {
-    throw std::logic_error(
-        "BendTestSpec: the bond's modulus and strengths are set in bond_overrides (the "
-        "formula's values replace those in bond)");
-  }
-  const BondOverrides& o = bond_overrides;
-  BondSpec b = bond;
-  b.youngs_modulus = o.youngs_modulus.value_or(f.bond_youngs_modulus);
-  b.tensile_strength = o.tensile_strength.value_or(f.bond_strength);
-  const double follow = bond.set_strengths_equal ? b.tensile_strength : f.bond_strength;
-  b.shear_strength = o.shear_strength.value_or(follow);
-  b.compressive_strength = o.compressive_strength.value_or(follow);
-  return b;
+  return resolveFormulaBond(bond, bond_overrides, formula);
 }
 
 void BendTestSpec::registerParams(ParamSet& p) {
@@ -78,22 +61,7 @@ void BendTestSpec::registerParams(ParamSet& p) {
            "E 300 MPa, 4.5 MPa)");
   ribbon.registerParams(
       p, "ribbon", [this] { return formulaRibbon(formula); }, "ribbon.formula");
-  bond.registerParams(p, "bond");
-  BondOverrides& o = bond_overrides;
-  const std::string from = "ribbon.formula";
-  p.derive(
-      "bond.youngs_modulus", &o.youngs_modulus, [this] { return resolvedBond().youngs_modulus; },
-      from);
-  p.derive(
-      "bond.tensile_strength", &o.tensile_strength,
-      [this] { return resolvedBond().tensile_strength; }, from);
-  p.derive(
-      "bond.shear_strength", &o.shear_strength, [this] { return resolvedBond().shear_strength; },
-      "bond.tensile_strength (bond.set_strengths_equal) or ribbon.formula");
-  p.derive(
-      "bond.compressive_strength", &o.compressive_strength,
-      [this] { return resolvedBond().compressive_strength; },
-      "bond.tensile_strength (bond.set_strengths_equal) or ribbon.formula");
+  registerFormulaBond(p, bond, bond_overrides, [this] { return formula; });
   p.real("support.span", &support.span, "m", "distance between the support axes", 1e-3, 1.0);
   p.real("support.radius", &support.radius, "m", "radius of the support cylinders", 1e-5, 0.05);
   p.real("blade.thickness", &blade.thickness, "m", "blade face extent along the ribbon", 1e-5,

@@ -19,6 +19,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "common/formula_bond.hpp"
 #include "engine/bond.hpp"
 #include "engine/bonded_ribbon.hpp"
 #include "engine/contact_probe.hpp"
@@ -50,16 +51,6 @@ struct BladeSpec {
                               // the peak by under 5 % (measured -0.7 %). At 0.05 m/s the peak is
                               // 1.9 % higher, at 0.1 m/s 7.5 % (README, Speed).
   double start_gap = 20e-6;   // m, clearance between blade and ribbon at t = 0
-};
-
-// The bond values the formula gives (the paper's calibrated bond) unless set here: keys
-// bond.youngs_modulus and bond.*_strength. The shear and compressive strengths, unset, follow
-// the tensile strength while bond.set_strengths_equal (the paper's choice).
-struct BondOverrides {
-  std::optional<double> youngs_modulus;        // Pa
-  std::optional<double> tensile_strength;      // Pa
-  std::optional<double> shear_strength;        // Pa
-  std::optional<double> compressive_strength;  // Pa
 };
 
 struct BendTestSpec {

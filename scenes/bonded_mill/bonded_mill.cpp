@@ -19,15 +19,22 @@
 
 namespace rm {
 
+RibbonSpec BondedMillSpec::formulaRibbon(Formula which) {
+  const FormulaProperties& f = formulaProperties(which);
+  return RibbonSpec{f.bonded_sphere_radius, f.bend_length, f.bend_width, f.density};
+}
+
 double BondedMillSpec::autoTimeStep() const {
-  const BondSection s = bondSection(bond, ribbon.sphere_radius, 2 * ribbon.sphere_radius);
-  return time_step_factor * std::sqrt(ribbon.sphereMass() / s.k_normal);
+  const RibbonSpec r = resolvedRibbon();
+  const BondSection s = bondSection(resolvedBond(), r.sphere_radius, 2 * r.sphere_radius);
+  return time_step_factor * std::sqrt(r.sphereMass() / s.k_normal);
 }
 
 double BondedMillSpec::plannedEndTime() const {
   // From rest a ribbon clears the next one's release height after falling its own vertical
   // extent plus the spacing: t = sqrt(2 h / g). The estimate only feeds the time-left display.
-  const double h = ribbon.length + 2 * ribbon.sphere_radius + release.spacing;
+  const RibbonSpec r = resolvedRibbon();
+  const double h = r.length + 2 * r.sphere_radius + release.spacing;
   const double fall = std::sqrt(2 * h / 9.81);
   return release.ribbon_count * fall + duration;
 }
@@ -36,30 +43,21 @@ ShearEventRules BondedMillSpec::eventRules() const {
   ShearEventRules r;
   r.time_step = timeStep();
   r.merge_gap = merge_gap;
-  r.sphere_diameter = ribbon.sphereDiameter();
+  r.sphere_diameter = resolvedRibbon().sphereDiameter();
   r.bar_speed = mill.barSpeed();
   r.gap = mill.bar_trough_gap;
   r.cell.sheet_thickness = cell_height;
   return r;
 }
 
-void BondedMillSpec::applyFormulaDefaults() {
-  const FormulaProperties& f = formulaProperties(formula);
-  ribbon.sphere_radius = f.bonded_sphere_radius;
-  ribbon.width = f.bend_width;
-  ribbon.density = f.density;
-  bond.youngs_modulus = f.bond_youngs_modulus;
-  bond.tensile_strength = bond.shear_strength = bond.compressive_strength = f.bond_strength;
-}
-
 void BondedMillSpec::registerParams(ParamSet& p) {
   p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
-           "ribbon formula; sets sphere size, width and density and the paper's calibrated bond "
-           "(A: r 0.9 mm, 20 mm wide, E 60 MPa, 2.9 MPa; B: r 0.45 mm, 26 mm wide, E 300 MPa, "
-           "4.5 MPa)");
-  p.then([this] { applyFormulaDefaults(); });
-  ribbon.registerParams(p, "ribbon");
-  bond.registerParams(p, "bond");
+           "ribbon formula; the ribbon's size and density and the paper's calibrated bond follow "
+           "it unless set (A: r 0.9 mm, 50 x 20 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, 50 x 26 mm, "
+           "E 300 MPa, 4.5 MPa)");
+  ribbon.registerParams(
+      p, "ribbon", [this] { return formulaRibbon(formula); }, "ribbon.formula");
+  registerFormulaBond(p, bond, bond_overrides, [this] { return formula; });
   mill.registerParams(p, "mill");
   p.integer("release.ribbon_count", &release.ribbon_count, "-", "ribbons released one at a time", 1,
             1000);
@@ -102,6 +100,8 @@ void BondedMillSpec::registerParams(ParamSet& p) {
 }
 
 void BondedMillSpec::validate() const {
+  const RibbonSpec ribbon = resolvedRibbon();
+  const BondSpec bond = resolvedBond();
   if (ribbon.spheresLong() < 1 || ribbon.spheresWide() < 1) {
     throw std::invalid_argument("ribbon.length, ribbon.width: the ribbon is smaller than a sphere");
   }
@@ -123,16 +123,16 @@ namespace {
 
 // Ribbon k's pose at release: its width along the mill axis, its length tilted `tilt` from
 // the vertical towards +y, centred over the axis with its lowest point at `lowest`.
-Eigen::Isometry3d releasePose(const BondedMillSpec& spec, double lowest) {
+Eigen::Isometry3d releasePose(const BondedMillSpec& spec, const RibbonSpec& ribbon, double lowest) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() =
       Eigen::AngleAxisd(-spec.release.tilt_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitX())
           .toRotationMatrix();
   double minZ = 1e9;
-  for (const Eigen::Vector3d& c : spec.ribbon.centres()) {
+  for (const Eigen::Vector3d& c : ribbon.centres()) {
     minZ = std::min(minZ, (pose.linear() * c).z());
   }
-  pose.translation() = Eigen::Vector3d(0, 0, lowest + spec.ribbon.sphere_radius - minZ);
+  pose.translation() = Eigen::Vector3d(0, 0, lowest + ribbon.sphere_radius - minZ);
   return pose;
 }
 
@@ -145,7 +145,10 @@ double highestSphereTop(const BondedRibbon& r) {
 }  // namespace
 
 BondedMillScene::BondedMillScene(const BondedMillSpec& spec)
-    : spec_(spec), barProbe_(mill_tag::bar, {kBondedSphereTag}, spec.mill.bar_count) {
+    : spec_(spec),
+      ribbonSpec_(spec.resolvedRibbon()),
+      bondSpec_(spec.resolvedBond()),
+      barProbe_(mill_tag::bar, {kBondedSphereTag}, spec.mill.bar_count) {
   spec.validate();
   dt_ = spec.timeStep();
   SolverSpec solver = spec.solver;
@@ -155,7 +158,7 @@ BondedMillScene::BondedMillScene(const BondedMillSpec& spec)
   // 0.5 m: 15 um quantisation, under 1 % of a B sphere.
   const double R = spec.mill.troughRadius();
   solver.broadphase_half_extent =
-      std::max({0.5, 0.6 * spec.mill.length(), 2 * R + spec.ribbon.length + 0.1});
+      std::max({0.5, 0.6 * spec.mill.length(), 2 * R + ribbonSpec_.length + 0.1});
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
   mill_ = std::make_unique<Mill>(spec.mill, *world_, 0.0);
   if (spec.bar_contacts == BarContactModel::Hertz) {
@@ -187,18 +190,18 @@ void BondedMillScene::releaseWhenDue() {
   const int n = releasedCount();
   if (n >= spec_.release.ribbon_count) return;
   if (n > 0 && highestSphereTop(*ribbons_.back()) > releaseZ_ - spec_.release.spacing) return;
-  const Eigen::Isometry3d pose = releasePose(spec_, releaseZ_);
+  const Eigen::Isometry3d pose = releasePose(spec_, ribbonSpec_, releaseZ_);
   // Each ribbon its own strength draws, fixed by the run's seed.
   const std::uint64_t seed = spec_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(n);
   ribbons_.push_back(
-      std::make_unique<BondedRibbon>(*world_, spec_.ribbon, spec_.bond, pose, seed,
+      std::make_unique<BondedRibbon>(*world_, ribbonSpec_, bondSpec_, pose, seed,
                                      Eigen::Vector3d(0, 0, -spec_.release.initial_speed)));
   releaseTimes_.push_back(time_);
   exited_.emplace_back(ribbons_.back()->sphereCount(), 0);
   if (softBars_) {
     const BondedRibbon& r = *ribbons_.back();
     for (int i = 0; i < r.sphereCount(); ++i) {
-      softBars_->addSphere(r.sphere(i), spec_.ribbon.sphere_radius, Material::Ribbon);
+      softBars_->addSphere(r.sphere(i), ribbonSpec_.sphere_radius, Material::Ribbon);
     }
   }
   fragmentCache_.emplace_back();
@@ -240,7 +243,7 @@ void BondedMillScene::probeBars() {
 void BondedMillScene::sieveThroughTrough() {
   if (!spec_.trough_sieve.enabled) return;
   const double R = spec_.mill.troughRadius();
-  const double r = spec_.ribbon.sphere_radius;
+  const double r = ribbonSpec_.sphere_radius;
   const double halfL = 0.5 * spec_.mill.length();
   const double reach = R - r - spec_.trough_sieve.touch * r;  // centre farther out: touching
   for (int k = 0; k < releasedCount(); ++k) {
@@ -284,7 +287,7 @@ void BondedMillScene::sieveThroughTrough() {
       }
       liveSpheres_ -= static_cast<int>(members.size());
       exits_.push_back(TroughExit{time_, k, releaseTimes_[k], static_cast<int>(members.size()),
-                                  members.size() * spec_.ribbon.sphereMass(), cache.sieve[f]});
+                                  members.size() * ribbonSpec_.sphereMass(), cache.sieve[f]});
     }
   }
 }
@@ -295,7 +298,7 @@ void BondedMillScene::checkHealth() {
   const double m = spec_.escape_margin;
   const Eigen::AlignedBox3d inside(
       Eigen::Vector3d(-halfL - m, -R - m, -R - m),
-      Eigen::Vector3d(halfL + m, R + m, releaseZ_ + spec_.ribbon.length + 0.5));
+      Eigen::Vector3d(halfL + m, R + m, releaseZ_ + ribbonSpec_.length + 0.5));
   const auto fault = findUnhealthyBody(*world_, inside);
   if (!fault) return;
   std::ostringstream msg;
@@ -335,7 +338,7 @@ std::vector<RibbonFragment> BondedMillScene::fragments() const {
 std::string barSeriesCsv(const BondedMillScene& scene) {
   std::string s = "time_s,bar,max_force_N,contacts_at_max,stress_at_max_Pa,mean_force_N\n";
   const double dt = scene.dt();
-  const double area = std::pow(scene.spec().ribbon.sphereDiameter(), 2);
+  const double area = std::pow(scene.ribbonSpec().sphereDiameter(), 2);
   const auto& bars = scene.barSamples();
   if (bars.empty() || bars[0].empty()) return s;
   const long long per = std::max(1LL, std::llround(scene.spec().series_interval / dt));
@@ -379,14 +382,14 @@ std::string troughExitsCsv(const std::vector<TroughExit>& exits) {
 std::string conditionName(const BondedMillSpec& spec) {
   char name[64];
   std::snprintf(name, sizeof name, "%s_%.0frpm_%.0fmm", formulaName(spec.formula),
-                spec.mill.speed_rpm, 1e3 * spec.ribbon.length);
+                spec.mill.speed_rpm, 1e3 * spec.resolvedRibbon().length);
   return name;
 }
 
 std::string millConditionsCsv(const BondedMillSpec& spec, const ShearEventStats& stats) {
   const MillCondition c =
       millCondition(stats, conditionName(spec), formulaName(spec.formula), spec.mill.speed_rpm,
-                    spec.mill.bar_count, spec.ribbon.length);
+                    spec.mill.bar_count, spec.resolvedRibbon().length);
   char line[320];
   std::snprintf(line, sizeof line, "%s,%s,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", c.name.c_str(),
                 c.formula.c_str(), c.speed_rpm, c.bars, c.ribbon_length, c.max_stress, c.avg_stress,
@@ -461,7 +464,14 @@ nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMil
   j["condition"] = conditionName(spec);
   j["formula"] = formulaName(spec.formula);
   j["speed_rpm"] = spec.mill.speed_rpm;
-  j["ribbon_length_m"] = spec.ribbon.length;
+  const RibbonSpec ribbon = spec.resolvedRibbon();
+  const BondSpec bond = spec.resolvedBond();
+  j["ribbon_length_m"] = ribbon.length;
+  j["sphere_radius_m"] = ribbon.sphere_radius;
+  j["ribbon_width_m"] = ribbon.width;
+  j["ribbon_density_kg_m3"] = ribbon.density;
+  j["bond_youngs_modulus_Pa"] = bond.youngs_modulus;
+  j["bond_tensile_strength_Pa"] = bond.tensile_strength;
   j["bar_trough_gap_m"] = spec.mill.bar_trough_gap;
   j["bar_speed_m_s"] = spec.mill.barSpeed();
   j["bar_contact_model"] = spec.bar_contacts == BarContactModel::Hertz ? "hertz" : "rigid";
@@ -507,7 +517,7 @@ nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMil
   for (const MillCondition& c : rows) {
     if (c.formula == formulaName(spec.formula) &&
         std::fabs(c.speed_rpm - spec.mill.speed_rpm) < 1e-9 &&
-        std::fabs(c.ribbon_length - spec.ribbon.length) < 1e-6) {
+        std::fabs(c.ribbon_length - ribbon.length) < 1e-6) {
       j["paper"] = {{"max_stress_kPa", 1e-3 * c.max_stress},
                     {"average_stress_kPa", 1e-3 * c.avg_stress},
                     {"t_shear_s", c.t_shear},

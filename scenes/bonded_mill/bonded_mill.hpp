@@ -26,6 +26,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "bonded_mill/shear_events.hpp"
+#include "common/formula_bond.hpp"
 #include "common/ribbon_fragments.hpp"
 #include "engine/bond.hpp"
 #include "engine/bonded_ribbon.hpp"
@@ -68,12 +69,12 @@ enum class BarContactModel {
 };
 
 struct BondedMillSpec {
-  Formula formula = Formula::A;  // sets ribbon size and density and the paper's calibrated bond
-                                 // (A: r 0.9 mm, 50 x 20 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm,
-                                 //  50 x 26 mm, E 300 MPa, 4.5 MPa); ribbon.length stays 50 or
-                                 //  100 mm as set
-  RibbonSpec ribbon;
-  BondSpec bond;
+  Formula formula = Formula::A;  // the ribbon and bond the fields below leave unset
+                                 // (A: r 0.9 mm, 50 x 20 mm, 4000 kg/m^3, E 60 MPa, 2.9 MPa;
+                                 //  B: r 0.45 mm, 50 x 26 mm, 7000 kg/m^3, E 300 MPa, 4.5 MPa)
+  RibbonOverrides ribbon;        // each unset field: the formula's (formulaRibbon)
+  BondSpec bond;                 // its modulus and strengths are not read: bond_overrides
+  BondOverrides bond_overrides;  // unset: the formula's calibrated bond
   MillSpec mill{.bar_trough_gap = 1e-3};  // 1 mm bar-trough gap (paper 2.4)
   BondedReleaseSpec release;
   TroughSieveSpec trough_sieve;
@@ -98,7 +99,10 @@ struct BondedMillSpec {
   // own height plus the spacing from rest) plus the duration.
   double plannedEndTime() const;
   ShearEventRules eventRules() const;
-  void applyFormulaDefaults();
+  // The bend-test cut of the formula (paper 2.4: ribbons made as for the bend test).
+  static RibbonSpec formulaRibbon(Formula which);
+  RibbonSpec resolvedRibbon() const { return ribbon.over(formulaRibbon(formula)); }
+  BondSpec resolvedBond() const { return resolveFormulaBond(bond, bond_overrides, formula); }
   void registerParams(ParamSet& params);
   // Throws std::invalid_argument naming the key when the spec cannot run.
   void validate() const;
@@ -137,6 +141,7 @@ class BondedMillScene {
   long long steps() const { return steps_; }
   long long sphereSteps() const { return sphereSteps_; }
   const BondedMillSpec& spec() const { return spec_; }
+  const RibbonSpec& ribbonSpec() const { return ribbonSpec_; }
   const Mill& mill() const { return *mill_; }
   int releasedCount() const { return static_cast<int>(ribbons_.size()); }
   const BondedRibbon& ribbon(int k) const { return *ribbons_[k]; }
@@ -160,6 +165,8 @@ class BondedMillScene {
   void checkHealth();
 
   BondedMillSpec spec_;
+  RibbonSpec ribbonSpec_;  // resolved
+  BondSpec bondSpec_;      // resolved
   double dt_ = 0;
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<Mill> mill_;

@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     outputs.registerParams(p);
   };
   cmd.sphereCount = [&] {
-    return static_cast<double>(spec.ribbon.sphereCount()) * spec.release.ribbon_count;
+    return static_cast<double>(spec.resolvedRibbon().sphereCount()) * spec.release.ribbon_count;
   };
   cmd.validate = [&] {
     spec.validate();

@@ -1,0 +1,49 @@
+#include "common/formula_bond.hpp"
+
+#include <stdexcept>
+
+#include "core/config.hpp"
+
+namespace rm {
+
+BondSpec resolveFormulaBond(const BondSpec& bond, const BondOverrides& o, Formula formula) {
+  const FormulaProperties& f = formulaProperties(formula);
+  const BondSpec unset;
+  if (bond.youngs_modulus != unset.youngs_modulus ||
+      bond.tensile_strength != unset.tensile_strength ||
+      bond.shear_strength != unset.shear_strength ||
+      bond.compressive_strength != unset.compressive_strength) {
+    throw std::logic_error(
+        "the bond's modulus and strengths are set in bond_overrides (the formula's values "
+        "replace those in bond)");
+  }
+  BondSpec b = bond;
+  b.youngs_modulus = o.youngs_modulus.value_or(f.bond_youngs_modulus);
+  b.tensile_strength = o.tensile_strength.value_or(f.bond_strength);
+  const double follow = bond.set_strengths_equal ? b.tensile_strength : f.bond_strength;
+  b.shear_strength = o.shear_strength.value_or(follow);
+  b.compressive_strength = o.compressive_strength.value_or(follow);
+  return b;
+}
+
+void registerFormulaBond(ParamSet& p, BondSpec& bond, BondOverrides& o,
+                         std::function<Formula()> formula) {
+  bond.registerParams(p, "bond");
+  auto resolved = [&bond, &o, formula] { return resolveFormulaBond(bond, o, formula()); };
+  const std::string from = "ribbon.formula";
+  p.derive(
+      "bond.youngs_modulus", &o.youngs_modulus, [resolved] { return resolved().youngs_modulus; },
+      from);
+  p.derive(
+      "bond.tensile_strength", &o.tensile_strength,
+      [resolved] { return resolved().tensile_strength; }, from);
+  p.derive(
+      "bond.shear_strength", &o.shear_strength, [resolved] { return resolved().shear_strength; },
+      "bond.tensile_strength (bond.set_strengths_equal) or ribbon.formula");
+  p.derive(
+      "bond.compressive_strength", &o.compressive_strength,
+      [resolved] { return resolved().compressive_strength; },
+      "bond.tensile_strength (bond.set_strengths_equal) or ribbon.formula");
+}
+
+}  // namespace rm

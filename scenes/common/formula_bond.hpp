@@ -1,0 +1,38 @@
+// The bonded scenes' bond: the formula's calibrated bond (engine/formula.hpp, the paper's
+// Tables 6 and 7) unless the user sets its modulus or strengths, in code or from a config
+// (the keys bond.youngs_modulus and bond.*_strength are derived keys, core/config.hpp, so a
+// written config.yaml does not pin one formula's values). The bend test, the bonded mill, the
+// drop test and the shear cell all take their bond this way; `calibrate` writes the overrides.
+#pragma once
+
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "engine/bond.hpp"
+#include "engine/formula.hpp"
+
+namespace rm {
+
+class ParamSet;
+
+// The bond values the formula gives unless set here. The shear and compressive strengths,
+// unset, follow the tensile strength while bond.set_strengths_equal (the paper's choice).
+struct BondOverrides {
+  std::optional<double> youngs_modulus;        // Pa
+  std::optional<double> tensile_strength;      // Pa
+  std::optional<double> shear_strength;        // Pa
+  std::optional<double> compressive_strength;  // Pa
+};
+
+// `bond` with the formula's modulus and strengths, replaced by those set in `overrides`.
+// Throws std::logic_error if `bond` itself carries a modulus or strength other than
+// BondSpec's defaults (the formula's values would silently replace it: set the override).
+BondSpec resolveFormulaBond(const BondSpec& bond, const BondOverrides& overrides, Formula f);
+
+// bond.* keys: BondSpec's own, with the modulus and strengths as derived keys into
+// `overrides`; `formula()` gives the formula they follow.
+void registerFormulaBond(ParamSet& params, BondSpec& bond, BondOverrides& overrides,
+                         std::function<Formula()> formula);
+
+}  // namespace rm
