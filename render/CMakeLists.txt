@@ -2,6 +2,7 @@
 add_library(ribbonmill_render STATIC
   bend_test_snapshot.cpp
   clumped_mill_snapshot.cpp
+  drop_test_snapshot.cpp
   frame_recorder.cpp
   renderer.cpp
   scene_outputs.cpp

@@ -10,6 +10,7 @@ add_library(ribbonmill_scenes STATIC
   bend_test/bend_test.cpp
   bend_test/calibration.cpp
   bonded_mill/shear_events.cpp
+  drop_test/drop_test.cpp
   common/ribbon_fragments.cpp
 )
 target_include_directories(ribbonmill_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -27,3 +28,7 @@ add_executable(calibrate bend_test/calibrate_main.cpp ${PROJECT_SOURCE_DIR}/rend
 target_include_directories(calibrate PRIVATE ${PROJECT_SOURCE_DIR}/render)
 target_link_libraries(calibrate PRIVATE ribbonmill_scenes opencv_core opencv_imgproc opencv_imgcodecs)
 ribbonmill_warnings(calibrate)
+
+add_executable(drop_test drop_test/drop_test_main.cpp)
+target_link_libraries(drop_test PRIVATE ribbonmill_scenes ribbonmill_render)
+ribbonmill_warnings(drop_test)

@@ -1,0 +1,6 @@
+# Drop test, formula A at 4 m/s: the paper's impacts at the bottom of the mill (3.5).
+ribbon:
+  formula: A
+impact:
+  speed: 4
+  zone: bottom

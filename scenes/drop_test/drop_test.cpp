@@ -1,0 +1,523 @@
+#include "drop_test/drop_test.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include <btBulletDynamicsCommon.h>
+#include <nlohmann/json.hpp>
+
+#include "core/config.hpp"
+#include "core/paper_reference.hpp"
+#include "engine/body_state.hpp"
+#include "engine/world_health.hpp"
+#include "pipeline/shearable.hpp"
+#include "pipeline/stage_data.hpp"
+#include "run/run_io.hpp"
+#include "run/run_loop.hpp"
+
+namespace rm {
+
+namespace {
+
+constexpr double kGravity = 9.81;  // m/s^2, PhysicsWorld's default gravity
+
+double wallNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+double cpuNow() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
+
+// The paper's drop speeds per zone (3.5), from data/paper.
+const ImpactStage& paperDropSpeeds() {
+  static const ImpactStage s = readImpactCsv(paperDataDir() + "/impact_drop_tests.csv");
+  return s;
+}
+
+}  // namespace
+
+DropTestSpec::DropTestSpec() {
+  applyFormulaDefaults();
+  // Bond-to-bond scatter of strength: a modelling choice, not a paper value. The paper gives
+  // no bond scatter; the only scatter it measured is the ribbons' bend breakage force (Table 5:
+  // CV 24 % for A, 22 % for B). Without any scatter the ten ribbons of a run would be ten
+  // copies of one result. 0.2 is a round value below both measured CVs: per-bond scatter does
+  // not carry over one-to-one into a ribbon's strength (the weakest of many loaded bonds
+  // fails first), so this is an assumption to vary (bond.strength_cov), not a calibration.
+  bond.strength_cov = 0.2;
+  // Exact-AABB sweep and prune over a cube holding the floor and any rebound (the default
+  // Dbvt broadphase pairs every two spheres within 5 cm; physics_world.hpp). 2 h / 65536 =
+  // 4.6 um per quantisation level, 1 % of a 0.45 mm sphere.
+  solver.broadphase_half_extent = 0.15;
+}
+
+double DropTestSpec::autoTimeStep() const {
+  const BondSection s = bondSection(bond, ribbon.sphere_radius, 2 * ribbon.sphere_radius);
+  return time_step_factor * std::sqrt(ribbon.sphereMass() / s.k_normal);
+}
+
+ImpactZone DropTestSpec::resolvedZone() const {
+  if (zone != ImpactZone::Auto) return zone;
+  const ImpactStage& p = paperDropSpeeds();
+  return std::fabs(impact.speed - p.top_speed) < std::fabs(impact.speed - p.bottom_speed)
+             ? ImpactZone::Top
+             : ImpactZone::Bottom;
+}
+
+const char* DropTestSpec::zoneName() const {
+  return resolvedZone() == ImpactZone::Top ? "top" : "bottom";
+}
+
+std::uint64_t DropTestSpec::ribbonSeed(int k) const {
+  // splitmix64 of (seed, k): neighbouring seeds and ribbons draw unrelated strengths.
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(k + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+void DropTestSpec::applyFormulaDefaults() {
+  const FormulaProperties& f = formulaProperties(formula);
+  ribbon.sphere_radius = f.bonded_sphere_radius;
+  ribbon.width = f.bend_width;
+  ribbon.length = f.bend_length;
+  ribbon.density = f.density;
+  bond.youngs_modulus = f.bond_youngs_modulus;
+  bond.tensile_strength = bond.shear_strength = bond.compressive_strength = f.bond_strength;
+}
+
+void DropTestSpec::registerParams(ParamSet& p) {
+  p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
+           "ribbon formula; sets ribbon size and density and the paper's calibrated bond "
+           "(A: r 0.9 mm, 50 x 20 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, 50 x 26 mm, E 300 MPa, "
+           "4.5 MPa)");
+  p.then([this] { applyFormulaDefaults(); });
+  ribbon.registerParams(p, "ribbon");
+  bond.registerParams(p, "bond");
+  p.real("impact.speed", &impact.speed, "m/s",
+         "speed at creation, straight down (paper: 4 bottom, 2.75 top)", 0.01, 50.0);
+  p.real("impact.angle_deg", &impact.angle_deg, "deg",
+         "angle of the ribbon's long axis to the horizontal at impact", 0.0, 90.0);
+  p.real("impact.start_gap", &impact.start_gap, "m",
+         "gap between the ribbon's lowest point and the base at creation", 0.0, 0.01);
+  p.choice("impact.zone", &zone,
+           {{"auto", ImpactZone::Auto}, {"top", ImpactZone::Top}, {"bottom", ImpactZone::Bottom}},
+           "zone label of impact_fragments.csv; auto: the zone whose paper drop speed "
+           "(2.75 top, 4 bottom) is nearer impact.speed");
+  p.integer("impact.ribbons", &ribbons, "-", "ribbons dropped, one after another", 1, 100000);
+  p.real("base.half_width", &base.half_width, "m", "half the side of the square steel floor", 0.01,
+         10.0);
+  p.real("base.thickness", &base.thickness, "m", "thickness of the floor", 1e-4, 1.0);
+  p.real("base.margin", &base.margin, "m", "Bullet collision margin of the floor box", 0.0, 1e-3);
+  contact.registerParams(p, "contact");
+  p.real("solver.time_step", &solver.time_step, "s",
+         "fixed time step; 0 = automatic (solver.time_step_factor * sqrt(m / k_n))", 0.0, 1e-3);
+  p.real("solver.time_step_factor", &time_step_factor, "-",
+         "automatic time step as a fraction of sqrt(sphere mass / bond k_n)", 0.01, 2.0);
+  p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
+  p.real("solver.broadphase_half_extent", &solver.broadphase_half_extent, "m",
+         "half side of the sweep-and-prune broadphase cube (0: Bullet's Dbvt)", 0.0, 100.0);
+  p.real("run.quiet_time", &quiet_time, "s",
+         "a ribbon's run can end once no bond has broken for this long", 0.0, 1.0);
+  p.real("run.rehit_fraction", &rehit_fraction, "-",
+         "a ribbon's run can end once no sphere can hit the base again faster than this "
+         "fraction of impact.speed",
+         0.0, 10.0);
+  p.real("run.settle_tolerance", &settle_tolerance, "-",
+         "a ribbon's run can end once its mechanical energy has fallen by less than this "
+         "fraction of the energy before impact over the last run.quiet_time",
+         0.0, 1.0);
+  p.real("run.max_time", &max_time, "s", "a ribbon's run ends this long after its first contact",
+         1e-5, 10.0);
+  p.seed("run.seed", &seed, "seed of the bond strength draws (ribbon k: derived from it and k)");
+}
+
+Eigen::Isometry3d DropTestSpec::ribbonOrientation() const {
+  const double a = impact.angle_deg * std::numbers::pi / 180.0;
+  const double c = std::cos(a), s = std::sin(a);
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  // Columns: the ribbon frame's x (width), y (thickness), z (length) in the world.
+  pose.linear() << 0, -s, c,  //
+      1, 0, 0,                //
+      0, c, s;
+  return pose;
+}
+
+double DropRecord::gravityWork() const {
+  return mass * kGravity * (z_before - z_after);
+}
+
+DropTestScene::DropTestScene(const DropTestSpec& spec) : spec_(spec) {
+  if (spec.ribbon.spheresLong() < 1 || spec.ribbon.spheresWide() < 1) {
+    throw std::invalid_argument("ribbon.length, ribbon.width: the ribbon has no spheres");
+  }
+  dt_ = spec.contactTimeStep();
+  // The floor: a box whose top face is z = 0. Bullet rounds a box's edges by its margin;
+  // a small margin keeps the face flat to that.
+  baseShape_ = std::make_unique<btBoxShape>(
+      btVector3(spec.base.half_width, spec.base.half_width, 0.5 * spec.base.thickness));
+  baseShape_->setMargin(spec.base.margin);
+  startRibbon();
+}
+
+DropTestScene::~DropTestScene() {
+  ribbon_.reset();  // its bodies and bonds leave the world before the world goes
+}
+
+void DropTestScene::startRibbon() {
+  ribbon_.reset();
+  SolverSpec solver = spec_.solver;
+  solver.time_step = dt_;
+  // Spheres move up to 10 um a step at 4 m/s; AABBs of the current poses, padded by the
+  // contact threshold, miss no pair (physics_world.hpp).
+  solver.swept_aabbs = false;
+  world_ = std::make_unique<PhysicsWorld>(spec_.contact, solver);
+  BodyInfo steel;
+  steel.material = Material::Steel;
+  steel.tag = kDropBaseTag;
+  steel.index = 0;
+  world_->addStatic(
+      baseShape_.get(),
+      btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -0.5 * spec_.base.thickness)),
+      steel);
+
+  Eigen::Isometry3d pose = spec_.ribbonOrientation();
+  double lowest = 1e9;
+  for (const Eigen::Vector3d& c : spec_.ribbon.centres()) lowest = std::min(lowest, (pose * c).z());
+  pose.translation() =
+      Eigen::Vector3d(0, 0, -lowest + spec_.ribbon.sphere_radius + spec_.impact.start_gap);
+  const std::uint64_t seed = spec_.ribbonSeed(current_);
+  ribbon_ = std::make_unique<BondedRibbon>(*world_, spec_.ribbon, spec_.bond, pose, seed,
+                                           Eigen::Vector3d(0, 0, -spec_.impact.speed));
+  rec_ = DropRecord();
+  rec_.ribbon = current_;
+  rec_.seed = seed;
+  rec_.mass = spec_.ribbon.mass();
+  rec_.bonds_total = ribbon_->bonds().size();
+  ribbonTime_ = 0;
+  impacted_ = false;
+  lastKe_ = kineticEnergy();
+  lastZ_ = centreHeight();
+  lastBreak_ = 0;
+  lastBroken_ = 0;
+  energy_.clear();
+  wall0_ = wallNow();
+  cpu0_ = cpuNow();
+}
+
+double DropTestScene::kineticEnergy() const {
+  if (!ribbon_) return 0;
+  const double m = spec_.ribbon.sphereMass();
+  const double r = spec_.ribbon.sphere_radius;
+  const double I = 0.4 * m * r * r;  // solid sphere
+  double ke = 0;
+  for (int i = 0; i < ribbon_->sphereCount(); ++i) {
+    const BodyState s = bodyState(ribbon_->sphere(i));
+    ke += 0.5 * m * s.velocity.squaredNorm() + 0.5 * I * s.angular_velocity.squaredNorm();
+  }
+  return ke;
+}
+
+double DropTestScene::centreHeight() const {
+  if (!ribbon_) return 0;
+  double z = 0;
+  for (int i = 0; i < ribbon_->sphereCount(); ++i) z += ribbon_->position(i).z();
+  return z / ribbon_->sphereCount();
+}
+
+double DropTestScene::mechanicalEnergy() const {
+  return kineticEnergy() + spec_.ribbon.mass() * kGravity * centreHeight();
+}
+
+double DropTestScene::rehitSpeed() const {
+  const double r = spec_.ribbon.sphere_radius;
+  double v2 = 0;
+  for (int i = 0; i < ribbon_->sphereCount(); ++i) {
+    const BodyState s = bodyState(ribbon_->sphere(i));
+    const double h = std::max(0.0, s.pose.translation().z() - r);
+    v2 = std::max(v2, s.velocity.z() * s.velocity.z() + 2 * kGravity * h);
+  }
+  return std::sqrt(v2);
+}
+
+void DropTestScene::detectImpact() {
+  // Until the first contact: the energy at the end of each step is the candidate "before".
+  baseProbe_.measure(*world_);
+  if (baseProbe_.reading(0).contacts > 0) {
+    impacted_ = true;
+    rec_.impacted = true;
+    rec_.impact_time = ribbonTime_;
+    rec_.ke_before = lastKe_;
+    rec_.z_before = lastZ_;
+    lastBreak_ = ribbonTime_;
+    return;
+  }
+  lastKe_ = kineticEnergy();
+  lastZ_ = centreHeight();
+}
+
+void DropTestScene::checkEnd() {
+  const int broken = static_cast<int>(ribbon_->bonds().broken().size());
+  if (broken != lastBroken_) {
+    lastBroken_ = broken;
+    lastBreak_ = ribbonTime_;
+  }
+  if (!impacted_) {
+    // A ribbon that never arrives (a start gap too large for max_time) is a bad setup, not a
+    // result.
+    if (ribbonTime_ > spec_.max_time + spec_.impact.start_gap / spec_.impact.speed + 1.0) {
+      status_ = RunStatus::Unstable;
+      statusMessage_ = "ribbon " + std::to_string(current_) + " never touched the base";
+    }
+    return;
+  }
+  const double since = ribbonTime_ - rec_.impact_time;
+  if (since >= spec_.max_time) {
+    finishRibbon(false);
+    return;
+  }
+  // The energy test costs a pass over the spheres: every 16 steps.
+  if ((steps_ & 15) != 0) return;
+  const double e = mechanicalEnergy();
+  energy_.emplace_back(ribbonTime_, e);
+  while (energy_.size() > 1 && energy_[1].first <= ribbonTime_ - spec_.quiet_time) {
+    energy_.pop_front();
+  }
+  if (ribbonTime_ - lastBreak_ < spec_.quiet_time) return;
+  if (energy_.front().first > ribbonTime_ - spec_.quiet_time) return;  // not a window yet
+  if (rehitSpeed() >= spec_.rehit_fraction * spec_.impact.speed) return;
+  if (energy_.front().second - e <= spec_.settle_tolerance * rec_.ke_before) finishRibbon(true);
+}
+
+void DropTestScene::checkHealth() {
+  // A sphere centre below the base's top face by more than a radius went through the floor;
+  // one beyond the floor's edge or more than 1 m up was thrown off by an unstable step.
+  const double r = spec_.ribbon.sphere_radius;
+  const double w = spec_.base.half_width;
+  const Eigen::AlignedBox3d region(Eigen::Vector3d(-w, -w, -r), Eigen::Vector3d(w, w, 1.0));
+  const auto fault = findUnhealthyBody(*world_, region);
+  if (!fault) return;
+  status_ = RunStatus::Unstable;
+  statusMessage_ = "ribbon " + std::to_string(current_) + ": sphere " +
+                   std::to_string(fault->index) +
+                   (fault->finite ? " left the test (through the base or thrown off)"
+                                  : " has a non-finite state") +
+                   " at t " + std::to_string(1e3 * ribbonTime_) + " ms, z " +
+                   std::to_string(1e3 * fault->position.z()) + " mm (time step too large?)";
+}
+
+void DropTestScene::finishRibbon(bool settled) {
+  rec_.settled = settled;
+  rec_.end_time = ribbonTime_;
+  rec_.ke_after = kineticEnergy();
+  rec_.z_after = centreHeight();
+  rec_.bonds_broken = static_cast<int>(ribbon_->bonds().broken().size());
+  rec_.fragments = ribbonFragments(*ribbon_, current_);
+  rec_.wall_seconds = wallNow() - wall0_;
+  rec_.cpu_seconds = cpuNow() - cpu0_;
+  records_.push_back(std::move(rec_));
+  ++current_;
+  if (current_ >= spec_.ribbons) {
+    status_ = RunStatus::Finished;
+    const int unsettled = static_cast<int>(std::count_if(
+        records_.begin(), records_.end(), [](const DropRecord& d) { return !d.settled; }));
+    statusMessage_ = unsettled == 0 ? "every ribbon settled"
+                                    : std::to_string(unsettled) +
+                                          " ribbon(s) ended at run.max_time before settling";
+    ribbon_.reset();
+    return;
+  }
+  startRibbon();
+}
+
+void DropTestScene::step() {
+  if (done()) return;
+  world_->step();
+  time_ += dt_;
+  ribbonTime_ += dt_;
+  ++steps_;
+  ++rec_.steps;
+  sphereSteps_ += ribbon_->sphereCount();
+  rec_.sphere_steps += ribbon_->sphereCount();
+  ribbon_->bonds().checkBreakage(ribbonTime_);
+  if (!impacted_) detectImpact();
+  if ((steps_ & 63) == 0) checkHealth();
+  if (done()) return;
+  checkEnd();
+}
+
+DropStats dropStats(const std::vector<DropRecord>& records) {
+  DropStats s;
+  s.ribbons = static_cast<int>(records.size());
+  if (records.empty()) return s;
+  double f1 = 0, f2 = 0, e1 = 0, e2 = 0, total = 0, p3 = 0, p1 = 0;
+  long long broken = 0, bonds = 0;
+  std::vector<Fragment> all;
+  for (const DropRecord& d : records) {
+    const double n = static_cast<double>(d.fragments.size());
+    f1 += n;
+    f2 += n * n;
+    e1 += d.energyRatio();
+    e2 += d.energyRatio() * d.energyRatio();
+    double largest = 0;
+    for (const RibbonFragment& f : d.fragments) {
+      largest = std::max(largest, f.mass);
+      total += f.mass;
+      if (f.sieve_size < 3.35e-3) p3 += f.mass;
+      if (f.sieve_size < 1e-3) p1 += f.mass;
+    }
+    s.largest_fraction_mean += largest / d.mass;
+    broken += d.bonds_broken;
+    bonds += d.bonds_total;
+    const std::vector<Fragment> sf = sieveFragments(d.fragments);
+    all.insert(all.end(), sf.begin(), sf.end());
+  }
+  const double n = s.ribbons;
+  s.fragments_mean = f1 / n;
+  s.fragments_sd = n > 1 ? std::sqrt(std::max(0.0, (f2 - f1 * f1 / n) / (n - 1))) : 0.0;
+  s.energy_ratio_mean = e1 / n;
+  s.energy_ratio_sd = n > 1 ? std::sqrt(std::max(0.0, (e2 - e1 * e1 / n) / (n - 1))) : 0.0;
+  s.largest_fraction_mean /= n;
+  s.passing_3350 = total > 0 ? p3 / total : 0.0;
+  s.passing_1000 = total > 0 ? p1 / total : 0.0;
+  s.shearable = splitShearable(all).fraction();
+  s.bonds_broken_fraction = bonds > 0 ? static_cast<double>(broken) / bonds : 0.0;
+  return s;
+}
+
+DropTestResult runDropTest(const DropTestSpec& spec, const DropRunOptions& options) {
+  DropTestScene scene(spec);
+  RunLoop<DropTestScene> loop;
+  loop.label = "drop_test";
+  // The latest it can end: every ribbon to run.max_time after touching.
+  loop.end_time = spec.ribbons * (spec.max_time + spec.impact.start_gap / spec.impact.speed);
+  loop.progress = options.progress;
+  loop.stop_on_interrupt = options.stopOnInterrupt;
+  loop.progress_every = 1024;
+  if (options.observer) loop.observer = options.observer;
+  loop.progress_text = [](const DropTestScene& s) {
+    char buf[160];
+    const int broken = s.ribbon() ? static_cast<int>(s.ribbon()->bonds().broken().size()) : 0;
+    std::snprintf(buf, sizeof buf, "ribbon %d/%d, t %.2f ms, %d bonds broken", s.currentIndex() + 1,
+                  s.spec().ribbons, 1e3 * s.ribbonTime(), broken);
+    return std::string(buf);
+  };
+  DropTestResult r;
+  static_cast<RunRecord&>(r) = loop.run(scene);
+  r.seed = spec.seed;
+  r.time_step = scene.dt();
+  r.bond_time_step = spec.timeStep();
+  r.records = scene.records();
+  r.stats = dropStats(r.records);
+  r.spheres = spec.ribbon.sphereCount();
+  return r;
+}
+
+std::string dropFragmentsCsv(const std::vector<DropRecord>& records) {
+  std::vector<RibbonFragment> all;
+  for (const DropRecord& d : records) all.insert(all.end(), d.fragments.begin(), d.fragments.end());
+  return ribbonFragmentsCsv(all);
+}
+
+std::string impactFragmentsCsv(const DropTestSpec& spec, const std::vector<DropRecord>& records) {
+  std::string s = "formula,zone,mass_kg,sieve_size_m,longest_m\n";
+  char line[200];
+  for (const DropRecord& d : records) {
+    for (const RibbonFragment& f : d.fragments) {
+      std::snprintf(line, sizeof line, "%s,%s,%.9g,%.6g,%.6g\n", formulaName(spec.formula),
+                    spec.zoneName(), f.mass, f.sieve_size, f.longest);
+      s += line;
+    }
+  }
+  return s;
+}
+
+std::string dropRibbonsCsv(const std::vector<DropRecord>& records) {
+  std::ostringstream out;
+  out << "ribbon,seed,impact_time_s,end_time_s,settled,ke_before_J,ke_after_J,gravity_work_J,"
+         "energy_ratio,bonds_total,bonds_broken,fragments,largest_mass_fraction,steps,wall_s,"
+         "cpu_s\n";
+  char buf[400];
+  for (const DropRecord& d : records) {
+    double largest = 0;
+    for (const RibbonFragment& f : d.fragments) largest = std::max(largest, f.mass);
+    std::snprintf(buf, sizeof buf,
+                  "%d,%llu,%.7f,%.7f,%d,%.6e,%.6e,%.6e,%.5f,%d,%d,%d,%.5f,%lld,%.3f,%.3f\n",
+                  d.ribbon, static_cast<unsigned long long>(d.seed), d.impact_time, d.end_time,
+                  d.settled ? 1 : 0, d.ke_before, d.ke_after, d.gravityWork(), d.energyRatio(),
+                  d.bonds_total, d.bonds_broken, static_cast<int>(d.fragments.size()),
+                  largest / d.mass, d.steps, d.wall_seconds, d.cpu_seconds);
+    out << buf;
+  }
+  return out.str();
+}
+
+nlohmann::json dropTestSummaryJson(const DropTestSpec& spec, const DropTestResult& r) {
+  nlohmann::json j;
+  j["scene"] = "drop_test";
+  writeRunRecord(j, r);
+  j["formula"] = formulaName(spec.formula);
+  j["zone"] = spec.zoneName();
+  j["impact_speed_m_s"] = spec.impact.speed;
+  j["impact_angle_deg"] = spec.impact.angle_deg;
+  j["ribbons"] = spec.ribbons;
+  j["ribbons_done"] = static_cast<int>(r.records.size());
+  j["ribbons_settled"] = static_cast<int>(std::count_if(
+      r.records.begin(), r.records.end(), [](const DropRecord& d) { return d.settled; }));
+  j["spheres_per_ribbon"] = r.spheres;
+  j["spheres_long"] = spec.ribbon.spheresLong();
+  j["spheres_wide"] = spec.ribbon.spheresWide();
+  j["ribbon_mass_kg"] = spec.ribbon.mass();
+  j["bond_time_step_s"] = r.bond_time_step;
+  j["bond_strength_cov"] = spec.bond.strength_cov;
+  const DropStats& s = r.stats;
+  j["stats"] = {{"speed_m_s", spec.impact.speed},
+                {"fragments_per_ribbon_mean", s.fragments_mean},
+                {"fragments_per_ribbon_sd", s.fragments_sd},
+                {"largest_fragment_mass_fraction_mean", s.largest_fraction_mean},
+                {"passing_3350um_mass_fraction", s.passing_3350},
+                {"passing_1000um_mass_fraction", s.passing_1000},
+                {"shearable_mass_fraction", s.shearable},
+                {"energy_ratio_mean", s.energy_ratio_mean},
+                {"energy_ratio_sd", s.energy_ratio_sd},
+                {"bonds_broken_fraction", s.bonds_broken_fraction}};
+  double wall = 0, cpu = 0;
+  long long ss = 0;
+  for (const DropRecord& d : r.records) {
+    wall += d.wall_seconds;
+    cpu += d.cpu_seconds;
+    ss += d.sphere_steps;
+  }
+  const double n = std::max<std::size_t>(1, r.records.size());
+  j["cost_per_ribbon"] = {
+      {"wall_s", wall / n}, {"cpu_s", cpu / n}, {"sphere_steps", static_cast<double>(ss) / n}};
+  nlohmann::json ribbons = nlohmann::json::array();
+  for (const DropRecord& d : r.records) {
+    ribbons.push_back({{"ribbon", d.ribbon},
+                       {"settled", d.settled},
+                       {"impact_time_s", d.impact_time},
+                       {"end_time_s", d.end_time},
+                       {"ke_before_J", d.ke_before},
+                       {"ke_after_J", d.ke_after},
+                       {"gravity_work_J", d.gravityWork()},
+                       {"energy_ratio", d.energyRatio()},
+                       {"bonds_broken", d.bonds_broken},
+                       {"fragments", static_cast<int>(d.fragments.size())}});
+  }
+  j["per_ribbon"] = ribbons;
+  const auto shear = readShearableCsv(paperDataDir() + "/shearable_fraction.csv");
+  j["reference"] = {
+      {"paper_shearable_fraction", shear.at(formulaName(spec.formula))},
+      {"paper_fig15",
+       "qualitative: formula B breaks more than A, and 4 m/s much more than 2.75 m/s"},
+      {"source", "paper 2.6, 3.5 (data/paper/shearable_fraction.csv)"}};
+  return j;
+}
+
+}  // namespace rm

@@ -1,0 +1,171 @@
+// The drop test's bookkeeping: mass, energy, determinism, health, and the files predict reads.
+//
+// Reduced for speed: a formula A strip four spheres wide (7.2 mm) and 50.4 mm long (28
+// spheres), with the paper's bond and impact; its dynamics along the length are the whole
+// ribbon's (the width adds parallel rows). Two ribbons per run.
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include "drop_test/drop_test.hpp"
+#include "pipeline/stage_data.hpp"
+
+namespace rm {
+namespace {
+
+DropTestSpec strip(int rows = 4, int ribbons = 2) {
+  DropTestSpec s;
+  s.formula = Formula::A;
+  s.applyFormulaDefaults();
+  s.ribbon.width = rows * s.ribbon.sphereDiameter();
+  s.ribbons = ribbons;
+  return s;
+}
+
+DropTestResult run(const DropTestSpec& s) {
+  DropRunOptions o;
+  o.progress = false;
+  o.stopOnInterrupt = false;
+  return runDropTest(s, o);
+}
+
+// Every sphere is in exactly one fragment: the sphere counts add up to the ribbon's exactly,
+// and the masses (each a count times the sphere mass) to the ribbon's mass within the
+// rounding of a sum of at most N terms (N ulps).
+TEST(DropTest, MassIsConserved) {
+  const DropTestSpec s = strip();
+  const DropTestResult r = run(s);
+  ASSERT_EQ(r.status, RunStatus::Finished) << r.message;
+  ASSERT_EQ(static_cast<int>(r.records.size()), s.ribbons);
+  const int n = s.ribbon.sphereCount();
+  for (const DropRecord& d : r.records) {
+    EXPECT_GT(d.fragments.size(), 1u) << "at 4 m/s the strip breaks: the test is not trivial";
+    int spheres = 0;
+    double mass = 0;
+    std::vector<int> seen(n, 0);
+    for (const RibbonFragment& f : d.fragments) {
+      spheres += f.spheres;
+      mass += f.mass;
+      for (int i : f.sphere_ids) ++seen[i];
+    }
+    EXPECT_EQ(spheres, n);
+    for (int i = 0; i < n; ++i) EXPECT_EQ(seen[i], 1) << "sphere " << i;
+    EXPECT_NEAR(mass, s.ribbon.mass(), n * 1e-16 * s.ribbon.mass());
+  }
+}
+
+// Contacts (restitution 0.4, friction) and the bonds' damping only take energy out; the one
+// source is gravity, whose work from the instant before impact to the end is M g times the
+// fall of the centre of mass. So KE_after <= KE_before + M g (z_before - z_after). The
+// energy stored in bonds still strained at the end comes out of the same budget, so it only
+// tightens the bound.
+TEST(DropTest, KineticEnergyOnlyFalls) {
+  for (double speed : {4.0, 2.75}) {
+    DropTestSpec s = strip();
+    s.impact.speed = speed;
+    const DropTestResult r = run(s);
+    ASSERT_EQ(r.status, RunStatus::Finished) << r.message;
+    for (const DropRecord& d : r.records) {
+      EXPECT_TRUE(d.impacted);
+      // Before: the ribbon as created, 0.5 M v^2, plus gravity's work over the start gap.
+      EXPECT_NEAR(d.ke_before, 0.5 * d.mass * speed * speed, 1e-3 * d.ke_before);
+      EXPECT_GT(d.ke_after, 0);
+      EXPECT_LE(d.ke_after, d.ke_before + d.gravityWork())
+          << "speed " << speed << ", ribbon " << d.ribbon;
+      EXPECT_LT(d.energyRatio(), 1.0);
+    }
+  }
+}
+
+// The same seed gives the same fragments, sphere for sphere, and the same energies to the bit;
+// another seed draws other bond strengths.
+TEST(DropTest, SameSeedSameFragments) {
+  const DropTestSpec s = strip(4, 1);
+  const DropTestResult a = run(s);
+  const DropTestResult b = run(s);
+  ASSERT_EQ(a.records.size(), 1u);
+  ASSERT_EQ(b.records.size(), 1u);
+  const DropRecord& x = a.records[0];
+  const DropRecord& y = b.records[0];
+  EXPECT_GT(x.bonds_broken, 0);
+  EXPECT_EQ(x.steps, y.steps);
+  EXPECT_EQ(x.bonds_broken, y.bonds_broken);
+  EXPECT_EQ(x.ke_after, y.ke_after);
+  ASSERT_EQ(x.fragments.size(), y.fragments.size());
+  for (std::size_t f = 0; f < x.fragments.size(); ++f) {
+    EXPECT_EQ(x.fragments[f].sphere_ids, y.fragments[f].sphere_ids);
+    EXPECT_EQ(x.fragments[f].sieve_size, y.fragments[f].sieve_size);
+  }
+  EXPECT_NE(s.ribbonSeed(0), s.ribbonSeed(1));
+  DropTestSpec other = s;
+  other.seed = 2;
+  EXPECT_NE(other.ribbonSeed(0), s.ribbonSeed(0));
+}
+
+// A time step far beyond the bonds' stable limit (factor 2, against ~0.6) blows the ribbon
+// apart; the health check reports it as unstable instead of returning fragments.
+TEST(DropTest, UnstableStepIsReported) {
+  DropTestSpec s = strip(4, 1);
+  s.time_step_factor = 2.0;
+  const DropTestResult r = run(s);
+  EXPECT_EQ(r.status, RunStatus::Unstable);
+  EXPECT_NE(r.message.find("ribbon 0"), std::string::npos) << r.message;
+}
+
+// The ribbon starts at the impact angle with its lowest point start_gap above the base, and
+// touches it within the steps the gap takes at the impact speed.
+TEST(DropTest, StartsJustAboveTheBase) {
+  DropTestSpec s = strip(4, 1);
+  s.max_time = 1e-4;  // only the start matters here
+  DropTestScene scene(s);
+  EXPECT_NEAR(scene.kineticEnergy(), 0.5 * s.ribbon.mass() * 16.0, 1e-12);
+  const Eigen::Isometry3d R = s.ribbonOrientation();
+  const Eigen::Vector3d along = R.linear() * Eigen::Vector3d::UnitZ();
+  EXPECT_NEAR(std::asin(along.z()) * 180 / M_PI, 60.0, 1e-9);
+  EXPECT_NEAR(along.y(), 0.0, 1e-12);
+  while (!scene.impacted() && scene.steps() < 1000) scene.step();
+  ASSERT_TRUE(scene.impacted());
+  // Bullet's contact threshold is 20 um: a contact point may appear up to then before touching.
+  EXPECT_LE(scene.ribbonTime(), s.impact.start_gap / s.impact.speed + 2 * scene.dt());
+}
+
+// The zone follows the speed (the paper's 2.75 top, 4 bottom) unless given.
+TEST(DropTest, ZoneFromSpeed) {
+  DropTestSpec s;
+  EXPECT_STREQ(s.zoneName(), "bottom");
+  s.impact.speed = 2.75;
+  EXPECT_STREQ(s.zoneName(), "top");
+  s.zone = ImpactZone::Bottom;
+  EXPECT_STREQ(s.zoneName(), "bottom");
+}
+
+// impact_fragments.csv reads back as predict reads it, fragment for fragment.
+TEST(DropTest, ImpactFragmentsReadBack) {
+  const DropTestSpec s = strip(4, 2);
+  const DropTestResult r = run(s);
+  ASSERT_EQ(r.status, RunStatus::Finished) << r.message;
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("drop_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path file = dir / "impact_fragments.csv";
+  std::ofstream(file) << impactFragmentsCsv(s, r.records);
+  const ImpactFragments read = readImpactFragmentsCsv(file.string());
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(read.bottom.count("A"));
+  EXPECT_TRUE(read.top.empty());
+  std::size_t n = 0;
+  double mass = 0;
+  for (const DropRecord& d : r.records) n += d.fragments.size();
+  for (const Fragment& f : read.bottom.at("A")) mass += f.mass;
+  EXPECT_EQ(read.bottom.at("A").size(), n);
+  EXPECT_NEAR(mass, s.ribbons * s.ribbon.mass(), 1e-6 * s.ribbons * s.ribbon.mass());
+}
+
+}  // namespace
+}  // namespace rm
