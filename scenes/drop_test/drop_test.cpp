@@ -419,6 +419,16 @@ DropTestResult runDropTest(const DropTestSpec& spec, const DropRunOptions& optio
   return r;
 }
 
+double bondWaveStressPerSpeed(const DropTestSpec& spec) {
+  const BondSection b =
+      bondSection(spec.bond, spec.ribbon.sphere_radius, 2 * spec.ribbon.sphere_radius);
+  return std::sqrt(b.k_normal * spec.ribbon.sphereMass()) / b.area;
+}
+
+double waveCriticalSpeed(const DropTestSpec& spec, double restitution) {
+  return spec.bond.tensile_strength / ((1 + restitution) * bondWaveStressPerSpeed(spec));
+}
+
 std::string dropFragmentsCsv(const std::vector<DropRecord>& records) {
   std::vector<RibbonFragment> all;
   for (const DropRecord& d : records) all.insert(all.end(), d.fragments.begin(), d.fragments.end());
@@ -512,7 +522,10 @@ nlohmann::json dropTestSummaryJson(const DropTestSpec& spec, const DropTestResul
   }
   j["per_ribbon"] = ribbons;
   const auto shear = readShearableCsv(paperDataDir() + "/shearable_fraction.csv");
+  const double e = spec.contact.pair(Material::Ribbon, Material::Steel).restitution;
   j["reference"] = {
+      {"bond_wave_stress_per_speed_Pa_s_per_m", bondWaveStressPerSpeed(spec)},
+      {"wave_critical_speed_m_s", {waveCriticalSpeed(spec, e), waveCriticalSpeed(spec, 0.0)}},
       {"paper_shearable_fraction", shear.at(formulaName(spec.formula))},
       {"paper_fig15",
        "qualitative: formula B breaks more than A, and 4 m/s much more than 2.75 m/s"},
