@@ -1,6 +1,7 @@
 #include "drop_test_snapshot.hpp"
 
 #include <algorithm>
+#include <vector>
 
 #include "drop_test/drop_test.hpp"
 #include "engine/body_state.hpp"
@@ -37,13 +38,19 @@ SceneSnapshot dropTestSnapshot(const DropTestScene& scene) {
     sp.velocity = bodyState(ribbon->sphere(i)).velocity;
     s.spheres.push_back(sp);
   }
-  // Broken bonds are marked while their two spheres are still within two diameters: beyond,
-  // the fragments have separated and a line between them would only hide them.
+  // A broken bond is marked for 1 ms after it breaks, and only while its two spheres are
+  // still within two diameters: later, or farther, the marks would hide the fragments (a
+  // shattered B ribbon has over a thousand).
   const BondNetwork& bonds = ribbon->bonds();
+  std::vector<char> recent(bonds.size(), 0);
+  for (const BrokenBond& b : bonds.broken()) {
+    if (b.time > scene.ribbonTime() - 1e-3) recent[b.bond] = 1;
+  }
   const double near = 2 * spec.ribbon.sphereDiameter();
   for (int b = 0; b < bonds.size(); ++b) {
     if (!bonds.alive(b) &&
-        (s.spheres[bonds.sphereA(b)].centre - s.spheres[bonds.sphereB(b)].centre).norm() > near) {
+        (!recent[b] ||
+         (s.spheres[bonds.sphereA(b)].centre - s.spheres[bonds.sphereB(b)].centre).norm() > near)) {
       continue;
     }
     BondSnapshot bs;

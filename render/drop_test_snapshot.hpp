@@ -10,9 +10,9 @@ namespace rm {
 class DropTestScene;
 struct DropTestSpec;
 
-// The current ribbon's spheres coloured by fragment, its intact and broken bonds, and the
-// base under it as a thin box (its top face at z = 0). Empty of spheres once every ribbon
-// has been dropped.
+// The current ribbon's spheres coloured by fragment, its intact bonds and those broken in the
+// last 1 ms (marked), and the base under it as a thin box (its top face at z = 0). Empty of
+// spheres once every ribbon has been dropped.
 SceneSnapshot dropTestSnapshot(const DropTestScene& scene);
 // The world box every frame shows: the ribbon at its impact angle, and lying flat after it,
 // with a margin, and a slice of the base.
