@@ -60,14 +60,17 @@ TEST(DropTestPaper, FormulaABreaksMoreAtFourMetresPerSecond) {
 
 // Fig. 15 (a) vs (b), (c) vs (d): B breaks more than A at either speed.
 //
-// And where we differ from the paper: B is already broken up at 2.75 m/s, so going to 4 m/s
-// adds little, where the paper saw the extent of breakage rise significantly. The wave
-// estimate says why (README, Scene 4): with the calibrated bond, B's bonds reach their
-// strength in the wave of a stopped row at an impact speed between 2.7 and 3.8 m/s (A's: 5.2
-// and 7.2 m/s), so both of the paper's speeds are at or past B's threshold and below A's.
-// Asserted as that ordering: B at the top-impact speed breaks more bonds than A at the
-// bottom-impact speed, and the rise from 2.75 to 4 m/s is smaller, relative to the breakage
-// at 2.75 m/s, for B than for A.
+// And where we differ from the paper: B is already broken up at 2.75 m/s. The fraction of its
+// bonds broken is close to saturation at both speeds, so going to 4 m/s raises it little,
+// where the paper saw the extent of breakage rise significantly. (On whole B ribbons the
+// fragments still get smaller with speed, 77 against 186 per ribbon, README, Scene 4; the
+// strip cannot show that, its fragments being bounded by its 3.6 mm width.) The wave estimate
+// says why B saturates: with the calibrated bond, B's bonds reach their strength in the wave
+// of a stopped row at an impact speed between 2.7 and 3.8 m/s (A's: 5.2 and 7.2 m/s), so both
+// of the paper's speeds are at or past B's threshold and below A's. Asserted as that
+// ordering: B at the top-impact speed breaks more bonds than A at the bottom-impact speed,
+// and the rise of the broken fraction from 2.75 to 4 m/s, relative to its value at 2.75 m/s,
+// is smaller for B than for A.
 TEST(DropTestPaper, FormulaBBreaksMoreThanAAndIsBrokenUpAtTheLowerSpeed) {
   const DropStats a275 = caseA(2.75), a4 = caseA(4.0), b275 = caseB(2.75), b4 = caseB(4.0);
   EXPECT_GT(b275.bonds_broken_fraction, a275.bonds_broken_fraction);
