@@ -11,6 +11,7 @@ add_library(ribbonmill_scenes STATIC
   bend_test/calibration.cpp
   bonded_mill/shear_events.cpp
   bonded_mill/bonded_mill.cpp
+  drop_test/drop_test.cpp
   common/ribbon_fragments.cpp
   common/formula_bond.cpp
 )
@@ -33,3 +34,7 @@ ribbonmill_warnings(calibrate)
 add_executable(bonded_mill bonded_mill/bonded_mill_main.cpp)
 target_link_libraries(bonded_mill PRIVATE ribbonmill_scenes ribbonmill_render)
 ribbonmill_warnings(bonded_mill)
+
+add_executable(drop_test drop_test/drop_test_main.cpp)
+target_link_libraries(drop_test PRIVATE ribbonmill_scenes ribbonmill_render)
+ribbonmill_warnings(drop_test)
