@@ -5,6 +5,7 @@ add_library(ribbonmill_render STATIC
   frame_recorder.cpp
   renderer.cpp
   scene_outputs.cpp
+  shear_cell_snapshot.cpp
   vtk_writer.cpp
 )
 target_include_directories(ribbonmill_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,6 +11,7 @@ add_library(ribbonmill_scenes STATIC
   bend_test/calibration.cpp
   bonded_mill/shear_events.cpp
   common/ribbon_fragments.cpp
+  shear_cell/shear_cell.cpp
 )
 target_include_directories(ribbonmill_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribbonmill_scenes PUBLIC ribbonmill)
@@ -27,3 +28,7 @@ add_executable(calibrate bend_test/calibrate_main.cpp ${PROJECT_SOURCE_DIR}/rend
 target_include_directories(calibrate PRIVATE ${PROJECT_SOURCE_DIR}/render)
 target_link_libraries(calibrate PRIVATE ribbonmill_scenes opencv_core opencv_imgproc opencv_imgcodecs)
 ribbonmill_warnings(calibrate)
+
+add_executable(shear_cell shear_cell/shear_cell_main.cpp)
+target_link_libraries(shear_cell PRIVATE ribbonmill_scenes ribbonmill_render)
+ribbonmill_warnings(shear_cell)

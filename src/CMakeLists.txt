@@ -14,6 +14,7 @@ add_library(ribbonmill STATIC
   run/run_io.cpp
   run/run_record.cpp
   run/scene_cli.cpp
+  engine/annular_cell.cpp
   engine/body_state.cpp
   engine/bond.cpp
   engine/bond_kernel.cpp

@@ -67,3 +67,5 @@ add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.sh
   $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
 set_tests_properties(campaign PROPERTIES LABELS unit TIMEOUT 180)
 ribbonmill_test(test_world_health unit test_world_health.cpp)
+ribbonmill_test(test_shear_cell unit test_shear_cell.cpp)
+ribbonmill_test(test_shear_cell_paper validation test_shear_cell_paper.cpp)

@@ -172,6 +172,23 @@ void ParamSet::flag(const std::string& key, bool* value, const std::string& help
   add(std::move(p));
 }
 
+void ParamSet::text(const std::string& key, std::string* value, const std::string& help) {
+  Param p;
+  p.key = key;
+  p.unit = "-";
+  p.help = help;
+  p.allowed = "text";
+  p.quoted = true;
+  p.parse = [value](const std::string& text) {
+    if (text.find_first_of("\"\n\r") != std::string::npos) {
+      throw std::invalid_argument("quotes and line breaks are not allowed");
+    }
+    *value = text;
+  };
+  p.format = [value]() { return *value; };
+  add(std::move(p));
+}
+
 void ParamSet::seed(const std::string& key, std::uint64_t* value, const std::string& help) {
   Param p;
   p.key = key;

@@ -33,6 +33,8 @@ class ParamSet {
                int min, int max);
   void flag(const std::string& key, bool* value, const std::string& help);
   void seed(const std::string& key, std::uint64_t* value, const std::string& help);
+  // A free text value (e.g. a file path; "" for none). Quotes and line breaks are refused.
+  void text(const std::string& key, std::string* value, const std::string& help);
 
   // A key whose value is one of a fixed list of names, stored as an enum.
   template <class E>

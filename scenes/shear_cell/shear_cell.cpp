@@ -1,0 +1,695 @@
+#include "shear_cell/shear_cell.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "core/config.hpp"
+#include "core/csv_table.hpp"
+#include "core/paper_reference.hpp"
+#include "engine/body_state.hpp"
+#include "engine/world_health.hpp"
+#include "pipeline/stage_data.hpp"
+#include "run/run_loop.hpp"
+
+namespace rm {
+
+namespace {
+
+const std::vector<MillCondition>& table8() {
+  static const std::vector<MillCondition> rows =
+      readConditionsCsv(paperDataDir() + "/table8_mill_conditions.csv");
+  return rows;
+}
+
+const MillCondition& table8Row(const std::string& name) {
+  std::string names;
+  for (const MillCondition& c : table8()) {
+    if (c.name == name) return c;
+    names += (names.empty() ? "" : ", ") + c.name;
+  }
+  throw std::invalid_argument("load.condition: '" + name + "' is not a Table 8 condition (" +
+                              names + ")");
+}
+
+double wallSeconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+void ShearCellSpec::applyFormulaDefaults() {
+  const FormulaProperties& f = formulaProperties(formula);
+  sphere_radius = f.bonded_sphere_radius;
+  density = f.density;
+  bond.youngs_modulus = f.bond_youngs_modulus;
+  bond.tensile_strength = bond.shear_strength = bond.compressive_strength = f.bond_strength;
+}
+
+void ShearCellSpec::registerParams(ParamSet& p) {
+  p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
+           "ribbon formula; sets sphere size and density and the paper's calibrated bond "
+           "(A: r 0.9 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, E 300 MPa, 4.5 MPa)");
+  p.then([this] { applyFormulaDefaults(); });
+  p.real("ribbon.sphere_radius", &sphere_radius, "m", "radius of the fragments' spheres", 1e-5,
+         0.01);
+  p.real("ribbon.density", &density, "kg/m^3", "true ribbon density (masses reported)", 100.0,
+         30000.0);
+  bond.registerParams(p, "bond");
+  p.real("cell.inner_radius", &cell.inner_radius, "m", "inner radius of the annulus", 1e-3, 1.0);
+  p.real("cell.outer_radius", &cell.outer_radius, "m", "outer radius of the annulus", 2e-3, 1.0);
+  p.real("cell.wall_height", &cell.wall_height, "m", "height of the cell's walls above the floor",
+         1e-3, 0.1);
+  p.integer("cell.wall_segments", &cell.wall_segments, "-",
+            "boxes per cylindrical wall and lid ring (polygon)", 12, 2000);
+  p.real("cell.lid_clearance", &cell.lid_clearance, "m", "radial gap between lid and walls", 1e-5,
+         5e-3);
+  p.real("cell.ridge_pitch", &cell.ridges.pitch, "m",
+         "pitch of the radial gripping ridges along the median circle (paper: 2.5 mm)", 1e-4, 0.05);
+  p.real("cell.ridge_width", &cell.ridges.width, "m", "tangential width of a ridge", 1e-5, 0.02);
+  p.real("cell.ridge_height", &cell.ridges.height, "m", "height of a ridge", 1e-5, 0.01);
+  p.real("cell.sheet_thickness", &strain_geometry.sheet_thickness, "m",
+         "h of Eq. 4 (0.9 mm reproduces the paper's Table 8 angles)", 1e-5, 0.01);
+  p.real("cell.grip_factor", &strain_geometry.grip_factor, "-", "f of Eq. 4", 1e-3, 1.0);
+  p.integer("feed.pieces", &feed.pieces, "-", "rectangular bonded pieces (without a CSV)", 1, 1000);
+  p.real("feed.piece_length", &feed.piece_length, "m", "piece length along the circle", 1e-4, 0.2);
+  p.real("feed.piece_width", &feed.piece_width, "m", "piece width across the annulus", 1e-4, 0.2);
+  p.real("feed.gap", &feed.gap, "m", "gap between neighbouring pieces along the median circle", 0.0,
+         0.05);
+  p.text("feed.fragments_csv", &feed.fragments_csv,
+         "fragments CSV (ribbon,fragment,spheres,mass_kg,sieve_size_m,longest_m,...) to map to "
+         "pieces; empty: pieces from feed.pieces/piece_length/piece_width");
+  p.real("feed.max_longest", &feed.max_longest, "m",
+         "pieces longer than this are set aside unsheared (the annulus width)", 1e-3, 1.0);
+  p.text("load.condition", &load.condition,
+         "Table 8 condition giving the default stress and strain, and the Table 9 comparison");
+  p.real("load.normal_stress", &load.normal_stress, "Pa",
+         "lid normal stress (Eq. 3); 0: the condition's max stress", 0.0, 1e8);
+  p.real("load.strain", &load.strain, "-", "shear strain per event; 0: the condition's", 0.0, 1e5);
+  p.real("load.speed", &load.speed, "m/s", "base speed at the median radius while turning", 1e-4,
+         5.0);
+  p.real("load.ramp_time", &load.ramp_time, "s", "base speed-up and slow-down time", 0.0, 10.0);
+  p.real("load.rest_time", &load.rest_time, "s", "rest after each rotation before sieving", 0.0,
+         10.0);
+  p.real("load.settle_time", &load.settle_time, "s", "settling of the lid before event 1", 0.0,
+         10.0);
+  p.real("load.lid_mass_ratio", &load.lid_mass_ratio, "-", "lid mass / feed mass", 1e-3, 1e4);
+  p.real("sieve.aperture", &sieve_aperture, "m", "square sieve aperture between events", 1e-4,
+         0.05);
+  p.integer("run.max_events", &max_events, "-", "at most this many shearing events", 1, 100);
+  p.real("run.mass_scale", &mass_scale, "-",
+         "mass scaling of spheres and lid (gravity divided by it); 1: none", 1.0, 1e6);
+  contact.registerParams(p, "contact");
+  p.real("solver.time_step", &solver.time_step, "s",
+         "fixed time step; 0 = automatic (solver.time_step_factor * sqrt(scaled m / k_n))", 0.0,
+         1e-2);
+  p.real("solver.time_step_factor", &time_step_factor, "-",
+         "automatic time step as a fraction of sqrt(scaled sphere mass / bond k_n)", 0.01, 2.0);
+  p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
+  p.seed("run.seed", &seed, "seed of the bond strength draws");
+}
+
+double ShearCellSpec::sphereMass() const {
+  return density * 4.0 / 3.0 * std::numbers::pi * sphere_radius * sphere_radius * sphere_radius;
+}
+
+double ShearCellSpec::autoTimeStep() const {
+  const BondSection s = bondSection(bond, sphere_radius, 2 * sphere_radius);
+  return time_step_factor * std::sqrt(mass_scale * sphereMass() / s.k_normal);
+}
+
+std::string ShearCellSpec::shearConditionName() const {
+  const MillCondition& c = table8Row(load.condition);
+  return c.shear_conditions.empty() ? c.name : c.shear_conditions;
+}
+
+double ShearCellSpec::targetStress() const {
+  if (load.normal_stress > 0) return load.normal_stress;
+  return table8Row(shearConditionName()).max_stress;
+}
+
+double ShearCellSpec::strainPerEvent() const {
+  if (load.strain > 0) return load.strain;
+  return table8Row(shearConditionName()).strain;
+}
+
+double ShearCellSpec::rotationPerEvent() const {
+  ShearCellGeometry g = strain_geometry;
+  g.median_diameter = 2 * cell.medianRadius();
+  return cellRotationForStrain(strainPerEvent(), g) * std::numbers::pi / 180.0;
+}
+
+double ShearCellSpec::angularSpeed() const {
+  return load.speed / cell.medianRadius();
+}
+
+double ShearCellSpec::motionDuration() const {
+  return rotationPerEvent() / angularSpeed() + load.ramp_time;
+}
+
+double ShearCellSpec::baseAngle(double t) const {
+  const double t0 = load.settle_time;
+  if (t <= t0) return 0.0;
+  const double cycle = cycleDuration();
+  const double theta = rotationPerEvent();
+  const double k = std::floor((t - t0) / cycle);
+  if (k >= max_events) return max_events * theta;
+  const double tau = t - t0 - k * cycle;
+  const double w = angularSpeed(), tr = load.ramp_time, tm = motionDuration();
+  double a;
+  if (tau >= tm) {
+    a = theta;
+  } else if (tr > 0 && tau < tr) {
+    a = 0.5 * w * tau * tau / tr;
+  } else if (tr > 0 && tau > tm - tr) {
+    a = theta - 0.5 * w * (tm - tau) * (tm - tau) / tr;
+  } else {
+    a = w * (tau - 0.5 * tr);
+  }
+  return k * theta + a;
+}
+
+std::vector<FeedPiece> ShearCellSpec::feedPieces(double* setAsideMass, int* setAsideCount) const {
+  std::vector<FeedPiece> out;
+  double aside = 0;
+  int asideCount = 0;
+  const double d = 2 * sphere_radius;
+  // Radial room: the annulus less a sphere-sized margin, so a piece never starts on a wall.
+  const double room = cell.outer_radius - cell.inner_radius - 2 * cell.lid_clearance;
+  auto fits = [&](int along, int across) {
+    const double longest = std::hypot(along * d, across * d);
+    return longest <= feed.max_longest && across * d <= room;
+  };
+  if (feed.fragments_csv.empty()) {
+    FeedPiece p;
+    p.along = std::max(1, static_cast<int>(std::lround(feed.piece_length / d)));
+    p.across = std::max(1, static_cast<int>(std::lround(feed.piece_width / d)));
+    for (int k = 0; k < feed.pieces; ++k) {
+      if (fits(p.along, p.across)) {
+        out.push_back(p);
+      } else {
+        aside += p.along * p.across * sphereMass();
+        ++asideCount;
+      }
+    }
+  } else {
+    const CsvTable t = CsvTable::read(feed.fragments_csv);
+    const std::size_t cS = t.column("spheres"), cM = t.column("mass_kg"),
+                      cL = t.column("longest_m");
+    for (std::size_t r = 0; r < t.rows(); ++r) {
+      const int n = t.integer(r, cS, 1, 10000000);
+      const double mass = t.real(r, cM, 0.0, 1e3);
+      const double longest = t.real(r, cL, 0.0, 10.0, "a length in mm?");
+      FeedPiece p;
+      p.source_row = static_cast<int>(r);
+      p.source_mass = mass;
+      // Its longest dimension as the length, its sphere count in whole rows across it.
+      p.along = std::clamp(static_cast<int>(std::lround(longest / d)), 1, n);
+      p.across =
+          std::clamp(static_cast<int>(std::lround(static_cast<double>(n) / p.along)), 1, p.along);
+      if (longest > feed.max_longest || !fits(p.along, p.across)) {
+        aside += mass;
+        ++asideCount;
+      } else {
+        out.push_back(p);
+      }
+    }
+  }
+  if (setAsideMass) *setAsideMass = aside;
+  if (setAsideCount) *setAsideCount = asideCount;
+  return out;
+}
+
+double ShearCellSpec::feedSectorAngle() const {
+  double arc = 0;
+  for (const FeedPiece& p : feedPieces()) arc += p.along * 2 * sphere_radius + feed.gap;
+  return arc / cell.medianRadius();
+}
+
+double ShearCellSpec::loadArea() const {
+  return feedSectorAngle() / (2 * std::numbers::pi) * cell.annulusArea();
+}
+
+int ShearCellSpec::maxSpheres() const {
+  int n = 0;
+  for (const FeedPiece& p : feedPieces()) n += p.along * p.across;
+  return n;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+ShearCellScene::ShearCellScene(const ShearCellSpec& spec) : spec_(spec) {
+  if (spec.bond.backend != BondBackend::Kernel) {
+    throw std::invalid_argument(
+        "bond.backend: the shear cell sieves fragments out of the world, which only the kernel "
+        "backend allows");
+  }
+  if (spec.load.ramp_time * 2 > spec.motionDuration()) {
+    throw std::invalid_argument("load.ramp_time: longer than half the rotation");
+  }
+  const std::vector<FeedPiece> feed = spec.feedPieces(&setAsideMass_, &setAsideCount_);
+  if (feed.empty()) throw std::invalid_argument("feed: no piece fits in the cell");
+  if (spec.feedSectorAngle() > 2 * std::numbers::pi) {
+    throw std::invalid_argument("feed: the pieces need " +
+                                std::to_string(spec.feedSectorAngle() * 180 / std::numbers::pi) +
+                                " deg of the median circle; at most 360 (fewer pieces)");
+  }
+  dt_ = spec.timeStep();
+  sphereMassTrue_ = spec.sphereMass();
+  SolverSpec solver = spec.solver;
+  solver.time_step = dt_;
+  // Exact-AABB broadphase over a box holding the cell (physics_world.hpp).
+  solver.broadphase_half_extent = spec.cell.outer_radius + 0.02;
+  // Nothing moves more than micrometres a step.
+  solver.swept_aabbs = false;
+  world_ = std::make_unique<PhysicsWorld>(spec.contact, solver,
+                                          btVector3(0, 0, -9.81 / spec.mass_scale));
+
+  // The pieces, laid flat along the median circle from angle 0, a gap between neighbours.
+  const double r = spec.sphere_radius;
+  const double rm = spec.cell.medianRadius();
+  const double zc = spec.cell.ridges.height + r + 20e-6;  // 20 um above the base's ridges
+  double arc = 0;
+  int spheres = 0;
+  for (std::size_t k = 0; k < feed.size(); ++k) {
+    RibbonSpec rs;
+    rs.sphere_radius = r;
+    rs.density = spec.density * spec.mass_scale;
+    rs.length = feed[k].along * 2 * r;
+    rs.width = feed[k].across * 2 * r;
+    const double phi = (arc + 0.5 * rs.length) / rm;
+    arc += rs.length + spec.feed.gap;
+    const Eigen::Vector3d er(std::cos(phi), std::sin(phi), 0), ez = Eigen::Vector3d::UnitZ();
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear().col(0) = er;            // ribbon x (width): radial
+    pose.linear().col(1) = ez;            // ribbon y (thickness): up
+    pose.linear().col(2) = er.cross(ez);  // ribbon z (length): along the circle
+    pose.translation() = Eigen::Vector3d(rm * er.x(), rm * er.y(), zc);
+    pieces_.push_back(
+        std::make_unique<BondedRibbon>(*world_, rs, spec.bond, pose, spec.seed * 1000003ull + k));
+    retired_.emplace_back(pieces_.back()->sphereCount(), false);
+    spheres += pieces_.back()->sphereCount();
+  }
+  liveSpheres_ = spheres;
+  shearedMass_ = spheres * sphereMassTrue_;
+  loadArea_ = spec.loadArea();
+  lidLoad_ = spec.targetStress() * loadArea_;
+
+  const double lidMass = spec.load.lid_mass_ratio * spheres * sphereMassTrue_ * spec.mass_scale;
+  rig_ = std::make_unique<AnnularCellRig>(*world_, spec.cell, kCellBaseTag, kCellLidTag, lidMass,
+                                          zc + r + 50e-6);
+  const ShearCellSpec* s = &spec_;
+  baseMotion_ = std::make_unique<PrescribedMotion>(rig_->base(), [s](double t) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(s->baseAngle(t), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    return pose;
+  });
+  baseMotion_->place(0.0, dt_);
+  initial_ = liveFragments(0);
+}
+
+ShearCellScene::~ShearCellScene() {
+  baseMotion_.reset();
+  rig_.reset();
+  pieces_.clear();  // their bodies and bonds leave the world before the world goes
+}
+
+double ShearCellScene::inCellMass() const {
+  return liveSpheres_ * sphereMassTrue_;
+}
+
+std::vector<CellFragment> ShearCellScene::liveFragments(int event) {
+  std::vector<CellFragment> out;
+  for (int k = 0; k < pieceCount(); ++k) {
+    if (std::all_of(retired_[k].begin(), retired_[k].end(), [](bool b) { return b; })) continue;
+    for (const RibbonFragment& f : ribbonFragments(*pieces_[k], k, true)) {
+      if (retired_[k][f.sphere_ids.front()]) continue;
+      CellFragment c;
+      c.event = event;
+      c.piece = k;
+      c.fragment = f.fragment;
+      c.spheres = f.spheres;
+      c.mass = f.spheres * sphereMassTrue_;
+      c.sieve_size = f.sieve_size;
+      c.longest = f.longest;
+      out.push_back(c);
+    }
+  }
+  return out;
+}
+
+double ShearCellScene::kineticEnergy() const {
+  const double m = spec_.mass_scale * sphereMassTrue_;
+  const double I = 0.4 * m * spec_.sphere_radius * spec_.sphere_radius;
+  double e = 0;
+  for (int k = 0; k < pieceCount(); ++k) {
+    for (int i = 0; i < pieces_[k]->sphereCount(); ++i) {
+      if (retired_[k][i]) continue;
+      const BodyState b = bodyState(pieces_[k]->sphere(i));
+      e += 0.5 * m * b.velocity.squaredNorm() + 0.5 * I * b.angular_velocity.squaredNorm();
+    }
+  }
+  return e;
+}
+
+void ShearCellScene::driveBase() {
+  baseMotion_->drive(time_);
+}
+
+void ShearCellScene::pressLid() {
+  // The lid's weight (in the scaled world) plus this push is the load sigma * A (Eq. 3).
+  const double weight = rig_->lidMass() * 9.81 / spec_.mass_scale;
+  rig_->pressLid(lidLoad_ - weight);
+}
+
+void ShearCellScene::measureLoads() {
+  lidProbe_.measure(*world_);
+  lidForce_ = lidProbe_.reading(0).force.z();
+  if (!rotating_) return;
+  accLid_ += lidForce_;
+}
+
+void ShearCellScene::accumulateEnergy() {
+  if (!rotating_) return;
+  // The base turned over this step at the rate of its pose change over the step before
+  // (prescribed_motion.hpp); the drive delivers minus the contacts' torque on the base.
+  const double t = time_ - dt_;
+  const double omega = (spec_.baseAngle(t) - spec_.baseAngle(t - dt_)) / dt_;
+  accWork_ += -rig_->baseTorqueZ(dt_) * omega * dt_;
+  const double e = kineticEnergy();
+  accKinetic_ += e;
+  maxKinetic_ = std::max(maxKinetic_, e);
+  ++accSteps_;
+}
+
+static int totalBroken(const std::vector<std::unique_ptr<BondedRibbon>>& pieces) {
+  int n = 0;
+  for (const auto& p : pieces) n += static_cast<int>(p->bonds().broken().size());
+  return n;
+}
+
+void ShearCellScene::startEvent() {
+  ++event_;
+  eventStart_ = spec_.load.settle_time + (event_ - 1) * spec_.cycleDuration();
+  rotating_ = true;
+  lidOnBaseSteps_ = 0;
+  accLid_ = accKinetic_ = accWork_ = maxKinetic_ = 0;
+  accSteps_ = 0;
+  lidZ0_ = rig_->lidRidgeTipZ();
+  lidV0_ = rig_->lidVelocityZ();
+  brokenAtStart_ = totalBroken(pieces_);
+  stepsAtStart_ = steps_;
+  sphereStepsAtStart_ = sphereSteps_;
+  wallAtStart_ = wallSeconds();
+  cpuAtStart_ = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+  pending_ = ShearEventRecord();
+  pending_.event = event_;
+  pending_.rotation_deg = spec_.rotationPerEvent() * 180 / std::numbers::pi;
+  pending_.contents_mass = inCellMass();
+}
+
+void ShearCellScene::sieve() {
+  ShearEventRecord& e = pending_;
+  e.contents = liveFragments(event_);
+  e.contents_fragments = static_cast<int>(e.contents.size());
+  for (const CellFragment& f : e.contents) {
+    if (!(f.sieve_size < spec_.sieve_aperture)) continue;
+    // Sieved out: its spheres leave the simulation (engine/annular_cell.hpp).
+    for (const RibbonFragment& rf : ribbonFragments(*pieces_[f.piece], f.piece, false)) {
+      if (rf.fragment != f.fragment) continue;
+      for (int i : rf.sphere_ids) {
+        retireBody(*world_, pieces_[f.piece]->sphere(i));
+        retired_[f.piece][i] = true;
+        --liveSpheres_;
+      }
+    }
+    passing_.push_back(f);
+    e.passing_mass += f.mass;
+  }
+  passedMass_ += e.passing_mass;
+  e.passing_fraction = e.passing_mass / shearedMass_;
+  e.cumulative_fraction = passedMass_ / shearedMass_;
+  e.bonds_broken = totalBroken(pieces_) - brokenAtStart_;
+  e.steps = steps_ - stepsAtStart_;
+  e.sphere_steps = sphereSteps_ - sphereStepsAtStart_;
+  e.wall_s = wallSeconds() - wallAtStart_;
+  e.cpu_s = static_cast<double>(std::clock()) / CLOCKS_PER_SEC - cpuAtStart_;
+  events_.push_back(e);
+}
+
+void ShearCellScene::advanceSchedule() {
+  const double eps = 0.5 * dt_;
+  if (event_ == 0) {
+    if (time_ >= spec_.load.settle_time - eps) startEvent();
+    return;
+  }
+  if (rotating_ && time_ >= eventStart_ + spec_.motionDuration() - eps) {
+    rotating_ = false;
+    ShearEventRecord& e = pending_;
+    const double n = std::max<long long>(1, accSteps_);
+    e.normal_stress = accLid_ / n / loadArea_;
+    e.lid_on_base = static_cast<double>(lidOnBaseSteps_) / n;
+    e.lid_rise = rig_->lidRidgeTipZ() - lidZ0_;
+    e.lid_momentum_bound = rig_->lidMass() * std::fabs(rig_->lidVelocityZ() - lidV0_) / (n * dt_);
+    e.work = accWork_;
+    e.kinetic_mean = accKinetic_ / n;
+    e.kinetic_max = maxKinetic_;
+  }
+  if (!rotating_ && time_ >= eventStart_ + spec_.cycleDuration() - eps) {
+    sieve();
+    if (liveSpheres_ == 0) {
+      status_ = RunStatus::Finished;
+      statusMessage_ = "everything passed the sieve";
+    } else if (event_ >= spec_.max_events) {
+      status_ = RunStatus::Finished;
+      statusMessage_ = "reached run.max_events with mass still on the sieve";
+    } else {
+      startEvent();
+    }
+  }
+}
+
+void ShearCellScene::checkHealth() {
+  const double h = spec_.cell.outer_radius + 0.02;
+  const Eigen::AlignedBox3d box(Eigen::Vector3d(-h, -h, -0.01),
+                                Eigen::Vector3d(h, h, spec_.cell.wall_height + 0.02));
+  const auto fault = findUnhealthyBody(*world_, box);
+  if (!fault) return;
+  status_ = RunStatus::Unstable;
+  const std::string what = fault->tag == kCellLidTag ? "the lid" : "a sphere";
+  statusMessage_ = what + (fault->finite ? " left the cell" : " has a non-finite state") +
+                   " (time step too large?)";
+}
+
+void ShearCellScene::step() {
+  if (done()) return;
+  driveBase();
+  pressLid();
+  world_->step();
+  time_ += dt_;
+  ++steps_;
+  sphereSteps_ += liveSpheres_;
+  for (auto& p : pieces_) p->bonds().checkBreakage(time_);
+  if (rig_->stopLid() && rotating_) ++lidOnBaseSteps_;
+  measureLoads();
+  accumulateEnergy();
+  advanceSchedule();
+  if ((steps_ & 63) == 0 || done()) checkHealth();
+}
+
+// ---------------------------------------------------------------------------------------------
+
+ShearCellResult runShearCell(const ShearCellSpec& spec, const ShearCellRunOptions& options) {
+  ShearCellScene scene(spec);
+  RunLoop<ShearCellScene> loop;
+  loop.label = "shear_cell";
+  loop.end_time = spec.load.settle_time + spec.max_events * spec.cycleDuration();
+  loop.progress = options.progress;
+  loop.stop_on_interrupt = options.stopOnInterrupt;
+  loop.progress_every = 1024;
+  if (options.observer) loop.observer = options.observer;
+  loop.progress_text = [](const ShearCellScene& s) {
+    char buf[160];
+    const double cum = s.events().empty() ? 0.0 : s.events().back().cumulative_fraction;
+    std::snprintf(buf, sizeof buf, "event %d, %.0f %% passed, lid %.1f kPa, %d spheres",
+                  s.currentEvent(), 100 * cum, 1e-3 * s.lastLidForce() / s.loadArea(),
+                  s.liveSpheres());
+    return std::string(buf);
+  };
+  ShearCellResult r;
+  static_cast<RunRecord&>(r) = loop.run(scene);
+  r.seed = spec.seed;
+  r.time_step = scene.dt();
+  r.events = scene.events();
+  r.passing = scene.passing();
+  r.initial = scene.initialContents();
+  r.sheared_mass = scene.shearedMass();
+  r.set_aside_mass = scene.setAsideMass();
+  r.set_aside_count = scene.setAsideCount();
+  r.pieces = scene.pieceCount();
+  for (int k = 0; k < scene.pieceCount(); ++k) r.spheres += scene.piece(k).sphereCount();
+  for (const ShearEventRecord& e : r.events) {
+    if (r.events_to_pass_all < 0 && e.cumulative_fraction >= 1.0 - 1e-12) {
+      r.events_to_pass_all = e.event;
+    }
+    if (e.work > 0) r.energy_ratio = std::max(r.energy_ratio, e.kinetic_max / e.work);
+  }
+  r.lid_force = spec.lidForce();
+  r.load_area = spec.loadArea();
+  r.target_stress = spec.targetStress();
+  r.rotation_deg = spec.rotationPerEvent() * 180 / std::numbers::pi;
+  r.strain = spec.strainPerEvent();
+  // Inertial number of the sheared layer: shear rate (speed / layer thickness 2r) x d x
+  // sqrt(scaled density / normal stress); well under 1e-2 is quasi-static for a dense flow.
+  const double d = 2 * spec.sphere_radius;
+  r.inertial_number =
+      spec.load.speed / d * d * std::sqrt(spec.density * spec.mass_scale / r.target_stress);
+  r.lid_mass = scene.lidMass();
+  return r;
+}
+
+std::string shearEventsTableCsv(const ShearCellSpec& spec, const ShearCellResult& r) {
+  std::ostringstream out;
+  out << "event,rotation_deg,contents_mass_kg,passing_mass_kg,passing_pct,cumulative_pct,"
+         "normal_stress_Pa,target_stress_Pa,lid_on_base_fraction,lid_rise_m,work_J,kinetic_mean_J,"
+         "kinetic_max_J,bonds_broken,fragments_after,wall_s,cpu_s,sphere_steps\n";
+  char buf[512];
+  for (const ShearEventRecord& e : r.events) {
+    std::snprintf(buf, sizeof buf,
+                  "%d,%.4f,%.6e,%.6e,%.4f,%.4f,%.6e,%.6e,%.5e,%.5e,%.5e,%.5e,%.5e,%d,%d,%.3f,"
+                  "%.3f,%lld\n",
+                  e.event, e.rotation_deg, e.contents_mass, e.passing_mass,
+                  100 * e.passing_fraction, 100 * e.cumulative_fraction, e.normal_stress,
+                  spec.targetStress(), e.lid_on_base, e.lid_rise, e.work, e.kinetic_mean,
+                  e.kinetic_max, static_cast<int>(e.bonds_broken), e.contents_fragments, e.wall_s,
+                  e.cpu_s, e.sphere_steps);
+    out << buf;
+  }
+  return out.str();
+}
+
+std::string shearEventsCsv(const std::string& condition, const ShearCellResult& r) {
+  std::ostringstream out;
+  out << "condition,event,mass_kg,sieve_size_m\n";
+  char buf[256];
+  for (const ShearEventRecord& e : r.events) {
+    for (const CellFragment& f : e.contents) {
+      std::snprintf(buf, sizeof buf, "%s,%d,%.9e,%.6e\n", condition.c_str(), e.event, f.mass,
+                    f.sieve_size);
+      out << buf;
+    }
+  }
+  return out.str();
+}
+
+std::string passingFragmentsCsv(const std::vector<CellFragment>& passing) {
+  std::ostringstream out;
+  out << "event,piece,fragment,spheres,mass_kg,sieve_size_m,longest_m\n";
+  char buf[256];
+  for (const CellFragment& f : passing) {
+    std::snprintf(buf, sizeof buf, "%d,%d,%d,%d,%.9e,%.6e,%.6e\n", f.event, f.piece, f.fragment,
+                  f.spheres, f.mass, f.sieve_size, f.longest);
+    out << buf;
+  }
+  return out.str();
+}
+
+std::vector<std::vector<Fragment>> eventContents(const ShearCellResult& r) {
+  std::vector<std::vector<Fragment>> out;
+  for (const ShearEventRecord& e : r.events) {
+    std::vector<Fragment> v;
+    for (const CellFragment& f : e.contents) v.push_back(Fragment{f.mass, f.sieve_size, f.longest});
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+std::vector<double> paperCumulativePassing(const std::string& condition) {
+  static const std::vector<PassingSeries> series =
+      readPassingCsv(paperDataDir() + "/table9_passing.csv");
+  for (const PassingSeries& s : series) {
+    if (s.condition == condition) return s.cumulative;
+  }
+  return {};
+}
+
+nlohmann::json shearCellSummaryJson(const ShearCellSpec& spec, const ShearCellResult& r) {
+  nlohmann::json j;
+  j["scene"] = "shear_cell";
+  writeRunRecord(j, r);
+  j["formula"] = formulaName(spec.formula);
+  j["condition"] = spec.load.condition;
+  j["shear_conditions"] = spec.shearConditionName();
+  j["target_normal_stress_Pa"] = r.target_stress;
+  j["lid_force_N"] = r.lid_force;
+  j["load_area_m2"] = r.load_area;
+  j["feed_sector_deg"] = spec.feedSectorAngle() * 180 / std::numbers::pi;
+  j["strain_per_event"] = r.strain;
+  j["rotation_per_event_deg"] = r.rotation_deg;
+  j["base_speed_m_s"] = spec.load.speed;
+  j["pieces"] = r.pieces;
+  j["spheres"] = r.spheres;
+  j["sheared_mass_kg"] = r.sheared_mass;
+  j["set_aside_mass_kg"] = r.set_aside_mass;
+  j["set_aside_pieces"] = r.set_aside_count;
+  j["mass_scale"] = spec.mass_scale;
+  j["lid_mass_kg_scaled"] = r.lid_mass;
+  j["energy_ratio"] = r.energy_ratio;
+  j["inertial_number"] = r.inertial_number;
+  j["events_to_pass_all"] =
+      r.events_to_pass_all > 0 ? nlohmann::json(r.events_to_pass_all) : nlohmann::json(nullptr);
+  j["first_event_passing_pct"] = r.events.empty()
+                                     ? nlohmann::json(nullptr)
+                                     : nlohmann::json(100 * r.events[0].passing_fraction);
+  nlohmann::json ev = nlohmann::json::array();
+  double stressSum = 0;
+  for (const ShearEventRecord& e : r.events) {
+    stressSum += e.normal_stress;
+    ev.push_back({{"event", e.event},
+                  {"rotation_deg", e.rotation_deg},
+                  {"passing_mass_kg", e.passing_mass},
+                  {"passing_pct", 100 * e.passing_fraction},
+                  {"cumulative_pct", 100 * e.cumulative_fraction},
+                  {"normal_stress_Pa", e.normal_stress},
+                  {"lid_on_base_fraction", e.lid_on_base},
+                  {"work_J", e.work},
+                  {"kinetic_max_J", e.kinetic_max},
+                  {"bonds_broken", e.bonds_broken},
+                  {"wall_s", e.wall_s},
+                  {"cpu_s", e.cpu_s},
+                  {"sphere_steps", e.sphere_steps}});
+  }
+  j["events"] = ev;
+  j["mean_normal_stress_Pa"] =
+      r.events.empty() ? nlohmann::json(nullptr) : nlohmann::json(stressSum / r.events.size());
+  const std::vector<double> paper = paperCumulativePassing(spec.load.condition);
+  nlohmann::json ref;
+  ref["source"] = "paper Table 9 (data/paper/table9_passing.csv)";
+  if (!paper.empty()) {
+    nlohmann::json pct = nlohmann::json::array();
+    int all = -1;
+    for (std::size_t k = 0; k < paper.size(); ++k) {
+      pct.push_back(100 * paper[k]);
+      if (all < 0 && paper[k] >= 1.0 - 1e-12) all = static_cast<int>(k) + 1;
+    }
+    ref["cumulative_pct"] = pct;
+    ref["first_event_passing_pct"] = 100 * paper[0];
+    ref["events_to_pass_all"] = all > 0 ? nlohmann::json(all) : nlohmann::json(nullptr);
+    nlohmann::json diff = nlohmann::json::array();
+    for (std::size_t k = 0; k < r.events.size() && k < paper.size(); ++k) {
+      diff.push_back(100 * (r.events[k].cumulative_fraction - paper[k]));
+    }
+    ref["cumulative_difference_pct_points"] = diff;
+  }
+  j["paper"] = ref;
+  return j;
+}
+
+}  // namespace rm
