@@ -10,6 +10,11 @@
 #include <string>
 #include <vector>
 
+#include <filesystem>
+#include <fstream>
+
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "pipeline/shear_sequence.hpp"
@@ -25,6 +30,22 @@ ShearCellSpec small(int pieces, double strain, int events) {
   s.load.strain = strain;
   s.max_events = events;
   return s;
+}
+
+// A fragments CSV as ribbonFragmentsCsv writes it (formula A, 1.8 mm spheres): a single
+// sphere and a pair (both pass 3.35 mm at once), two 3 x 3 pieces (retained unless broken) and
+// a 25 mm piece (set aside).
+std::string feedCsv() {
+  const std::filesystem::path p = std::filesystem::temp_directory_path() /
+                                  ("shear_cell_feed_" + std::to_string(::getpid()) + ".csv");
+  std::ofstream out(p);
+  out << "ribbon,fragment,spheres,mass_kg,sieve_size_m,longest_m,x_m,y_m,z_m\n"
+         "0,0,1,1.2e-5,1.8e-3,1.8e-3,0,0,0\n"
+         "0,1,2,2.4e-5,3.07e-3,3.6e-3,0,0,0\n"
+         "0,2,9,1.1e-4,5.4e-3,5.4e-3,0,0,0\n"
+         "1,0,9,1.1e-4,5.4e-3,5.4e-3,0,0,0\n"
+         "1,1,40,4.9e-4,7.2e-3,25e-3,0,0,0\n";
+  return p.string();
 }
 
 ShearCellResult run(const ShearCellSpec& s) {
@@ -44,7 +65,20 @@ double total(const std::vector<CellFragment>& v) {
 // passed mass plus the mass still in the cell is the feed's, and the next event starts with
 // exactly what stayed on the sieve (the pipeline's own check, at a relative 1e-12).
 TEST(ShearCell, MassConservedAtEverySieve) {
-  const ShearCellResult r = run(small(2, 40, 3));
+  ShearCellSpec s = small(1, 10, 3);
+  s.feed.fragments_csv = feedCsv();
+  // 8 kPa: on this sparse feed the load per sphere of a 6 x 6 layer at 26.8 kPa (0.19 N);
+  // the 3 x 3 pieces stay whole, so mass is carried over from event to event.
+  s.load.normal_stress = 8e3;
+  s.bond.strength_cov = 0.3;
+  const ShearCellResult r = run(s);
+  std::filesystem::remove(s.feed.fragments_csv);
+  EXPECT_EQ(r.pieces, 4);
+  EXPECT_EQ(r.set_aside_count, 1);
+  EXPECT_NEAR(r.set_aside_mass, 4.9e-4, 1e-12);
+  // The single sphere and the pair pass at the first sieve whatever happens.
+  ASSERT_FALSE(r.events.empty());
+  EXPECT_GE(r.events[0].passing_mass, 3 * s.sphereMass() * (1 - 1e-12));
   ASSERT_EQ(r.status, RunStatus::Finished) << r.message;
   ASSERT_FALSE(r.events.empty());
   EXPECT_NEAR(total(r.initial), r.sheared_mass, 1e-12 * r.sheared_mass);
@@ -61,6 +95,10 @@ TEST(ShearCell, MassConservedAtEverySieve) {
     EXPECT_NEAR(e.cumulative_fraction, passed / r.sheared_mass, 1e-12);
   }
   EXPECT_NEAR(total(r.passing), passed, 1e-12 * r.sheared_mass);
+  for (const ShearEventRecord& e : r.events) {
+    std::printf("event %d: %d fragments in the cell, %.1f %% passed, cumulative %.1f %%\n", e.event,
+                e.contents_fragments, 100 * e.passing_fraction, 100 * e.cumulative_fraction);
+  }
   const ShearSequence seq = sieveBetweenEvents(eventContents(r), kOutletSieve, 1e-12);
   ASSERT_EQ(seq.cumulative.size(), r.events.size());
   for (std::size_t k = 0; k < seq.cumulative.size(); ++k) {
@@ -75,7 +113,7 @@ TEST(ShearCell, MassConservedAtEverySieve) {
 // at most the layer's dilation rate (micrometres per second, M dv / T some micronewtons): the
 // identity holds to rounding and the measured stress is the target within 2 %.
 TEST(ShearCell, LidHoldsTargetStress) {
-  const ShearCellResult r = run(small(2, 40, 1));
+  const ShearCellResult r = run(small(1, 10, 1));
   ASSERT_EQ(r.status, RunStatus::Finished) << r.message;
   ASSERT_EQ(r.events.size(), 1u);
   const ShearEventRecord& e = r.events[0];
@@ -88,8 +126,10 @@ TEST(ShearCell, LidHoldsTargetStress) {
 
 // Same spec, same seed: the same numbers, bit for bit.
 TEST(ShearCell, Deterministic) {
-  ShearCellSpec s = small(2, 20, 2);
-  s.bond.strength_cov = 0.2;
+  ShearCellSpec s = small(1, 10, 2);
+  s.feed.fragments_csv = feedCsv();
+  s.load.normal_stress = 60e3;  // some pieces break, some do not
+  s.bond.strength_cov = 0.3;
   const ShearCellResult a = run(s), b = run(s);
   ASSERT_EQ(a.events.size(), b.events.size());
   for (std::size_t k = 0; k < a.events.size(); ++k) {
@@ -99,12 +139,13 @@ TEST(ShearCell, Deterministic) {
     EXPECT_EQ(a.events[k].contents.size(), b.events[k].contents.size());
   }
   EXPECT_EQ(a.steps, b.steps);
+  std::filesystem::remove(s.feed.fragments_csv);
 }
 
 // A time step far above the bonds' stability limit blows the spheres apart: the run stops as
 // Unstable, saying which body, instead of running on with NaNs.
 TEST(ShearCell, UnstableStepIsCaught) {
-  ShearCellSpec s = small(1, 20, 1);
+  ShearCellSpec s = small(1, 10, 1);
   s.solver.time_step = 30 * s.autoTimeStep();
   const ShearCellResult r = run(s);
   EXPECT_EQ(r.status, RunStatus::Unstable);
