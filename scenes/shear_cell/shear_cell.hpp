@@ -164,7 +164,7 @@ struct ShearEventRecord {
   double work = 0;                 // J, done by the base's drive over the rotation (scaled world)
   double kinetic_mean = 0;         // J, fragments' kinetic energy, mean over the rotation
   double kinetic_max = 0;          // J, its maximum
-  double bonds_broken = 0;         // in this event
+  int bonds_broken = 0;            // in this event
   long long steps = 0;
   long long sphere_steps = 0;
   double wall_s = 0, cpu_s = 0;        // cost of the event (rotation, rest and sieve)

@@ -79,7 +79,7 @@ class AnnularCellRig {
   bool stopLid() const;
 
   // N m, the z torque (about the cell axis) on the base from its contacts in the step just
-  // taken (impulses / dt, normal and friction), and the base's angle-rate power partner.
+  // taken (impulses / dt, normal and friction). The drive does -torque * omega of work.
   double baseTorqueZ(double dt) const;
 
   // Base angles (rad) of each ridge's centre line; the lid's ridges sit at the same angles.
