@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <functional>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -38,6 +39,15 @@ const MillCondition& table8Row(const std::string& name) {
   throw std::invalid_argument("load.condition: '" + name + "' is not a Table 8 condition (" +
                               names + ")");
 }
+
+}  // namespace
+
+// A fragments CSV as feed pieces (ShearFeedSpec::fragments_csv); throws DataError.
+static void readFeedCsv(const std::string& path, double d,
+                        const std::function<bool(int, int)>& fits, double maxLongest,
+                        std::vector<FeedPiece>* out, double* aside, int* asideCount);
+
+namespace {
 
 double wallSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -200,7 +210,22 @@ std::vector<FeedPiece> ShearCellSpec::feedPieces(double* setAsideMass, int* setA
       }
     }
   } else {
-    const CsvTable t = CsvTable::read(feed.fragments_csv);
+    try {
+      readFeedCsv(feed.fragments_csv, d, fits, feed.max_longest, &out, &aside, &asideCount);
+    } catch (const DataError& e) {
+      throw std::invalid_argument(std::string("feed.fragments_csv: ") + e.what());
+    }
+  }
+  if (setAsideMass) *setAsideMass = aside;
+  if (setAsideCount) *setAsideCount = asideCount;
+  return out;
+}
+
+static void readFeedCsv(const std::string& path, double d,
+                        const std::function<bool(int, int)>& fits, double maxLongest,
+                        std::vector<FeedPiece>* out, double* aside, int* asideCount) {
+  {
+    const CsvTable t = CsvTable::read(path);
     const std::size_t cS = t.column("spheres"), cM = t.column("mass_kg"),
                       cL = t.column("longest_m");
     for (std::size_t r = 0; r < t.rows(); ++r) {
@@ -214,17 +239,14 @@ std::vector<FeedPiece> ShearCellSpec::feedPieces(double* setAsideMass, int* setA
       p.along = std::clamp(static_cast<int>(std::lround(longest / d)), 1, n);
       p.across =
           std::clamp(static_cast<int>(std::lround(static_cast<double>(n) / p.along)), 1, p.along);
-      if (longest > feed.max_longest || !fits(p.along, p.across)) {
-        aside += mass;
-        ++asideCount;
+      if (longest > maxLongest || !fits(p.along, p.across)) {
+        *aside += mass;
+        ++*asideCount;
       } else {
-        out.push_back(p);
+        out->push_back(p);
       }
     }
   }
-  if (setAsideMass) *setAsideMass = aside;
-  if (setAsideCount) *setAsideCount = asideCount;
-  return out;
 }
 
 double ShearCellSpec::feedSectorAngle() const {

@@ -1,5 +1,6 @@
 // shear_cell: Scene 5, the annular shear cell with sieving between events (paper 2.6, 3.6).
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 
@@ -35,7 +36,13 @@ int main(int argc, char** argv) {
     outputs.registerParams(p);
   };
   cmd.outputs = {"events.csv", "shear_events.csv", "passing_fragments.csv", "frames", "vtk"};
-  cmd.sphereCount = [&spec] { return static_cast<double>(spec.maxSpheres()); };
+  cmd.sphereCount = [&spec] {
+    try {
+      return static_cast<double>(spec.maxSpheres());
+    } catch (const std::exception&) {
+      return 0.0;  // bad feed input: validate() says what is wrong
+    }
+  };
   cmd.validate = [&] {
     rm::ShearCellScene check(spec);
     outputs.validate(spec.timeStep());
