@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/config.hpp"
 #include "pipeline/shear_sequence.hpp"
 #include "shear_cell/shear_cell.hpp"
 
@@ -175,6 +176,24 @@ TEST(ShearCell, ConditionsFromTable8) {
   EXPECT_EQ(s.targetStress(), stressA);
   s.load.condition = "nonsense";
   EXPECT_THROW(s.targetStress(), std::invalid_argument);
+}
+
+// The condition and the fragments CSV are text keys: set from --set, written back quoted,
+// quotes refused.
+TEST(ShearCell, TextKeys) {
+  ShearCellSpec s;
+  ParamSet p;
+  s.registerParams(p);
+  p.readAssignment("load.condition=A_65rpm_100mm");
+  p.readAssignment("feed.fragments_csv=frags.csv");
+  p.apply();
+  EXPECT_EQ(s.load.condition, "A_65rpm_100mm");
+  EXPECT_EQ(s.feed.fragments_csv, "frags.csv");
+  EXPECT_NE(p.toYaml("t").find("condition: \"A_65rpm_100mm\""), std::string::npos);
+  ParamSet q;
+  s.registerParams(q);
+  q.readAssignment("load.condition=a\"b");
+  EXPECT_THROW(q.apply(), ConfigError);
 }
 
 }  // namespace
