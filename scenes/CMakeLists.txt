@@ -14,6 +14,7 @@ add_library(ribbonmill_scenes STATIC
   drop_test/drop_test.cpp
   common/ribbon_fragments.cpp
   common/formula_bond.cpp
+  shear_cell/shear_cell.cpp
 )
 target_include_directories(ribbonmill_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribbonmill_scenes PUBLIC ribbonmill)
@@ -38,3 +39,7 @@ ribbonmill_warnings(bonded_mill)
 add_executable(drop_test drop_test/drop_test_main.cpp)
 target_link_libraries(drop_test PRIVATE ribbonmill_scenes ribbonmill_render)
 ribbonmill_warnings(drop_test)
+
+add_executable(shear_cell shear_cell/shear_cell_main.cpp)
+target_link_libraries(shear_cell PRIVATE ribbonmill_scenes ribbonmill_render)
+ribbonmill_warnings(shear_cell)

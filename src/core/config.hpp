@@ -34,6 +34,8 @@ class ParamSet {
                int min, int max);
   void flag(const std::string& key, bool* value, const std::string& help);
   void seed(const std::string& key, std::uint64_t* value, const std::string& help);
+  // A free text value (e.g. a file path; "" for none). Quotes and line breaks are refused.
+  void text(const std::string& key, std::string* value, const std::string& help);
 
   // Makes the registered real key `key` a derived key: a value that, unless the input sets
   // it, follows other keys (a formula's density, say). Input then sets *value (the field
