@@ -100,16 +100,16 @@ void BondedMillSpec::registerParams(ParamSet& p) {
 }
 
 void BondedMillSpec::validate() const {
-  const RibbonSpec ribbon = resolvedRibbon();
-  const BondSpec bond = resolvedBond();
-  if (ribbon.spheresLong() < 1 || ribbon.spheresWide() < 1) {
+  const RibbonSpec rb = resolvedRibbon();
+  const BondSpec bd = resolvedBond();
+  if (rb.spheresLong() < 1 || rb.spheresWide() < 1) {
     throw std::invalid_argument("ribbon.length, ribbon.width: the ribbon is smaller than a sphere");
   }
   if (!(mill.bar_trough_gap > 0)) {
     throw std::invalid_argument(
         "mill.bar_trough_gap: must be > 0 (Eq. 2 divides by the gap; the paper's is 1 mm)");
   }
-  if (trough_sieve.enabled && (bond.backend != BondBackend::Kernel || bond.substeps != 1)) {
+  if (trough_sieve.enabled && (bd.backend != BondBackend::Kernel || bd.substeps != 1)) {
     throw std::invalid_argument(
         "mill.trough_sieve: needs bond.backend kernel and bond.substeps 1 (an exited fragment is "
         "taken out of the world while its bonds stay)");
