@@ -60,7 +60,13 @@ for sig in INT INTINT TERM; do
   out=$tmp/sig_$sig
   "$bin/campaign" $long --seeds 1-3 --jobs 2 --quiet --out "$out" >/dev/null 2>"$out.log" &
   pid=$!
-  sleep 2
+  # Signal once both running scenes have started (written their config.yaml), not after a
+  # fixed time: on a loaded machine planning alone can take seconds.
+  for _ in $(seq 600); do
+    [ "$(ls "$out"/runs/*/config.yaml 2>/dev/null | wc -l)" -ge 2 ] && break
+    sleep 0.1
+  done
+  sleep 0.5
   case $sig in
     INT) kill -INT $pid ;;
     INTINT) kill -INT $pid; kill -INT $pid 2>/dev/null ;;
