@@ -28,6 +28,7 @@
 #include "engine/physics_world.hpp"
 #include "run/run_loop.hpp"
 #include "run/run_record.hpp"
+#include "run/scene_state.hpp"
 
 namespace rm {
 
@@ -115,7 +116,7 @@ struct ForceSample {
   int bonds_broken = 0;      // so far
 };
 
-class BendTestScene {
+class BendTestScene : public SceneState {
  public:
   explicit BendTestScene(const BendTestSpec& spec);
   ~BendTestScene();
@@ -123,13 +124,8 @@ class BendTestScene {
   // One fixed step: move blade -> Bullet step -> bond breakage -> contact forces -> sample ->
   // end criteria -> health check. (The scene interface of run/run_loop.hpp.)
   void step();
-  bool done() const { return status_ != RunStatus::Running; }
-  RunStatus status() const { return status_; }
-  const std::string& statusMessage() const { return statusMessage_; }
 
-  double time() const { return time_; }
   double dt() const { return dt_; }
-  long long steps() const { return steps_; }
   long long sphereSteps() const { return steps_ * ribbon_->sphereCount(); }
   double displacement() const;  // m, blade travel since touching
   const std::vector<ForceSample>& samples() const { return samples_; }
@@ -159,8 +155,6 @@ class BendTestScene {
   ContactProbe supportProbe_{kSupportTag, {kBondedSphereTag}, 2};
   double bladeStartZ_ = 0;  // m, blade face z at t = 0
   double touchTravel_ = 0;  // m, blade travel at which it touches the ribbon (geometry)
-  double time_ = 0;
-  long long steps_ = 0;
   // This step's contact forces.
   double bladeForce_ = 0, supportForce_ = 0;
   double spanWeight_ = 0, spanMoment_ = 0;  // N, N m: accumulated until the first break
@@ -170,8 +164,6 @@ class BendTestScene {
   double nextSampleTravel_ = 0;
   std::vector<ForceSample> samples_;
   double peak_ = 0;
-  RunStatus status_ = RunStatus::Running;
-  std::string statusMessage_;
 };
 
 // The result of a whole test and what it is compared with; the run's record (status, steps of

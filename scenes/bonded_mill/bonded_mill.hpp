@@ -39,6 +39,7 @@
 #include "engine/soft_contacts.hpp"
 #include "run/run_loop.hpp"
 #include "run/run_record.hpp"
+#include "run/scene_state.hpp"
 
 namespace rm {
 
@@ -124,7 +125,7 @@ struct TroughExit {
   double sieve_size = 0;  // m
 };
 
-class BondedMillScene {
+class BondedMillScene : public SceneState {
  public:
   explicit BondedMillScene(const BondedMillSpec& spec);
   ~BondedMillScene();
@@ -132,14 +133,8 @@ class BondedMillScene {
   // One fixed step: release the next ribbon when due -> drive the bars -> Bullet step and
   // bonds -> probe the bars -> trough sieve -> health check -> end.
   void step();
-  bool done() const { return status_ != RunStatus::Running; }
-  RunStatus status() const { return status_; }
-  const std::string& statusMessage() const { return statusMessage_; }
 
-  double time() const { return time_; }
   double dt() const { return dt_; }
-  long long steps() const { return steps_; }
-  long long sphereSteps() const { return sphereSteps_; }
   const BondedMillSpec& spec() const { return spec_; }
   const RibbonSpec& ribbonSpec() const { return ribbonSpec_; }
   const Mill& mill() const { return *mill_; }
@@ -187,12 +182,7 @@ class BondedMillScene {
   double firstSampleTime_ = 0;
   double releaseZ_ = 0;  // m, lowest point of a ribbon at its release
   double endTime_ = -1;  // s, set at the last release
-  double time_ = 0;
-  long long steps_ = 0;
-  long long sphereSteps_ = 0;
   int liveSpheres_ = 0;
-  RunStatus status_ = RunStatus::Running;
-  std::string statusMessage_;
 };
 
 // The whole case: the run's record, the events and Table 8's columns.

@@ -20,6 +20,7 @@
 #include "engine/mill.hpp"
 #include "engine/physics_world.hpp"
 #include "run/run_record.hpp"
+#include "run/scene_state.hpp"
 
 namespace rm {
 
@@ -64,7 +65,7 @@ struct ClumpedMillSummary {
 
 ClumpedMillSummary summarize(const std::vector<FirstImpact>& impacts);
 
-class ClumpedMillScene {
+class ClumpedMillScene : public SceneState {
  public:
   explicit ClumpedMillScene(const ClumpedMillSpec& spec);
   ~ClumpedMillScene();
@@ -75,15 +76,9 @@ class ClumpedMillScene {
   // In first-impact mode with no ribbon in the mill, nothing moves but the kinematic bars, so
   // time can jump to the next release exactly. Returns true if it jumped.
   bool skipIdleTime();
-  bool done() const { return status_ != RunStatus::Running; }
-  RunStatus status() const { return status_; }
-  const std::string& statusMessage() const { return statusMessage_; }
 
-  double time() const { return time_; }
   // Simulated time at which the run is complete, if nothing ends it earlier.
   double endTime() const { return endTime_; }
-  long long steps() const { return steps_; }
-  long long sphereSteps() const { return sphereSteps_; }
   int liveRibbons() const { return static_cast<int>(live_.size()); }
   const std::vector<FirstImpact>& impacts() const { return impacts_; }
   const std::vector<RibbonRelease>& releases() const { return releases_; }
@@ -113,12 +108,7 @@ class ClumpedMillScene {
   std::vector<char> awaitingImpact_;  // per ribbon id
   std::vector<Live> live_;
   std::size_t nextRelease_ = 0;
-  double time_ = 0;
   double endTime_ = 0;
-  long long steps_ = 0;
-  long long sphereSteps_ = 0;
-  RunStatus status_ = RunStatus::Running;
-  std::string statusMessage_;
 };
 
 }  // namespace rm

@@ -32,6 +32,7 @@
 #include "engine/physics_world.hpp"
 #include "run/run_loop.hpp"
 #include "run/run_record.hpp"
+#include "run/scene_state.hpp"
 
 class btBoxShape;
 
@@ -148,7 +149,8 @@ struct DropRecord {
   std::vector<RibbonFragment> fragments;  // at the end of its run
 };
 
-class DropTestScene {
+// time() is the simulated time summed over the ribbons dropped so far (one world each).
+class DropTestScene : public SceneState {
  public:
   explicit DropTestScene(const DropTestSpec& spec);
   ~DropTestScene();
@@ -156,14 +158,8 @@ class DropTestScene {
   // One fixed step of the current ribbon: Bullet step -> bond breakage -> first contact ->
   // end criteria -> health check -> next ribbon. (The scene interface of run/run_loop.hpp.)
   void step();
-  bool done() const { return status_ != RunStatus::Running; }
-  RunStatus status() const { return status_; }
-  const std::string& statusMessage() const { return statusMessage_; }
 
-  double time() const { return time_; }  // s, summed over the ribbons so far
   double dt() const { return dt_; }
-  long long steps() const { return steps_; }
-  long long sphereSteps() const { return sphereSteps_; }
 
   const DropTestSpec& spec() const { return spec_; }
   int currentIndex() const { return current_; }                 // the ribbon now falling
@@ -193,8 +189,6 @@ class DropTestScene {
   std::unique_ptr<BondedRibbon> ribbon_;
   ContactProbe baseProbe_{kDropBaseTag, {kBondedSphereTag}, 1};
   int current_ = 0;
-  double time_ = 0;
-  long long steps_ = 0, sphereSteps_ = 0;
   // The current ribbon.
   DropRecord rec_;
   double ribbonTime_ = 0;
@@ -205,8 +199,6 @@ class DropTestScene {
   int lastBroken_ = 0;
   double wall0_ = 0, cpu0_ = 0;
   std::vector<DropRecord> records_;
-  RunStatus status_ = RunStatus::Running;
-  std::string statusMessage_;
 };
 
 // Statistics over a run's ribbons (one formula and speed per run).

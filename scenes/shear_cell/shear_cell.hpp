@@ -37,6 +37,7 @@
 #include "pipeline/shear_strain.hpp"
 #include "run/run_loop.hpp"
 #include "run/run_record.hpp"
+#include "run/scene_state.hpp"
 
 namespace rm {
 
@@ -171,7 +172,7 @@ struct ShearEventRecord {
   std::vector<CellFragment> contents;  // the cell's contents after the event, before sieving
 };
 
-class ShearCellScene {
+class ShearCellScene : public SceneState {
  public:
   explicit ShearCellScene(const ShearCellSpec& spec);
   ~ShearCellScene();
@@ -179,13 +180,7 @@ class ShearCellScene {
   // One fixed step: drive base -> press lid -> Bullet step -> bond breakage -> contact loads
   // -> energy and work -> schedule (end of rotation, sieve) -> health check.
   void step();
-  bool done() const { return status_ != RunStatus::Running; }
-  RunStatus status() const { return status_; }
-  const std::string& statusMessage() const { return statusMessage_; }
-  double time() const { return time_; }
   double dt() const { return dt_; }
-  long long steps() const { return steps_; }
-  long long sphereSteps() const { return sphereSteps_; }
 
   const ShearCellSpec& spec() const { return spec_; }
   int pieceCount() const { return static_cast<int>(pieces_.size()); }
@@ -230,8 +225,6 @@ class ShearCellScene {
   std::vector<std::unique_ptr<BondedRibbon>> pieces_;
   std::vector<std::vector<bool>> retired_;
   ContactProbe lidProbe_{kCellLidTag, {kBondedSphereTag}, 1};
-  double time_ = 0;
-  long long steps_ = 0, sphereSteps_ = 0;
   int liveSpheres_ = 0;
   double shearedMass_ = 0, setAsideMass_ = 0, passedMass_ = 0;
   int setAsideCount_ = 0;
@@ -251,8 +244,6 @@ class ShearCellScene {
   std::vector<ShearEventRecord> events_;
   std::vector<CellFragment> passing_;
   std::vector<CellFragment> initial_;
-  RunStatus status_ = RunStatus::Running;
-  std::string statusMessage_;
 };
 
 struct ShearCellResult : RunRecord {
