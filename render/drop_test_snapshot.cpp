@@ -12,7 +12,7 @@ namespace rm {
 namespace {
 // Half the base slice drawn: the ribbon's length with room for it to slide and spread.
 double drawnHalf(const DropTestSpec& spec) {
-  return 0.8 * spec.ribbon.length + 5e-3;
+  return 0.8 * spec.resolvedRibbon().length + 5e-3;
 }
 }  // namespace
 
@@ -23,7 +23,8 @@ SceneSnapshot dropTestSnapshot(const DropTestScene& scene) {
   s.group_name = "fragment";
   const double h = drawnHalf(spec);
   BoxSnapshot base;  // a 1 mm slice of the floor: the renderer draws it, not its thickness
-  base.half_extents = Eigen::Vector3d(h, std::max(h, 0.5 * spec.ribbon.width + 5e-3), 0.5e-3);
+  base.half_extents =
+      Eigen::Vector3d(h, std::max(h, 0.5 * spec.resolvedRibbon().width + 5e-3), 0.5e-3);
   base.centre = Eigen::Vector3d(0, 0, -0.5e-3);
   s.boxes.push_back(base);
   const BondedRibbon* ribbon = scene.ribbon();
@@ -33,7 +34,7 @@ SceneSnapshot dropTestSnapshot(const DropTestScene& scene) {
   for (int i = 0; i < ribbon->sphereCount(); ++i) {
     SphereSnapshot sp;
     sp.centre = ribbon->position(i);
-    sp.radius = spec.ribbon.sphere_radius;
+    sp.radius = spec.resolvedRibbon().sphere_radius;
     sp.group = label[i];
     sp.velocity = bodyState(ribbon->sphere(i)).velocity;
     s.spheres.push_back(sp);
@@ -46,7 +47,7 @@ SceneSnapshot dropTestSnapshot(const DropTestScene& scene) {
   for (const BrokenBond& b : bonds.broken()) {
     if (b.time > scene.ribbonTime() - 1e-3) recent[b.bond] = 1;
   }
-  const double near = 2 * spec.ribbon.sphereDiameter();
+  const double near = 2 * spec.resolvedRibbon().sphereDiameter();
   for (int b = 0; b < bonds.size(); ++b) {
     if (!bonds.alive(b) &&
         (!recent[b] ||
@@ -64,8 +65,8 @@ SceneSnapshot dropTestSnapshot(const DropTestScene& scene) {
 
 Eigen::AlignedBox3d dropTestViewBounds(const DropTestSpec& spec) {
   const double h = drawnHalf(spec);
-  const double w = std::max(h, 0.5 * spec.ribbon.width + 5e-3);
-  const double top = spec.ribbon.length + 2e-3;  // the ribbon standing at up to 90 deg
+  const double w = std::max(h, 0.5 * spec.resolvedRibbon().width + 5e-3);
+  const double top = spec.resolvedRibbon().length + 2e-3;  // the ribbon standing at up to 90 deg
   return Eigen::AlignedBox3d(Eigen::Vector3d(-h, -w, -2e-3), Eigen::Vector3d(h, w, top));
 }
 

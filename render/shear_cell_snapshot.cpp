@@ -32,7 +32,7 @@ SceneSnapshot shearCellSnapshot(const ShearCellScene& scene) {
       SphereSnapshot sp;
       const BodyState b = bodyState(piece.sphere(i));
       sp.centre = turned(b.pose.translation());
-      sp.radius = spec.sphere_radius;
+      sp.radius = spec.sphereRadius();
       sp.group = groupBase + label[i];
       sp.velocity = turned(b.velocity);
       index[i] = static_cast<int>(s.spheres.size());

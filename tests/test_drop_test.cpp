@@ -22,8 +22,7 @@ namespace {
 DropTestSpec strip(int rows = 4, int ribbons = 2) {
   DropTestSpec s;
   s.formula = Formula::A;
-  s.applyFormulaDefaults();
-  s.ribbon.width = rows * s.ribbon.sphereDiameter();
+  s.ribbon.width = rows * s.resolvedRibbon().sphereDiameter();
   s.ribbons = ribbons;
   return s;
 }
@@ -43,7 +42,7 @@ TEST(DropTest, MassIsConserved) {
   const DropTestResult r = run(s);
   ASSERT_EQ(r.status, RunStatus::Finished) << r.message;
   ASSERT_EQ(static_cast<int>(r.records.size()), s.ribbons);
-  const int n = s.ribbon.sphereCount();
+  const int n = s.resolvedRibbon().sphereCount();
   for (const DropRecord& d : r.records) {
     EXPECT_GT(d.fragments.size(), 1u) << "at 4 m/s the strip breaks: the test is not trivial";
     int spheres = 0;
@@ -56,7 +55,7 @@ TEST(DropTest, MassIsConserved) {
     }
     EXPECT_EQ(spheres, n);
     for (int i = 0; i < n; ++i) EXPECT_EQ(seen[i], 1) << "sphere " << i;
-    EXPECT_NEAR(mass, s.ribbon.mass(), n * 1e-16 * s.ribbon.mass());
+    EXPECT_NEAR(mass, s.resolvedRibbon().mass(), n * 1e-16 * s.resolvedRibbon().mass());
   }
 }
 
@@ -124,7 +123,7 @@ TEST(DropTest, StartsJustAboveTheBase) {
   DropTestSpec s = strip(4, 1);
   s.max_time = 1e-4;  // only the start matters here
   DropTestScene scene(s);
-  EXPECT_NEAR(scene.kineticEnergy(), 0.5 * s.ribbon.mass() * 16.0, 1e-12);
+  EXPECT_NEAR(scene.kineticEnergy(), 0.5 * s.resolvedRibbon().mass() * 16.0, 1e-12);
   const Eigen::Isometry3d R = s.ribbonOrientation();
   const Eigen::Vector3d along = R.linear() * Eigen::Vector3d::UnitZ();
   EXPECT_NEAR(std::asin(along.z()) * 180 / M_PI, 60.0, 1e-9);
@@ -164,7 +163,8 @@ TEST(DropTest, ImpactFragmentsReadBack) {
   for (const DropRecord& d : r.records) n += d.fragments.size();
   for (const Fragment& f : read.bottom.at("A")) mass += f.mass;
   EXPECT_EQ(read.bottom.at("A").size(), n);
-  EXPECT_NEAR(mass, s.ribbons * s.ribbon.mass(), 1e-6 * s.ribbons * s.ribbon.mass());
+  EXPECT_NEAR(mass, s.ribbons * s.resolvedRibbon().mass(),
+              1e-6 * s.ribbons * s.resolvedRibbon().mass());
 }
 
 }  // namespace

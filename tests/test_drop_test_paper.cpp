@@ -22,8 +22,7 @@ namespace {
 DropTestSpec strip(Formula f, int rows, double speed, int ribbons) {
   DropTestSpec s;
   s.formula = f;
-  s.applyFormulaDefaults();
-  s.ribbon.width = rows * s.ribbon.sphereDiameter();
+  s.ribbon.width = rows * s.resolvedRibbon().sphereDiameter();
   s.impact.speed = speed;
   s.ribbons = ribbons;
   return s;

@@ -26,7 +26,6 @@ namespace {
 
 ShearCellSpec small(int pieces, double strain, int events) {
   ShearCellSpec s;
-  s.applyFormulaDefaults();
   s.feed.pieces = pieces;
   s.load.strain = strain;
   s.max_events = events;

@@ -29,7 +29,6 @@ namespace {
 
 ShearCellSpec reduced(const char* condition) {
   ShearCellSpec s;
-  s.applyFormulaDefaults();
   s.load.condition = condition;
   s.feed.pieces = 1;
   s.load.speed = 0.1;

@@ -43,7 +43,6 @@ const ImpactStage& paperDropSpeeds() {
 }  // namespace
 
 DropTestSpec::DropTestSpec() {
-  applyFormulaDefaults();
   // Bond-to-bond scatter of strength: a modelling choice, not a paper value. The paper gives
   // no bond scatter; the only scatter it measured is the ribbons' bend breakage force (Table 5:
   // CV 24 % for A, 22 % for B). Without any scatter the ten ribbons of a run would be ten
@@ -58,8 +57,9 @@ DropTestSpec::DropTestSpec() {
 }
 
 double DropTestSpec::autoTimeStep() const {
-  const BondSection s = bondSection(bond, ribbon.sphere_radius, 2 * ribbon.sphere_radius);
-  return time_step_factor * std::sqrt(ribbon.sphereMass() / s.k_normal);
+  const RibbonSpec r = resolvedRibbon();
+  const BondSection s = bondSection(resolvedBond(), r.sphere_radius, 2 * r.sphere_radius);
+  return time_step_factor * std::sqrt(r.sphereMass() / s.k_normal);
 }
 
 ImpactZone DropTestSpec::resolvedZone() const {
@@ -82,24 +82,20 @@ std::uint64_t DropTestSpec::ribbonSeed(int k) const {
   return z ^ (z >> 31);
 }
 
-void DropTestSpec::applyFormulaDefaults() {
-  const FormulaProperties& f = formulaProperties(formula);
-  ribbon.sphere_radius = f.bonded_sphere_radius;
-  ribbon.width = f.bend_width;
-  ribbon.length = f.bend_length;
-  ribbon.density = f.density;
-  bond.youngs_modulus = f.bond_youngs_modulus;
-  bond.tensile_strength = bond.shear_strength = bond.compressive_strength = f.bond_strength;
+RibbonSpec DropTestSpec::formulaRibbon(Formula which) {
+  const FormulaProperties& f = formulaProperties(which);
+  return RibbonSpec{f.bonded_sphere_radius, f.bend_length, f.bend_width, f.density};
 }
 
 void DropTestSpec::registerParams(ParamSet& p) {
   p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
-           "ribbon formula; sets ribbon size and density and the paper's calibrated bond "
+           "ribbon formula; the ribbon's size and density and the paper's calibrated bond follow "
+           "it unless set "
            "(A: r 0.9 mm, 50 x 20 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, 50 x 26 mm, E 300 MPa, "
            "4.5 MPa)");
-  p.then([this] { applyFormulaDefaults(); });
-  ribbon.registerParams(p, "ribbon");
-  bond.registerParams(p, "bond");
+  ribbon.registerParams(
+      p, "ribbon", [this] { return formulaRibbon(formula); }, "ribbon.formula");
+  registerFormulaBond(p, bond, bond_overrides, [this] { return formula; });
   p.real("impact.speed", &impact.speed, "m/s",
          "speed at creation, straight down (paper: 4 bottom, 2.75 top)", 0.01, 50.0);
   p.real("impact.angle_deg", &impact.angle_deg, "deg",
@@ -153,8 +149,9 @@ double DropRecord::gravityWork() const {
   return mass * kGravity * (z_before - z_after);
 }
 
-DropTestScene::DropTestScene(const DropTestSpec& spec) : spec_(spec) {
-  if (spec.ribbon.spheresLong() < 1 || spec.ribbon.spheresWide() < 1) {
+DropTestScene::DropTestScene(const DropTestSpec& spec)
+    : spec_(spec), ribbonSpec_(spec.resolvedRibbon()), bondSpec_(spec.resolvedBond()) {
+  if (ribbonSpec_.spheresLong() < 1 || ribbonSpec_.spheresWide() < 1) {
     throw std::invalid_argument("ribbon.length, ribbon.width: the ribbon has no spheres");
   }
   dt_ = spec.contactTimeStep();
@@ -189,16 +186,16 @@ void DropTestScene::startRibbon() {
 
   Eigen::Isometry3d pose = spec_.ribbonOrientation();
   double lowest = 1e9;
-  for (const Eigen::Vector3d& c : spec_.ribbon.centres()) lowest = std::min(lowest, (pose * c).z());
+  for (const Eigen::Vector3d& c : ribbonSpec_.centres()) lowest = std::min(lowest, (pose * c).z());
   pose.translation() =
-      Eigen::Vector3d(0, 0, -lowest + spec_.ribbon.sphere_radius + spec_.impact.start_gap);
+      Eigen::Vector3d(0, 0, -lowest + ribbonSpec_.sphere_radius + spec_.impact.start_gap);
   const std::uint64_t seed = spec_.ribbonSeed(current_);
-  ribbon_ = std::make_unique<BondedRibbon>(*world_, spec_.ribbon, spec_.bond, pose, seed,
+  ribbon_ = std::make_unique<BondedRibbon>(*world_, ribbonSpec_, bondSpec_, pose, seed,
                                            Eigen::Vector3d(0, 0, -spec_.impact.speed));
   rec_ = DropRecord();
   rec_.ribbon = current_;
   rec_.seed = seed;
-  rec_.mass = spec_.ribbon.mass();
+  rec_.mass = ribbonSpec_.mass();
   rec_.bonds_total = ribbon_->bonds().size();
   ribbonTime_ = 0;
   impacted_ = false;
@@ -213,8 +210,8 @@ void DropTestScene::startRibbon() {
 
 double DropTestScene::kineticEnergy() const {
   if (!ribbon_) return 0;
-  const double m = spec_.ribbon.sphereMass();
-  const double r = spec_.ribbon.sphere_radius;
+  const double m = ribbonSpec_.sphereMass();
+  const double r = ribbonSpec_.sphere_radius;
   const double I = 0.4 * m * r * r;  // solid sphere
   double ke = 0;
   for (int i = 0; i < ribbon_->sphereCount(); ++i) {
@@ -232,11 +229,11 @@ double DropTestScene::centreHeight() const {
 }
 
 double DropTestScene::mechanicalEnergy() const {
-  return kineticEnergy() + spec_.ribbon.mass() * kGravity * centreHeight();
+  return kineticEnergy() + ribbonSpec_.mass() * kGravity * centreHeight();
 }
 
 double DropTestScene::rehitSpeed() const {
-  const double r = spec_.ribbon.sphere_radius;
+  const double r = ribbonSpec_.sphere_radius;
   double v2 = 0;
   for (int i = 0; i < ribbon_->sphereCount(); ++i) {
     const BodyState s = bodyState(ribbon_->sphere(i));
@@ -298,7 +295,7 @@ void DropTestScene::checkEnd() {
 void DropTestScene::checkHealth() {
   // A sphere centre below the base's top face by more than a radius went through the floor;
   // one beyond the floor's edge or more than 1 m up was thrown off by an unstable step.
-  const double r = spec_.ribbon.sphere_radius;
+  const double r = ribbonSpec_.sphere_radius;
   const double w = spec_.base.half_width;
   const Eigen::AlignedBox3d region(Eigen::Vector3d(-w, -w, -r), Eigen::Vector3d(w, w, 1.0));
   const auto fault = findUnhealthyBody(*world_, region);
@@ -415,18 +412,18 @@ DropTestResult runDropTest(const DropTestSpec& spec, const DropRunOptions& optio
   r.bond_time_step = spec.timeStep();
   r.records = scene.records();
   r.stats = dropStats(r.records);
-  r.spheres = spec.ribbon.sphereCount();
+  r.spheres = spec.resolvedRibbon().sphereCount();
   return r;
 }
 
 double bondWaveStressPerSpeed(const DropTestSpec& spec) {
-  const BondSection b =
-      bondSection(spec.bond, spec.ribbon.sphere_radius, 2 * spec.ribbon.sphere_radius);
-  return std::sqrt(b.k_normal * spec.ribbon.sphereMass()) / b.area;
+  const BondSection b = bondSection(spec.resolvedBond(), spec.resolvedRibbon().sphere_radius,
+                                    2 * spec.resolvedRibbon().sphere_radius);
+  return std::sqrt(b.k_normal * spec.resolvedRibbon().sphereMass()) / b.area;
 }
 
 double waveCriticalSpeed(const DropTestSpec& spec, double restitution) {
-  return spec.bond.tensile_strength / ((1 + restitution) * bondWaveStressPerSpeed(spec));
+  return spec.resolvedBond().tensile_strength / ((1 + restitution) * bondWaveStressPerSpeed(spec));
 }
 
 std::string dropFragmentsCsv(const std::vector<DropRecord>& records) {
@@ -481,9 +478,13 @@ nlohmann::json dropTestSummaryJson(const DropTestSpec& spec, const DropTestResul
   j["ribbons_settled"] = static_cast<int>(std::count_if(
       r.records.begin(), r.records.end(), [](const DropRecord& d) { return d.settled; }));
   j["spheres_per_ribbon"] = r.spheres;
-  j["spheres_long"] = spec.ribbon.spheresLong();
-  j["spheres_wide"] = spec.ribbon.spheresWide();
-  j["ribbon_mass_kg"] = spec.ribbon.mass();
+  j["spheres_long"] = spec.resolvedRibbon().spheresLong();
+  j["spheres_wide"] = spec.resolvedRibbon().spheresWide();
+  j["ribbon_mass_kg"] = spec.resolvedRibbon().mass();
+  j["sphere_radius_m"] = spec.resolvedRibbon().sphere_radius;
+  j["ribbon_density_kg_m3"] = spec.resolvedRibbon().density;
+  j["bond_youngs_modulus_Pa"] = spec.resolvedBond().youngs_modulus;
+  j["bond_tensile_strength_Pa"] = spec.resolvedBond().tensile_strength;
   j["bond_time_step_s"] = r.bond_time_step;
   j["bond_strength_cov"] = spec.bond.strength_cov;
   const DropStats& s = r.stats;

@@ -23,6 +23,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "common/formula_bond.hpp"
 #include "common/ribbon_fragments.hpp"
 #include "engine/bond.hpp"
 #include "engine/bonded_ribbon.hpp"
@@ -69,13 +70,15 @@ struct DropBaseSpec {
 struct DropTestSpec {
   DropTestSpec();
 
-  Formula formula = Formula::A;  // sets ribbon size, density and the paper's calibrated bond
+  Formula formula = Formula::A;  // the ribbon and bond the fields below leave unset
                                  // (A: r 0.9 mm, 50 x 20 mm, 4000 kg/m^3, E 60 MPa, 2.9 MPa;
                                  //  B: r 0.45 mm, 50 x 26 mm, 7000 kg/m^3, E 300 MPa, 4.5 MPa).
                                  // The paper gives no size for its dropped ribbons; the bend
                                  // test's cut size is the one it states.
-  RibbonSpec ribbon;
-  BondSpec bond;  // strength_cov defaults to 0.2 here, see the constructor
+  RibbonOverrides ribbon;        // each unset field: the formula's (formulaRibbon)
+  BondSpec bond;  // strength_cov defaults to 0.2 here, see the constructor; its modulus and
+                  // strengths are not read: bond_overrides
+  BondOverrides bond_overrides;  // unset: the formula's calibrated bond
   DropImpactSpec impact;
   DropBaseSpec base;
   InteractionSpec contact;        // Table 3; the base is steel (the ribbon-steel pair)
@@ -118,7 +121,9 @@ struct DropTestSpec {
   ImpactZone resolvedZone() const;
   const char* zoneName() const;  // "top" or "bottom"
   std::uint64_t ribbonSeed(int k) const;
-  void applyFormulaDefaults();
+  static RibbonSpec formulaRibbon(Formula which);
+  RibbonSpec resolvedRibbon() const { return ribbon.over(formulaRibbon(formula)); }
+  BondSpec resolvedBond() const { return resolveFormulaBond(bond, bond_overrides, formula); }
   void registerParams(ParamSet& params);
   // The ribbon's orientation at creation: world from the ribbon frame of ribbon.hpp (width
   // along y, long axis at angle_deg to the horizontal in the x-z plane, rising towards +x).
@@ -162,6 +167,7 @@ class DropTestScene : public SceneState {
   double dt() const { return dt_; }
 
   const DropTestSpec& spec() const { return spec_; }
+  const RibbonSpec& ribbonSpec() const { return ribbonSpec_; }
   int currentIndex() const { return current_; }                 // the ribbon now falling
   const BondedRibbon* ribbon() const { return ribbon_.get(); }  // null once done
   const std::vector<DropRecord>& records() const { return records_; }
@@ -183,6 +189,8 @@ class DropTestScene : public SceneState {
   void finishRibbon(bool settled);
 
   DropTestSpec spec_;
+  RibbonSpec ribbonSpec_;  // resolved
+  BondSpec bondSpec_;      // resolved
   double dt_ = 0;
   std::unique_ptr<btBoxShape> baseShape_;
   std::unique_ptr<PhysicsWorld> world_;

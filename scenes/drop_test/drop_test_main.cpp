@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
     outputs.registerParams(p);
   };
   cmd.outputs = {"fragments.csv", "impact_fragments.csv", "ribbons.csv", "frames", "vtk"};
-  cmd.sphereCount = [&spec] { return static_cast<double>(spec.ribbon.sphereCount()); };
+  cmd.sphereCount = [&spec] { return static_cast<double>(spec.resolvedRibbon().sphereCount()); };
   cmd.validate = [&] {
     rm::DropTestScene check(spec);
     outputs.validate(spec.contactTimeStep());

@@ -55,24 +55,21 @@ double wallSeconds() {
 
 }  // namespace
 
-void ShearCellSpec::applyFormulaDefaults() {
-  const FormulaProperties& f = formulaProperties(formula);
-  sphere_radius = f.bonded_sphere_radius;
-  density = f.density;
-  bond.youngs_modulus = f.bond_youngs_modulus;
-  bond.tensile_strength = bond.shear_strength = bond.compressive_strength = f.bond_strength;
-}
-
 void ShearCellSpec::registerParams(ParamSet& p) {
-  p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
-           "ribbon formula; sets sphere size and density and the paper's calibrated bond "
-           "(A: r 0.9 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, E 300 MPa, 4.5 MPa)");
-  p.then([this] { applyFormulaDefaults(); });
-  p.real("ribbon.sphere_radius", &sphere_radius, "m", "radius of the fragments' spheres", 1e-5,
-         0.01);
-  p.real("ribbon.density", &density, "kg/m^3", "true ribbon density (masses reported)", 100.0,
+  p.choice(
+      "ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
+      "ribbon formula; the sphere size, density and the paper's calibrated bond follow it unless "
+      "set "
+      "(A: r 0.9 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, E 300 MPa, 4.5 MPa)");
+  double keys[2] = {0, 0};  // the keys' units, help and ranges; derive() rebinds each one
+  p.real("ribbon.sphere_radius", &keys[0], "m", "radius of the fragments' spheres", 1e-5, 0.01);
+  p.real("ribbon.density", &keys[1], "kg/m^3", "true ribbon density (masses reported)", 100.0,
          30000.0);
-  bond.registerParams(p, "bond");
+  p.derive(
+      "ribbon.sphere_radius", &sphere_radius, [this] { return sphereRadius(); }, "ribbon.formula");
+  p.derive(
+      "ribbon.density", &density, [this] { return trueDensity(); }, "ribbon.formula");
+  registerFormulaBond(p, bond, bond_overrides, [this] { return formula; });
   p.real("cell.inner_radius", &cell.inner_radius, "m", "inner radius of the annulus", 1e-3, 1.0);
   p.real("cell.outer_radius", &cell.outer_radius, "m", "outer radius of the annulus", 2e-3, 1.0);
   p.real("cell.wall_height", &cell.wall_height, "m", "height of the cell's walls above the floor",
@@ -127,11 +124,12 @@ void ShearCellSpec::registerParams(ParamSet& p) {
 }
 
 double ShearCellSpec::sphereMass() const {
-  return density * 4.0 / 3.0 * std::numbers::pi * sphere_radius * sphere_radius * sphere_radius;
+  const double r = sphereRadius();
+  return trueDensity() * 4.0 / 3.0 * std::numbers::pi * r * r * r;
 }
 
 double ShearCellSpec::autoTimeStep() const {
-  const BondSection s = bondSection(bond, sphere_radius, 2 * sphere_radius);
+  const BondSection s = bondSection(resolvedBond(), sphereRadius(), 2 * sphereRadius());
   return time_step_factor * std::sqrt(mass_scale * sphereMass() / s.k_normal);
 }
 
@@ -190,7 +188,7 @@ std::vector<FeedPiece> ShearCellSpec::feedPieces(double* setAsideMass, int* setA
   std::vector<FeedPiece> out;
   double aside = 0;
   int asideCount = 0;
-  const double d = 2 * sphere_radius;
+  const double d = 2 * sphereRadius();
   // Radial room: the annulus less a sphere-sized margin, so a piece never starts on a wall.
   const double room = cell.outer_radius - cell.inner_radius - 2 * cell.lid_clearance;
   auto fits = [&](int along, int across) {
@@ -251,7 +249,7 @@ static void readFeedCsv(const std::string& path, double d,
 
 double ShearCellSpec::feedSectorAngle() const {
   double arc = 0;
-  for (const FeedPiece& p : feedPieces()) arc += p.along * 2 * sphere_radius + feed.gap;
+  for (const FeedPiece& p : feedPieces()) arc += p.along * 2 * sphereRadius() + feed.gap;
   return arc / cell.medianRadius();
 }
 
@@ -295,7 +293,7 @@ ShearCellScene::ShearCellScene(const ShearCellSpec& spec) : spec_(spec) {
                                           btVector3(0, 0, -9.81 / spec.mass_scale));
 
   // The pieces, laid flat along the median circle from angle 0, a gap between neighbours.
-  const double r = spec.sphere_radius;
+  const double r = spec.sphereRadius();
   const double rm = spec.cell.medianRadius();
   const double zc = spec.cell.ridges.height + r + 20e-6;  // 20 um above the base's ridges
   double arc = 0;
@@ -303,7 +301,7 @@ ShearCellScene::ShearCellScene(const ShearCellSpec& spec) : spec_(spec) {
   for (std::size_t k = 0; k < feed.size(); ++k) {
     RibbonSpec rs;
     rs.sphere_radius = r;
-    rs.density = spec.density * spec.mass_scale;
+    rs.density = spec.trueDensity() * spec.mass_scale;
     rs.length = feed[k].along * 2 * r;
     rs.width = feed[k].across * 2 * r;
     const double phi = (arc + 0.5 * rs.length) / rm;
@@ -314,8 +312,8 @@ ShearCellScene::ShearCellScene(const ShearCellSpec& spec) : spec_(spec) {
     pose.linear().col(1) = ez;            // ribbon y (thickness): up
     pose.linear().col(2) = er.cross(ez);  // ribbon z (length): along the circle
     pose.translation() = Eigen::Vector3d(rm * er.x(), rm * er.y(), zc);
-    pieces_.push_back(
-        std::make_unique<BondedRibbon>(*world_, rs, spec.bond, pose, spec.seed * 1000003ull + k));
+    pieces_.push_back(std::make_unique<BondedRibbon>(*world_, rs, spec.resolvedBond(), pose,
+                                                     spec.seed * 1000003ull + k));
     retired_.emplace_back(pieces_.back()->sphereCount(), false);
     spheres += pieces_.back()->sphereCount();
   }
@@ -369,7 +367,7 @@ std::vector<CellFragment> ShearCellScene::liveFragments(int event) {
 
 double ShearCellScene::kineticEnergy() const {
   const double m = spec_.mass_scale * sphereMassTrue_;
-  const double I = 0.4 * m * spec_.sphere_radius * spec_.sphere_radius;
+  const double I = 0.4 * m * spec_.sphereRadius() * spec_.sphereRadius();
   double e = 0;
   for (int k = 0; k < pieceCount(); ++k) {
     for (int i = 0; i < pieces_[k]->sphereCount(); ++i) {
@@ -570,9 +568,9 @@ ShearCellResult runShearCell(const ShearCellSpec& spec, const ShearCellRunOption
   r.strain = spec.strainPerEvent();
   // Inertial number of the sheared layer: shear rate (speed / layer thickness 2r) x d x
   // sqrt(scaled density / normal stress); well under 1e-2 is quasi-static for a dense flow.
-  const double d = 2 * spec.sphere_radius;
+  const double d = 2 * spec.sphereRadius();
   r.inertial_number =
-      spec.load.speed / d * d * std::sqrt(spec.density * spec.mass_scale / r.target_stress);
+      spec.load.speed / d * d * std::sqrt(spec.trueDensity() * spec.mass_scale / r.target_stress);
   r.lid_mass = scene.lidMass();
   return r;
 }

@@ -19,11 +19,13 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "common/formula_bond.hpp"
 #include "common/ribbon_fragments.hpp"
 #include "engine/annular_cell.hpp"
 #include "engine/bond.hpp"
@@ -90,10 +92,14 @@ struct FeedPiece {
 };
 
 struct ShearCellSpec {
-  Formula formula = Formula::A;   // sets sphere size, density and the paper's calibrated bond
-  double sphere_radius = 0.9e-3;  // m (A 0.9, B 0.45 mm)
-  double density = 4000.0;        // kg/m^3, true density (Table 2); masses reported are true
-  BondSpec bond;
+  Formula formula = Formula::A;         // the sphere size, density and bond the fields below leave
+                                        // unset (A: r 0.9 mm, 4000 kg/m^3, E 60 MPa, 2.9 MPa; B: r
+                                        // 0.45 mm, 7000 kg/m^3, E 300 MPa, 4.5 MPa)
+  std::optional<double> sphere_radius;  // m; unset: the formula's (A 0.9, B 0.45 mm)
+  std::optional<double> density;        // kg/m^3, true density (Table 2; unset: the formula's);
+                                        // masses reported are true
+  BondSpec bond;                        // its modulus and strengths are not read: bond_overrides
+  BondOverrides bond_overrides;         // unset: the formula's calibrated bond
   AnnularCellGeometry cell;
   ShearCellGeometry strain_geometry;  // Eq. 4: h and f (its median diameter follows `cell`)
   ShearFeedSpec feed;
@@ -110,7 +116,11 @@ struct ShearCellSpec {
                                   // bend test (3x under the bonds' measured stability limit)
   std::uint64_t seed = 1;         // bond strength draws
 
-  void applyFormulaDefaults();
+  double sphereRadius() const {
+    return sphere_radius.value_or(formulaProperties(formula).bonded_sphere_radius);
+  }
+  double trueDensity() const { return density.value_or(formulaProperties(formula).density); }
+  BondSpec resolvedBond() const { return resolveFormulaBond(bond, bond_overrides, formula); }
   void registerParams(ParamSet& params);
 
   double sphereMass() const;  // kg, true
