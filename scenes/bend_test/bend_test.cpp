@@ -42,8 +42,7 @@ double BendTestSpec::firstBendingPeriod() const {
 }
 
 RibbonSpec BendTestSpec::formulaRibbon(Formula which) {
-  const FormulaProperties& f = formulaProperties(which);
-  return RibbonSpec{f.bonded_sphere_radius, f.bend_length, f.bend_width, f.density};
+  return formulaBondedRibbon(which);
 }
 
 RibbonSpec BendTestSpec::resolvedRibbon() const {

@@ -20,8 +20,7 @@
 namespace rm {
 
 RibbonSpec BondedMillSpec::formulaRibbon(Formula which) {
-  const FormulaProperties& f = formulaProperties(which);
-  return RibbonSpec{f.bonded_sphere_radius, f.bend_length, f.bend_width, f.density};
+  return formulaBondedRibbon(which);
 }
 
 double BondedMillSpec::autoTimeStep() const {

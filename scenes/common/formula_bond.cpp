@@ -6,6 +6,11 @@
 
 namespace rm {
 
+RibbonSpec formulaBondedRibbon(Formula which) {
+  const FormulaProperties& f = formulaProperties(which);
+  return RibbonSpec{f.bonded_sphere_radius, f.bend_length, f.bend_width, f.density};
+}
+
 BondSpec resolveFormulaBond(const BondSpec& bond, const BondOverrides& o, Formula formula) {
   const FormulaProperties& f = formulaProperties(formula);
   const BondSpec unset;

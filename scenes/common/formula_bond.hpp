@@ -11,6 +11,7 @@
 
 #include "engine/bond.hpp"
 #include "engine/formula.hpp"
+#include "engine/ribbon.hpp"
 
 namespace rm {
 
@@ -24,6 +25,10 @@ struct BondOverrides {
   std::optional<double> shear_strength;        // Pa
   std::optional<double> compressive_strength;  // Pa
 };
+
+// The formula's bonded ribbon as the paper cuts it for the bend test (2.2), which the bonded
+// mill and the drop test also use: sphere radius, 50 mm length, width and density.
+RibbonSpec formulaBondedRibbon(Formula f);
 
 // `bond` with the formula's modulus and strengths, replaced by those set in `overrides`.
 // Throws std::logic_error if `bond` itself carries a modulus or strength other than

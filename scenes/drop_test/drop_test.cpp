@@ -83,8 +83,7 @@ std::uint64_t DropTestSpec::ribbonSeed(int k) const {
 }
 
 RibbonSpec DropTestSpec::formulaRibbon(Formula which) {
-  const FormulaProperties& f = formulaProperties(which);
-  return RibbonSpec{f.bonded_sphere_radius, f.bend_length, f.bend_width, f.density};
+  return formulaBondedRibbon(which);
 }
 
 void DropTestSpec::registerParams(ParamSet& p) {
