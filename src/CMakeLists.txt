@@ -4,6 +4,8 @@
 #   engine/    everything behind the Bullet boundary: the world, materials, bodies, contacts,
 #              bonds, the mill's geometry and the feeder
 #   pipeline/  the paper's prediction pipeline (sieving, shear sequences, residence time)
+#   chain/     the prediction simulated end to end: scene runs as child processes, then the
+#              pipeline on their outputs (no Bullet: it runs the scene executables)
 # Scenes (scenes/<scene>/) build on these; the renderer (render/) observes the scenes.
 add_library(ribbonmill STATIC
   core/config.cpp
@@ -11,6 +13,7 @@ add_library(ribbonmill STATIC
   core/paper_reference.cpp
   core/stats.cpp
   run/campaign.cpp
+  run/child_process.cpp
   run/run_io.cpp
   run/run_record.cpp
   run/scene_cli.cpp
@@ -42,6 +45,8 @@ add_library(ribbonmill STATIC
   pipeline/shearable.cpp
   pipeline/sieve.cpp
   pipeline/stage_data.cpp
+  chain/simulated_chain.cpp
+  chain/stage_runner.cpp
 )
 target_include_directories(ribbonmill PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribbonmill PUBLIC Bullet::Bullet Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -12,6 +12,8 @@ target_link_libraries(predict PRIVATE ribbonmill CLI11::CLI11)
 # overrides it for an installed binary.
 target_compile_definitions(predict PRIVATE RIBBONMILL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 ribbonmill_warnings(predict)
+# predict --simulate runs the scene executables next to it.
+add_dependencies(predict clumped_mill drop_test bonded_mill shear_cell)
 
 add_executable(fit_fines fit_fines_main.cpp)
 target_link_libraries(fit_fines PRIVATE ribbonmill CLI11::CLI11)

@@ -8,11 +8,8 @@
 // The plan (DIR/campaign.json, DIR/jobs.txt with one command per run, DIR/slurm_array.sh) is
 // always written first; --plan stops there, so the runs can go to GNU parallel or Slurm, and
 // --collect builds the tables from whatever run folders have finished.
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
-#include <fcntl.h>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -26,53 +23,13 @@
 #include <nlohmann/json.hpp>
 
 #include "run/campaign.hpp"
+#include "run/child_process.hpp"
 #include "run/exit_codes.hpp"
 #include "run/run_io.hpp"
-
-extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
-
-fs::path selfDir() {
-  return fs::read_symlink("/proc/self/exe").parent_path();
-}
-
-// Starts args[0] with stdout and stderr into logPath, in a process group of its own: a
-// terminal's Ctrl-C reaches only the campaign, which forwards it once to each run.
-pid_t spawn(const std::vector<std::string>& args, const std::string& logPath) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, logPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
-  posix_spawnattr_setpgroup(&attr, 0);
-  std::vector<char*> argv;
-  for (const auto& s : args) argv.push_back(const_cast<char*>(s.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  const int rc = posix_spawn(&pid, args[0].c_str(), &fa, &attr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  posix_spawnattr_destroy(&attr);
-  return rc == 0 ? pid : -1;
-}
-
-int runCapture(const std::vector<std::string>& args, std::string& output) {
-  const auto tmp =
-      fs::temp_directory_path() / ("rm_campaign_check_" + std::to_string(::getpid()) + ".txt");
-  const pid_t pid = spawn(args, tmp.string());
-  if (pid < 0) return -1;
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  std::ifstream in(tmp);
-  output.assign(std::istreambuf_iterator<char>(in), {});
-  fs::remove(tmp);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 std::string readText(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -179,7 +136,7 @@ int main(int argc, char** argv) {
   }
 
   std::vector<rm::CampaignRun> runs;
-  const fs::path exe = selfDir() / plan.scene;
+  const fs::path exe = rm::executableDir() / plan.scene;
   int shared = 0;
   try {
     if (out.empty()) throw std::invalid_argument("--out DIR is required (or --collect DIR)");
@@ -206,7 +163,7 @@ int main(int argc, char** argv) {
       for (const auto& a : rm::sceneArguments(r)) args.push_back(a);
       args.push_back("--print-config");
       std::string output;
-      if (runCapture(args, output) != 0) {
+      if (rm::runCapture(args, output) != 0) {
         throw std::invalid_argument("run " + r.name + ": " + output);
       }
       r.config_hash = rm::textHash(output);
@@ -268,7 +225,7 @@ int main(int argc, char** argv) {
       std::vector<std::string> args = {exe.string()};
       for (const auto& a : rm::sceneArguments(r)) args.push_back(a);
       args.insert(args.end(), {"--out", r.out.string(), "--force", "--quiet"});
-      const pid_t pid = spawn(args, (r.out / "log.txt").string());
+      const pid_t pid = rm::spawnChild(args, (r.out / "log.txt").string());
       if (pid < 0) {
         ++failedToStart;
         std::cerr << "campaign: cannot start " << exe.string() << " for " << r.name << "\n";

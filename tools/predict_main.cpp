@@ -1,13 +1,16 @@
 // predict: the prediction pipeline (paper Fig. 3): stage data -> residence time and product PSD.
 //   predict --from-paper --out DIR
 //   predict --conditions C.csv --passing P.csv --shearable S.csv [--sieve SIEVE.csv] --out DIR
-// Stage options given with --from-paper replace the paper's file for that stage.
+//   predict --simulate [--formula A] [--speed-rpm 50] [--ribbon-length 0.05] --out DIR
+// Stage options given with --from-paper replace the paper's file for that stage. --simulate
+// makes every stage's file with the scenes (chain/simulated_chain.hpp).
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 
 #include <CLI/CLI.hpp>
 
+#include "chain/simulated_chain.hpp"
 #include "core/csv_table.hpp"
 #include "pipeline/pipeline.hpp"
 #include "run/exit_codes.hpp"
@@ -16,6 +19,214 @@
 #ifndef RIBBONMILL_DATA_DIR
 #define RIBBONMILL_DATA_DIR "data"
 #endif
+
+namespace {
+
+// The pipeline's results on stdout, stage by stage.
+void printPrediction(const rm::Prediction& p, const std::string& out) {
+  if (p.impact) {
+    std::printf("  impact: top %.1f %% at %.2f m/s, bottom %.1f %% at %.2f m/s (%s)\n",
+                100 * p.impact->top_fraction, p.impact->top_speed,
+                100 * (1 - p.impact->top_fraction), p.impact->bottom_speed,
+                p.impact->source.c_str());
+  }
+  for (const auto& [f, s] : p.shearable) {
+    std::printf("  formula %s: %.1f %% of the impact product shearable (%s)\n", f.c_str(),
+                100 * s.fraction, s.source.c_str());
+  }
+  for (const auto& r : p.residence) {
+    const auto& c = r.curve;
+    std::printf("  %-14s t_interval %.3f s, t_shear %.3f s (%s): ", c.condition.c_str(),
+                c.t_interval, r.t_shear, r.shear_conditions.c_str());
+    if (c.events_to_all_passed) {
+      std::printf(
+          "all sheared mass out after %d events, t_res %.2f s (%.0f %% of impact product)\n",
+          c.events_to_all_passed, c.events_to_all_passed * c.t_cycle, 100 * c.shearable_fraction);
+    } else {
+      std::printf("%.0f %% exited after %zu events\n", 100 * c.points.back().fraction_exited,
+                  c.points.size());
+    }
+  }
+  for (const auto& d : p.psd) {
+    std::printf("  PSD %-14s above 1 mm %.1f %%, below 250 um %.1f %% (%s)\n", d.condition.c_str(),
+                100 * rm::fractionRetainedAbove(d.analysis, 1e-3),
+                100 * rm::fractionPassing(d.analysis, 250e-6), d.source.c_str());
+  }
+  for (const auto& n : p.notes) std::printf("  note: %s\n", n.c_str());
+  std::printf("  outputs in %s (plot: /usr/bin/python3 render/plot_predict.py %s)\n", out.c_str(),
+              out.c_str());
+}
+
+// One line per stage of the simulated chain: where its numbers came from and what they are.
+void printChainStage(const rm::ChainStage& st, const rm::StageOutcome& o) {
+  const nlohmann::json& s = o.summary;
+  std::string result;
+  char buf[400] = "";
+  if (o.status == "reused" || o.status == "simulated") {
+    if (st.scene == "clumped_mill") {
+      const auto speed = [&s](const char* k) {
+        return s.contains(k) && s[k].is_number() ? s[k].get<double>() : NAN;
+      };
+      std::snprintf(buf, sizeof buf, "%d ribbons hit: top %.0f %% at %.2f m/s, bottom at %.2f m/s",
+                    s.value("n_hit", 0), 100 * s.value("top_fraction", 0.0),
+                    speed("mean_top_speed_m_s"), speed("mean_bottom_speed_m_s"));
+    } else if (st.scene == "drop_test") {
+      const auto& t = s.at("stats");
+      std::snprintf(buf, sizeof buf,
+                    "%d ribbons at %.2f m/s: %.1f fragments per ribbon, %.0f %% of the mass "
+                    "shearable (<= 20 mm)",
+                    s.value("ribbons_done", 0), t.value("speed_m_s", 0.0),
+                    t.value("fragments_per_ribbon_mean", 0.0),
+                    100 * t.value("shearable_mass_fraction", 0.0));
+    } else if (st.scene == "bonded_mill") {
+      std::snprintf(buf, sizeof buf,
+                    "%d events: max stress %.1f kPa, average %.1f kPa, t_shear %.4f s, strain "
+                    "%.2f (theta %.1f deg); %d of %d bonds broken",
+                    s.value("events", 0), s.value("max_stress_kPa", 0.0),
+                    s.value("average_stress_kPa", 0.0), s.value("t_shear_s", 0.0),
+                    s.value("strain", 0.0), s.value("theta_deg", 0.0), s.value("bonds_broken", 0),
+                    s.value("bonds", 0));
+    } else if (st.scene == "shear_cell") {
+      const auto all = s.find("events_to_pass_all");
+      std::snprintf(
+          buf, sizeof buf, "%d pieces at %.1f kPa, %.1f deg per event: event 1 passes %.0f %%, %s",
+          s.value("pieces", 0), 1e-3 * s.value("target_normal_stress_Pa", 0.0),
+          s.value("rotation_per_event_deg", 0.0), s.value("first_event_passing_pct", 0.0),
+          all != s.end() && all->is_number()
+              ? ("all passed after " + std::to_string(all->get<int>()) + " events").c_str()
+              : "not all passed");
+    }
+    result = buf;
+  } else {
+    result = o.message;
+  }
+  const std::string source = o.status == "simulated" ? "SIMULATED now"
+                             : o.status == "reused"  ? "SIMULATED (reused)"
+                                                     : o.status;
+  std::printf("  %-12s %-18s %6.0f s  %s\n", st.name.c_str(), source.c_str(), o.wall_s,
+              result.c_str());
+}
+
+// One row of chainVersusPaper: quantity, simulated, paper (with its source).
+void printComparisonRow(const nlohmann::json& row) {
+  const std::string unit = row["unit"];
+  auto show = [&unit](const nlohmann::json& v) -> std::string {
+    char buf[64];
+    if (v.is_null()) return "-";
+    if (v.is_string()) return v.get<std::string>();
+    const double x = v.get<double>();
+    if (unit == "Pa") {
+      std::snprintf(buf, sizeof buf, "%.1f kPa", 1e-3 * x);
+    } else if (unit == "s") {
+      std::snprintf(buf, sizeof buf, "%.3g s", x);
+    } else if (v.is_number_integer()) {
+      std::snprintf(buf, sizeof buf, "%lld", v.get<long long>());
+    } else if (unit == "fraction") {
+      std::snprintf(buf, sizeof buf, "%.1f %%", 100 * x);
+    } else {
+      std::snprintf(buf, sizeof buf, "%.3g", x);
+    }
+    return buf;
+  };
+  std::printf("    %-52s %-15s %s [%s]\n", row["quantity"].get<std::string>().c_str(),
+              show(row["simulated"]).c_str(), show(row["paper"]).c_str(),
+              row["paper_source"].get<std::string>().c_str());
+}
+
+// predict --simulate: every stage from the scenes, then the pipeline.
+int runSimulate(const rm::ChainSpec& spec, const std::string& out, const std::string& dataDir,
+                bool force, bool rerun, int jobs, bool quiet) {
+  namespace fs = std::filesystem;
+  const std::vector<std::string> outputs = {
+      "residence_time.csv", "psd.csv", "summary.json", "residence_time.png", "psd.png",
+      "chain_stages.csv",   "stages"};
+  try {
+    spec.validate();
+    // A folder holding an earlier chain is reused stage by stage; any other non-empty folder
+    // follows the usual rule (refused, or cleared with --force).
+    const bool earlierChain = fs::exists(fs::path(out) / "chain_stages.csv");
+    if (force || !earlierChain) rm::claimOutputDir(out, outputs, force);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "predict: error: " << e.what() << "\n";
+    return rm::exit_code::kBadInput;
+  }
+  rm::installInterruptHandler(false);
+  rm::StageRunOptions options;
+  options.jobs = jobs;
+  options.rerun = rerun;
+  options.progress = true;
+  rm::ChainResult r;
+  try {
+    r = rm::runSimulatedChain(spec, out, options);
+  } catch (const rm::DataError& e) {
+    std::cerr << "predict: error: the simulated stages do not make a prediction: " << e.what()
+              << "\n";
+    return rm::exit_code::kFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "predict: error: " << e.what() << "\n";
+    return rm::exit_code::kFailure;
+  }
+  nlohmann::json comparison = nlohmann::json::array();
+  if (r.complete) {
+    nlohmann::json j = rm::predictionSummaryJson(r.prediction);
+    nlohmann::json stages = nlohmann::json::array();
+    for (std::size_t i = 0; i < r.stages.size(); ++i) {
+      const auto& o = r.outcomes[i];
+      stages.push_back({{"stage", r.stages[i].name},
+                        {"scene", r.stages[i].scene},
+                        {"status", o.status},
+                        {"wall_s", o.wall_s},
+                        {"what", r.stages[i].what},
+                        {"folder", o.dir.string()},
+                        {"run_id", o.summary.value("run_id", "")},
+                        {"cpu_s", o.summary.value("cpu_s", 0.0)}});
+    }
+    // The paper's prediction of the same condition, from its published stage data.
+    try {
+      const rm::Prediction paper =
+          rm::predict(rm::paperInputs(std::filesystem::path(dataDir) / "paper"));
+      comparison = rm::chainVersusPaper(r.prediction, paper, spec.conditionName(), spec.formula);
+    } catch (const std::exception& e) {
+      std::cerr << "predict: warning: no comparison with the paper: " << e.what() << "\n";
+    }
+    j["versus_paper"] = comparison;
+    j["simulated"] = {{"condition", spec.conditionName()},
+                      {"formula", spec.formula},
+                      {"stages", stages},
+                      {"wall_s", r.wall_s}};
+    try {
+      rm::writeFileAtomic(fs::path(out) / "summary.json", j.dump(2) + "\n");
+    } catch (const std::exception& e) {
+      std::cerr << "predict: error: " << e.what() << "\n";
+      return rm::exit_code::kFailure;
+    }
+  }
+  if (!quiet || !r.complete) {
+    std::printf(
+        "predict --simulate: %s, every stage from the scenes (stage folders in %s/stages)\n",
+        spec.conditionName().c_str(), out.c_str());
+    for (std::size_t i = 0; i < r.stages.size(); ++i) printChainStage(r.stages[i], r.outcomes[i]);
+  }
+  if (!r.complete) {
+    std::fprintf(stderr, "predict: %s: the chain did not finish; no prediction written (%s)\n",
+                 rm::interruptRequested() ? "interrupted" : "a stage failed",
+                 (fs::path(out) / "chain_stages.csv").c_str());
+    return rm::interruptRequested() ? rm::exit_code::kInterrupted : rm::exit_code::kIncomplete;
+  }
+  if (!quiet) {
+    printPrediction(r.prediction, out);
+    if (!comparison.empty()) {
+      std::printf("  against the paper (%s)%*s simulated       paper\n",
+                  spec.conditionName().c_str(),
+                  std::max(0, 36 - static_cast<int>(spec.conditionName().size())), "");
+      for (const auto& row : comparison) printComparisonRow(row);
+    }
+    std::printf("  whole chain: %s of wall time\n", rm::formatDuration(r.wall_s).c_str());
+  }
+  return rm::exit_code::kOk;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app(
@@ -51,12 +262,53 @@ int main(int argc, char** argv) {
                  "(no calibrated law ships with ribbonmill)");
   app.add_option("--annulus-width", given.annulus_width,
                  "m, shear-cell annulus width: longer fragments are set aside (default 0.02)");
+  // --simulate: the chain of scenes (chain/simulated_chain.hpp); its reduced defaults are
+  // ChainSpec's.
+  rm::ChainSpec chain;
+  bool simulate = false, rerun = false;
+  int jobs = 2;
+  auto* sim = app.add_flag("--simulate", simulate,
+                           "make every stage with the scenes: clumped mill, drop tests, bonded "
+                           "mill, shear cell, then this pipeline (reuses finished stages in OUT)");
+  auto simOpt = [&](CLI::Option* o) { o->needs(sim); };
+  simOpt(app.add_option("--formula", chain.formula, "--simulate: ribbon formula, A or B"));
+  simOpt(app.add_option("--speed-rpm", chain.speed_rpm, "--simulate: mill speed, rpm (50)"));
+  simOpt(app.add_option("--ribbon-length", chain.ribbon_length,
+                        "--simulate: ribbon length, m (0.05)"));
+  simOpt(app.add_option("--seed", chain.seed, "--simulate: seed of every stage (1)"));
+  simOpt(app.add_option("--clumped-ribbons", chain.clumped_ribbons,
+                        "--simulate: ribbons into the clumped mill (50)"));
+  simOpt(app.add_option("--drop-ribbons", chain.drop_ribbons,
+                        "--simulate: ribbons dropped per impact zone (10)"));
+  simOpt(app.add_option("--mill-ribbons", chain.mill_ribbons,
+                        "--simulate: bonded ribbons in the bonded mill (2; paper 8)"));
+  simOpt(app.add_option("--mill-duration", chain.mill_duration,
+                        "--simulate: bonded mill time after the last release, s (2)"));
+  simOpt(app.add_option("--cell-pieces", chain.cell_pieces,
+                        "--simulate: impact fragments laid in the shear cell (12)"));
+  simOpt(app.add_option("--cell-max-events", chain.cell_max_events,
+                        "--simulate: shearing events at most (10)"));
+  simOpt(app.add_option("--stage-set", chain.stage_sets,
+                        "--simulate: STAGE:key=value, an extra key of one stage (clumped_mill, "
+                        "drop_top, drop_bottom, bonded_mill, shear_cell); repeatable"));
+  simOpt(app.add_flag("--rerun", rerun, "--simulate: run every stage again, reuse none"));
+  simOpt(
+      app.add_option("--jobs", jobs, "--simulate: stages at a time (2)")->check(CLI::Range(1, 64)));
+  for (const char* o :
+       {"--from-paper", "--impact", "--impact-summary", "--conditions", "--passing",
+        "--shear-events", "--shearable", "--impact-fragments", "--product-fragments", "--sieve"}) {
+    sim->excludes(app.get_option(o));
+  }
   bool force = false;
   app.add_option("--out", out, "output folder (new or empty, unless --force)")->required();
   app.add_flag("--force", force,
                "reuse a non-empty output folder: first delete what predict writes there");
   app.add_flag("--quiet", quiet, "no summary on stdout");
   if (const int rc = rm::exit_code::parseCommandLine(app, argc, argv); rc >= 0) return rc;
+  if (simulate) {
+    chain.fines_model = given.fines_model;
+    return runSimulate(chain, out, dataDir, force, rerun, jobs, quiet);
+  }
 
   rm::PredictInputs in = given;
   if (fromPaper) {
@@ -108,36 +360,6 @@ int main(int argc, char** argv) {
   }
   if (quiet) return rm::exit_code::kOk;
   std::printf("predict: %s\n", fromPaper ? "paper's stage data (data/paper)" : "given stage data");
-  if (p.impact) {
-    std::printf("  impact: top %.1f %% at %.2f m/s, bottom %.1f %% at %.2f m/s (%s)\n",
-                100 * p.impact->top_fraction, p.impact->top_speed,
-                100 * (1 - p.impact->top_fraction), p.impact->bottom_speed,
-                p.impact->source.c_str());
-  }
-  for (const auto& [f, s] : p.shearable) {
-    std::printf("  formula %s: %.1f %% of the impact product shearable (%s)\n", f.c_str(),
-                100 * s.fraction, s.source.c_str());
-  }
-  for (const auto& r : p.residence) {
-    const auto& c = r.curve;
-    std::printf("  %-14s t_interval %.3f s, t_shear %.3f s (%s): ", c.condition.c_str(),
-                c.t_interval, r.t_shear, r.shear_conditions.c_str());
-    if (c.events_to_all_passed) {
-      std::printf(
-          "all sheared mass out after %d events, t_res %.2f s (%.0f %% of impact product)\n",
-          c.events_to_all_passed, c.events_to_all_passed * c.t_cycle, 100 * c.shearable_fraction);
-    } else {
-      std::printf("%.0f %% exited after %zu events\n", 100 * c.points.back().fraction_exited,
-                  c.points.size());
-    }
-  }
-  for (const auto& d : p.psd) {
-    std::printf("  PSD %-14s above 1 mm %.1f %%, below 250 um %.1f %% (%s)\n", d.condition.c_str(),
-                100 * rm::fractionRetainedAbove(d.analysis, 1e-3),
-                100 * rm::fractionPassing(d.analysis, 250e-6), d.source.c_str());
-  }
-  for (const auto& n : p.notes) std::printf("  note: %s\n", n.c_str());
-  std::printf("  outputs in %s (plot: /usr/bin/python3 render/plot_predict.py %s)\n", out.c_str(),
-              out.c_str());
+  printPrediction(p, out);
   return 0;
 }

@@ -114,7 +114,7 @@ std::vector<Fragment> applyAttrition(const std::vector<Fragment>& fragments, dou
     Fragment parent = f;
     parent.mass = f.mass - worn;
     if (parent.mass > 0) out.push_back(parent);
-    out.push_back({worn, fines_size, fines_size});
+    out.push_back({worn, fines_size, fines_size, true});
   }
   return out;
 }

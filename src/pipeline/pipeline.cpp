@@ -190,7 +190,7 @@ void psdStage(const PredictInputs& in, const std::map<std::string, ShearEvents>&
   std::map<std::string, ProductPsd> psd;
   if (!in.sieve.empty()) {
     for (auto& [name, a] : readSieveCsv(in.sieve, stack)) {
-      psd[name] = {name, "sieve:" + in.sieve, a};
+      psd[name] = {name, "sieve:" + in.sieve, a, sieve({}, stack)};
     }
   }
   std::vector<std::tuple<std::string, std::string, std::vector<Fragment>>> fragmentSources;
@@ -209,10 +209,15 @@ void psdStage(const PredictInputs& in, const std::map<std::string, ShearEvents>&
                         "' also has a product PSD from " + psd[name].source +
                         "; give one PSD source per condition");
       }
-      ProductPsd d{name, source, {}};
+      ProductPsd d{name, source, {}, {}};
       std::vector<Fragment> product = frags;
       if (p.fines) applyFines(in, p, name, product, d);
       d.analysis = sieve(product, stack);
+      std::vector<Fragment> model;
+      for (const Fragment& f : product) {
+        if (f.from_model) model.push_back(f);
+      }
+      d.model = sieve(model, stack);
       psd[name] = d;
     }
   }
@@ -301,17 +306,24 @@ std::string residenceTimeCsv(const Prediction& p) {
 std::string psdCsv(const Prediction& p) {
   std::string out =
       "condition,class,lower_m,upper_m,midpoint_m,mass_kg,count,mass_fraction,"
-      "fraction_passing_lower\n";
+      "fraction_passing_lower,origin,mass_fragments_kg,mass_fines_model_kg\n";
   for (const auto& d : p.psd) {
     const SieveStack stack(d.analysis.apertures);
     const auto frac = massFractions(d.analysis);
     const auto passing = cumulativePassing(d.analysis);
+    // Where each class's mass came from: fragments counted (a DEM run's or the lab's),
+    // mass a fines model wore off them, or a measured sieve analysis.
+    const std::string origin = d.source.rfind("sieve:", 0) == 0 ? "measured_sieve"
+                               : d.fines_events > 0             ? "fragments+fines_model"
+                                                                : "fragments";
     for (std::size_t c = 0; c < stack.classes(); ++c) {
       const double up = stack.upper(c), mid = stack.midpoint(c);
       out += d.condition + "," + stack.label(c) + "," + num(stack.lower(c)) + "," +
              (std::isfinite(up) ? num(up) : "") + "," + (std::isfinite(mid) ? num(mid) : "") + "," +
              num(d.analysis.retained[c]) + "," + std::to_string(d.analysis.count[c]) + "," +
-             num(frac[c]) + "," + num(c < stack.meshes() ? passing[c] : 0.0) + "\n";
+             num(frac[c]) + "," + num(c < stack.meshes() ? passing[c] : 0.0) + "," + origin + "," +
+             num(d.analysis.retained[c] - d.model.retained[c]) + "," + num(d.model.retained[c]) +
+             "\n";
     }
   }
   return out;
@@ -388,6 +400,7 @@ nlohmann::json predictionSummaryJson(const Prediction& p) {
   for (const auto& d : p.psd) {
     psd[d.condition] = {{"source", d.source},
                         {"total_kg", d.analysis.total()},
+                        {"fines_model_kg", d.model.total()},
                         {"fraction_above_3350um", fractionRetainedAbove(d.analysis, 3.35e-3)},
                         {"fraction_above_1mm", fractionRetainedAbove(d.analysis, 1e-3)},
                         {"fraction_below_250um", fractionPassing(d.analysis, 250e-6)}};

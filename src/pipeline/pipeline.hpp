@@ -68,6 +68,9 @@ struct ProductPsd {
   std::string condition;
   std::string source;  // "sieve:<file>" or "fragments:<file>"
   SieveAnalysis analysis;
+  // The part of `analysis` that the fines model made (all zero without one, or for measured
+  // sieve data); analysis - model is the DEM's (or the measured fragments') own mass.
+  SieveAnalysis model;
   // Fines model as applied (events = 0: not applied).
   int fines_events = 0;
   double fines_W = 0;       // attrited fraction per event

@@ -19,6 +19,9 @@ struct Fragment {
   double mass = 0;        // kg
   double sieve_size = 0;  // m, smallest square aperture it passes
   double longest = 0;     // m, longest dimension (0 if unknown)
+  // True for mass an attrition law wore off (fines_model.hpp), false for a DEM or measured
+  // fragment: the PSD reports the two apart, class by class.
+  bool from_model = false;
 };
 
 // Apertures in strictly descending order, then the pan. Class i < meshes() is "retained on

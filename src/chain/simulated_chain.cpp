@@ -1,0 +1,392 @@
+#include "chain/simulated_chain.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/csv_table.hpp"
+#include "core/random.hpp"
+#include "pipeline/stage_data.hpp"
+#include "run/run_io.hpp"
+
+namespace rm {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string readText(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  if (!in) throw std::runtime_error(p.string() + ": cannot read");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+// The shear cell's annulus is 20 mm wide: longer impact fragments are set aside (paper 3.5).
+constexpr double kCellAnnulus = 0.02;  // m
+// The Ajax cell's median radius (60 and 80 mm radii) and the base speed the chain turns it
+// at: the shear cell scene's default, slow enough to stay quasi-static (its README section).
+constexpr double kCellMedianRadius = 0.07;  // m
+constexpr double kCellBaseSpeed = 0.05;     // m/s at the median radius
+
+// Mean impact speed of a zone from the clumped mill's summary, or the paper's drop speed when
+// no ribbon hit there (the zone then has no weight in the split).
+double zoneSpeed(const nlohmann::json& clumped, const char* key, double paperSpeed) {
+  const auto it = clumped.find(key);
+  return it != clumped.end() && it->is_number() ? it->get<double>() : paperSpeed;
+}
+
+struct FeedRow {
+  std::string line;
+  double longest = 0;
+};
+
+// The rows of a drop test's fragments.csv (ribbon,fragment,spheres,mass_kg,...), by line.
+std::vector<FeedRow> dropFragments(const fs::path& csv, std::string* header) {
+  const CsvTable t = CsvTable::read(csv.string());
+  const std::size_t cL = t.column("longest_m");
+  std::istringstream in(readText(csv));
+  std::vector<std::string> lines;
+  for (std::string l; std::getline(in, l);) {
+    if (!l.empty() && l[0] != '#') lines.push_back(l);
+  }
+  if (lines.size() != t.rows() + 1) throw std::runtime_error(csv.string() + ": unexpected layout");
+  *header = lines[0];
+  std::vector<FeedRow> rows;
+  for (std::size_t r = 0; r < t.rows(); ++r) {
+    rows.push_back({lines[r + 1], t.real(r, cL, 0.0, 10.0)});
+  }
+  return rows;
+}
+
+// The shear cell's feed: `pieces` impact fragments that fit the annulus, drawn at random
+// without replacement, each from the top zone with the clumped mill's top fraction and from
+// the bottom zone otherwise (the paper "randomly selected" fragments for one layer).
+std::string drawCellFeed(const fs::path& top, const fs::path& bottom, double topFraction,
+                         int pieces, std::uint64_t seed, int* drawn) {
+  std::string header, headerBottom;
+  std::vector<FeedRow> pool[2];
+  for (const FeedRow& r : dropFragments(top, &header)) {
+    if (r.longest <= kCellAnnulus) pool[0].push_back(r);
+  }
+  for (const FeedRow& r : dropFragments(bottom, &headerBottom)) {
+    if (r.longest <= kCellAnnulus) pool[1].push_back(r);
+  }
+  Rng rng(seed ^ 0x5CE11FEEDull);
+  std::string out = header + "\n";
+  *drawn = 0;
+  while (*drawn < pieces && (!pool[0].empty() || !pool[1].empty())) {
+    int z = rng.uniform() < topFraction ? 0 : 1;
+    if (pool[z].empty()) z = 1 - z;
+    const std::size_t k = static_cast<std::size_t>(rng.uniform() * pool[z].size());
+    out += pool[z][k].line + "\n";
+    pool[z].erase(pool[z].begin() + static_cast<std::ptrdiff_t>(k));
+    ++*drawn;
+  }
+  return out;
+}
+
+// Both zones' impact_fragments.csv as one file (the same header).
+std::string joinImpactFragments(const fs::path& top, const fs::path& bottom) {
+  std::string out;
+  for (const fs::path& p : {top, bottom}) {
+    std::istringstream in(readText(p));
+    bool first = true;
+    for (std::string l; std::getline(in, l);) {
+      if (l.empty() || l[0] == '#') continue;
+      if (first && !out.empty()) {
+        first = false;
+        continue;  // the second file's header
+      }
+      first = false;
+      out += l + "\n";
+    }
+  }
+  return out;
+}
+
+nlohmann::json readSummary(const fs::path& dir) {
+  return nlohmann::json::parse(readText(dir / "summary.json"));
+}
+
+}  // namespace
+
+std::string ChainSpec::conditionName() const {
+  char name[64];
+  std::snprintf(name, sizeof name, "%s_%.0frpm_%.0fmm", formula.c_str(), speed_rpm,
+                1e3 * ribbon_length);
+  return name;
+}
+
+void ChainSpec::validate() const {
+  auto need = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument(what);
+  };
+  need(formula == "A" || formula == "B", "--formula " + formula + ": one of A, B");
+  need(speed_rpm >= 1 && speed_rpm <= 300, "--speed-rpm " + fmt(speed_rpm) + ": in [1, 300] rpm");
+  need(ribbon_length >= 0.005 && ribbon_length <= 1,
+       "--ribbon-length " + fmt(ribbon_length) + ": in [0.005, 1] m (in metres: 50 mm is 0.05)");
+  need(clumped_ribbons >= 1, "--clumped-ribbons: at least 1");
+  need(drop_ribbons >= 1, "--drop-ribbons: at least 1");
+  need(mill_ribbons >= 1, "--mill-ribbons: at least 1");
+  need(mill_duration > 0 && mill_duration <= 1000, "--mill-duration: in (0, 1000] s");
+  need(cell_pieces >= 1 && cell_pieces <= 1000, "--cell-pieces: in [1, 1000]");
+  need(cell_max_events >= 1 && cell_max_events <= 100, "--cell-max-events: in [1, 100]");
+  static const char* kStages[] = {"clumped_mill", "drop_top", "drop_bottom", "bonded_mill",
+                                  "shear_cell"};
+  for (const auto& s : stage_sets) {
+    const auto colon = s.find(':');
+    bool known = false;
+    for (const char* k : kStages) known = known || s.substr(0, colon) == k;
+    need(colon != std::string::npos && known && s.find('=', colon) != std::string::npos,
+         "--stage-set " + s +
+             ": STAGE:key=value with STAGE one of clumped_mill, drop_top, drop_bottom, "
+             "bonded_mill, shear_cell");
+  }
+}
+
+std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) {
+  const fs::path stages = dir / "stages";
+  const std::string F = spec.formula, L = fmt(spec.ribbon_length), rpm = fmt(spec.speed_rpm);
+  auto extra = [&spec](const std::string& stage, std::vector<std::string> sets) {
+    for (const auto& s : spec.stage_sets) {
+      if (s.rfind(stage + ":", 0) == 0) sets.push_back(s.substr(stage.size() + 1));
+    }
+    return sets;
+  };
+  std::vector<ChainStage> out;
+
+  ChainStage clumped;
+  clumped.name = "clumped_mill";
+  clumped.scene = "clumped_mill";
+  clumped.what = "first impacts of " + std::to_string(spec.clumped_ribbons) +
+                 " clumped ribbons: the top/bottom split and mean speeds";
+  clumped.seed = spec.seed;
+  clumped.sets = [=] {
+    return extra("clumped_mill",
+                 {"ribbon.formula=" + F, "ribbon.length=" + L, "mill.speed_rpm=" + rpm,
+                  "feeder.ribbon_count=" + std::to_string(spec.clumped_ribbons)});
+  };
+  out.push_back(clumped);
+
+  // The bonded mill needs nothing upstream; listed second, it runs beside the clumped mill
+  // and the drop tests on a second core.
+  ChainStage mill;
+  mill.name = "bonded_mill";
+  mill.scene = "bonded_mill";
+  mill.what = std::to_string(spec.mill_ribbons) + " bonded ribbons in the mill for " +
+              fmt(spec.mill_duration) + " s after the last release: stress, strain, t_shear";
+  mill.seed = spec.seed;
+  mill.sets = [=] {
+    return extra("bonded_mill",
+                 {"ribbon.formula=" + F, "ribbon.length=" + L, "mill.speed_rpm=" + rpm,
+                  "release.ribbon_count=" + std::to_string(spec.mill_ribbons),
+                  "run.duration=" + fmt(spec.mill_duration), "render.enabled=false"});
+  };
+  out.push_back(mill);
+
+  for (const char* zone : {"top", "bottom"}) {
+    ChainStage drop;
+    drop.name = std::string("drop_") + zone;
+    drop.scene = "drop_test";
+    const bool top = std::string(zone) == "top";
+    drop.what = std::to_string(spec.drop_ribbons) + " ribbons dropped at the clumped mill's mean " +
+                zone + " impact speed";
+    drop.after = {"clumped_mill"};
+    drop.seed = spec.seed;
+    drop.sets = [=] {
+      const auto s = readSummary(stages / "clumped_mill");
+      const double v = top ? zoneSpeed(s, "mean_top_speed_m_s", 2.75)
+                           : zoneSpeed(s, "mean_bottom_speed_m_s", 4.0);
+      return extra(std::string("drop_") + zone,
+                   {"ribbon.formula=" + F, "ribbon.length=" + L, "impact.speed=" + fmt(v),
+                    std::string("impact.zone=") + zone,
+                    "impact.ribbons=" + std::to_string(spec.drop_ribbons), "render.enabled=false"});
+    };
+    out.push_back(drop);
+  }
+
+  ChainStage cell;
+  cell.name = "shear_cell";
+  cell.scene = "shear_cell";
+  cell.what = "a layer of " + std::to_string(spec.cell_pieces) +
+              " impact fragments sheared at the bonded mill's max stress and strain, sieved at "
+              "3.35 mm between events";
+  cell.after = {"clumped_mill", "bonded_mill", "drop_top", "drop_bottom"};
+  cell.seed = spec.seed;
+  cell.sets = [=] {
+    const auto millSummary = readSummary(stages / "bonded_mill");
+    if (millSummary.value("events", 0) < 1) {
+      throw std::runtime_error(
+          "the bonded mill recorded no shearing event, so there is no stress or strain to "
+          "shear at; give it more time (--mill-duration) or more ribbons (--mill-ribbons)");
+    }
+    const auto conditions =
+        readConditionsCsv((stages / "bonded_mill" / "mill_conditions.csv").string());
+    const MillCondition& c = conditions.at(0);
+    const double topFraction = readSummary(stages / "clumped_mill").value("top_fraction", 0.0);
+    int drawn = 0;
+    const std::string feed = drawCellFeed(stages / "drop_top" / "fragments.csv",
+                                          stages / "drop_bottom" / "fragments.csv", topFraction,
+                                          spec.cell_pieces, spec.seed, &drawn);
+    if (drawn == 0) {
+      throw std::runtime_error("no impact fragment fits the shear cell's 20 mm annulus");
+    }
+    // The base speeds up and slows down over load.ramp_time (20 ms by default), which the
+    // cell allows only up to the time the rotation takes at full speed. A short simulated
+    // event (a bar's impact rather than a sweep) can turn the base through a fraction of a
+    // degree, so the ramps shrink to half that time: same rotation, same strain.
+    const double theta = millSummary.value("theta_deg", 0.0) * std::numbers::pi / 180;
+    const double turnTime = theta * kCellMedianRadius / kCellBaseSpeed;
+    const double ramp = std::min(0.02, 0.5 * turnTime);
+    const fs::path feedFile = fs::absolute(stages / "shear_cell_feed.csv");
+    writeFileAtomic(feedFile, feed);
+    return extra("shear_cell",
+                 {"ribbon.formula=" + F, "load.condition=" + c.name,
+                  "load.normal_stress=" + fmt(c.max_stress), "load.strain=" + fmt(c.strain),
+                  "feed.fragments_csv=" + feedFile.string(),
+                  "run.max_events=" + std::to_string(spec.cell_max_events),
+                  "load.speed=" + fmt(kCellBaseSpeed), "load.ramp_time=" + fmt(ramp),
+                  "render.enabled=false"});
+  };
+  out.push_back(cell);
+  return out;
+}
+
+ChainResult runSimulatedChain(const ChainSpec& spec, const fs::path& dir,
+                              const StageRunOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ChainResult r;
+  r.stages = chainStages(spec, dir);
+  StageRunOptions o = options;
+  o.stagesDir = dir / "stages";
+  r.outcomes = runChainStages(r.stages, o);
+  r.complete = true;
+  for (const auto& oc : r.outcomes) r.complete = r.complete && oc.exit_code == 0;
+  if (r.complete) {
+    const fs::path s = o.stagesDir;
+    writeFileAtomic(s / "impact_fragments.csv",
+                    joinImpactFragments(s / "drop_top" / "impact_fragments.csv",
+                                        s / "drop_bottom" / "impact_fragments.csv"));
+    PredictInputs& in = r.inputs;
+    in.impact_summary = (s / "clumped_mill" / "summary.json").string();
+    in.impact_fragments = (s / "impact_fragments.csv").string();
+    in.conditions = (s / "bonded_mill" / "mill_conditions.csv").string();
+    in.shear_events = (s / "shear_cell" / "shear_events.csv").string();
+    in.fines_model = spec.fines_model;
+    r.prediction = predict(in);
+    writePrediction(r.prediction, dir);
+  }
+  r.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  writeFileAtomic(dir / "chain_stages.csv", chainStagesCsv(r));
+  return r;
+}
+
+std::string chainStagesCsv(const ChainResult& r) {
+  std::string out = "stage,scene,status,exit_code,wall_s,what,message\n";
+  auto clean = [](std::string s) {
+    for (char& ch : s) ch = (ch == ',' || ch == '\n' || ch == '\r') ? ';' : ch;
+    return s;
+  };
+  for (std::size_t i = 0; i < r.stages.size(); ++i) {
+    const auto& s = r.stages[i];
+    const auto& o = r.outcomes[i];
+    out += s.name + "," + s.scene + "," + o.status + "," + std::to_string(o.exit_code) + "," +
+           fmt(o.wall_s) + "," + clean(s.what) + "," + clean(o.message) + "\n";
+  }
+  return out;
+}
+
+namespace {
+
+const ResidenceResult* residenceOf(const Prediction& p, const std::string& condition) {
+  for (const auto& r : p.residence) {
+    if (r.curve.condition == condition) return &r;
+  }
+  return nullptr;
+}
+
+const MillCondition* conditionOf(const Prediction& p, const std::string& name) {
+  for (const auto& c : p.conditions) {
+    if (c.name == name) return &c;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+nlohmann::json chainVersusPaper(const Prediction& sim, const Prediction& paper,
+                                const std::string& condition, const std::string& formula) {
+  using nlohmann::json;
+  json rows = json::array();
+  auto row = [&rows](const std::string& q, const std::string& unit, json s, json p,
+                     const std::string& source) {
+    rows.push_back({{"quantity", q},
+                    {"unit", unit},
+                    {"simulated", s},
+                    {"paper", p},
+                    {"paper_source", source}});
+  };
+  auto opt = [](const auto* x, auto get) { return x ? json(get(*x)) : json(nullptr); };
+  if (sim.impact) {
+    row("impact split: first hit by a bar at the top", "fraction", sim.impact->top_fraction,
+        paper.impact ? json(paper.impact->top_fraction) : json(nullptr), "drop-test plan, 3.5");
+  }
+  const auto simShear = sim.shearable.find(formula), paperShear = paper.shearable.find(formula);
+  row("shearable fraction of the impact product (<= 20 mm)", "fraction",
+      simShear != sim.shearable.end() ? json(simShear->second.fraction) : json(nullptr),
+      paperShear != paper.shearable.end() ? json(paperShear->second.fraction) : json(nullptr),
+      "3.5");
+  const MillCondition* sc = conditionOf(sim, condition);
+  const MillCondition* pc = conditionOf(paper, condition);
+  row("max stress on a bar (Eq. 1)", "Pa", opt(sc, [](auto& c) { return c.max_stress; }),
+      opt(pc, [](auto& c) { return c.max_stress; }), "Table 8");
+  row("average stress on a bar", "Pa", opt(sc, [](auto& c) { return c.avg_stress; }),
+      opt(pc, [](auto& c) { return c.avg_stress; }), "Table 8");
+  row("t_shear, mean shearing-event duration", "s", opt(sc, [](auto& c) { return c.t_shear; }),
+      opt(pc, [](auto& c) { return c.t_shear; }), "Table 8");
+  row("strain per event (Eq. 2)", "-", opt(sc, [](auto& c) { return c.strain; }),
+      opt(pc, [](auto& c) { return c.strain; }), "Table 8");
+  const ResidenceResult* sr = residenceOf(sim, condition);
+  const ResidenceResult* pr = residenceOf(paper, condition);
+  auto firstPassing = [](const ResidenceResult& r) {
+    return r.curve.points.empty() ? 0.0 : r.curve.points.front().x_shear;
+  };
+  row("event 1: sheared mass passing 3.35 mm", "fraction", opt(sr, firstPassing),
+      opt(pr, firstPassing), "Table 9");
+  auto allPassed = [](const ResidenceResult& r) {
+    return r.curve.events_to_all_passed ? json(r.curve.events_to_all_passed) : json(nullptr);
+  };
+  row("events until all sheared mass has passed", "-", sr ? allPassed(*sr) : json(nullptr),
+      pr ? allPassed(*pr) : json(nullptr), "Table 9");
+  auto tres = [](const ResidenceResult& r) {
+    return r.curve.events_to_all_passed ? json(r.curve.events_to_all_passed * r.curve.t_cycle)
+                                        : json(nullptr);
+  };
+  row("residence time of the sheared mass (Eqs 5-7)", "s", sr ? tres(*sr) : json(nullptr),
+      pr ? tres(*pr) : json(nullptr), "Fig. 19, from Tables 8 and 9");
+  for (const auto& d : sim.psd) {
+    if (d.condition != condition) continue;
+    row("product above 1 mm", "fraction", fractionRetainedAbove(d.analysis, 1e-3),
+        formula == "A" ? json("more than half") : json("16-54 %"),
+        formula == "A" ? "Fig. 16, figure only" : "Fig. 17, figure only");
+    row("product below 250 um", "fraction", fractionPassing(d.analysis, 250e-6),
+        formula == "A" ? json("a significant fraction") : json(nullptr),
+        formula == "A" ? "Fig. 16, figure only" : "Fig. 17, figure only");
+  }
+  return rows;
+}
+
+}  // namespace rm

@@ -1,0 +1,206 @@
+#include "chain/stage_runner.hpp"
+
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <map>
+#include <stdexcept>
+#include <thread>
+
+#include "run/campaign.hpp"
+#include "run/child_process.hpp"
+#include "run/run_io.hpp"
+
+namespace rm {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+// The last non-empty line of a stage's log, without its "[label] " prefix: the scene's
+// latest progress line while it runs, its last message when it has stopped.
+std::string lastLogLine(const fs::path& log) {
+  std::ifstream in(log, std::ios::binary);
+  const std::string text(std::istreambuf_iterator<char>(in), {});
+  std::size_t end = text.find_last_not_of("\r\n \t");
+  if (end == std::string::npos) return "";
+  std::size_t start = text.find_last_of("\r\n", end);
+  std::string line = text.substr(start == std::string::npos ? 0 : start + 1, end - start);
+  if (!line.empty() && line.front() == '[') {
+    const auto close = line.find("] ");
+    if (close != std::string::npos) line = line.substr(close + 2);
+  }
+  return line;
+}
+
+std::vector<std::string> sceneArgs(const fs::path& exe, const std::vector<std::string>& sets,
+                                   std::uint64_t seed) {
+  std::vector<std::string> args = {exe.string()};
+  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
+  args.insert(args.end(), {"--seed", std::to_string(seed)});
+  return args;
+}
+
+}  // namespace
+
+std::vector<StageOutcome> runChainStages(const std::vector<ChainStage>& stages,
+                                         const StageRunOptions& options) {
+  const std::size_t n = stages.size();
+  std::vector<StageOutcome> out(n);
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (const auto& dep : stages[i].after) {
+      if (!index.count(dep)) {
+        throw std::invalid_argument("chain stage " + stages[i].name + " reads " + dep +
+                                    ", which is not an earlier stage");
+      }
+    }
+    index[stages[i].name] = i;
+    out[i].dir = options.stagesDir / stages[i].name;
+  }
+
+  enum class State { Pending, Running, Done };
+  std::vector<State> state(n, State::Pending);
+  std::map<pid_t, std::size_t> running;
+  std::map<std::size_t, Clock::time_point> started;
+  std::size_t done = 0;
+  int forwarded = 0;
+  const auto t0 = Clock::now();
+  auto lastProgress = t0;
+
+  auto finish = [&](std::size_t i) {
+    state[i] = State::Done;
+    ++done;
+  };
+  // Starts stage i, or settles it at once (reused, failed to configure, not run).
+  auto start = [&](std::size_t i) {
+    const ChainStage& s = stages[i];
+    StageOutcome& o = out[i];
+    bool inputsReused = true;
+    for (const auto& dep : s.after) {
+      const StageOutcome& d = out[index[dep]];
+      if (d.status != "reused" && d.status != "simulated") {
+        o.status = "not_run";
+        o.message = "its input " + dep + " did not finish";
+        finish(i);
+        return;
+      }
+      inputsReused = inputsReused && d.status == "reused";
+    }
+    std::vector<std::string> args;
+    try {
+      args = sceneArgs(executableDir() / s.scene, s.sets ? s.sets() : std::vector<std::string>{},
+                       s.seed);
+    } catch (const std::exception& e) {
+      o.status = "failed";
+      o.message = e.what();
+      finish(i);
+      return;
+    }
+    // The resolved configuration decides whether the folder's run is this stage's run.
+    std::vector<std::string> print = args;
+    print.push_back("--print-config");
+    std::string resolved;
+    if (runCapture(print, resolved) != 0) {
+      o.status = "failed";
+      o.message = s.scene + " refused its configuration: " + resolved;
+      finish(i);
+      return;
+    }
+    CampaignRun run;
+    run.out = o.dir;
+    run.config_hash = textHash(resolved);
+    if (!options.rerun && inputsReused) {
+      const CollectedRun c = collectRun(run);
+      if (c.status == "finished") {
+        o.status = "reused";
+        o.exit_code = 0;
+        o.summary = c.summary;
+        finish(i);
+        return;
+      }
+    }
+    std::error_code ec;
+    fs::create_directories(o.dir, ec);
+    args.insert(args.end(), {"--out", o.dir.string(), "--force"});
+    const pid_t pid = spawnChild(args, (o.dir / "log.txt").string());
+    if (pid < 0) {
+      o.status = "failed";
+      o.message = "cannot start " + args[0];
+      finish(i);
+      return;
+    }
+    state[i] = State::Running;
+    running[pid] = i;
+    started[i] = Clock::now();
+  };
+
+  while (done < n) {
+    // Start what can start, in order; a stage whose inputs failed settles as not run.
+    for (std::size_t i = 0; i < n; ++i) {
+      if (state[i] != State::Pending) continue;
+      bool ready = true;
+      for (const auto& dep : stages[i].after) ready = ready && state[index[dep]] == State::Done;
+      if (!ready) continue;
+      if (interruptRequested()) {
+        out[i].status = "not_run";
+        out[i].message = "interrupted before it started";
+        finish(i);
+        continue;
+      }
+      if (static_cast<int>(running.size()) >= options.jobs) break;
+      start(i);
+    }
+    if (done >= n) break;
+    while (forwarded < std::min(interruptCount(), 2)) {
+      for (const auto& [pid, i] : running) kill(pid, forwarded == 0 ? SIGINT : SIGTERM);
+      ++forwarded;
+    }
+    int status = 0;
+    const pid_t pid = running.empty() ? 0 : waitpid(-1, &status, WNOHANG);
+    if (pid > 0 && running.count(pid)) {
+      const std::size_t i = running[pid];
+      running.erase(pid);
+      StageOutcome& o = out[i];
+      o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+      o.wall_s = std::chrono::duration<double>(Clock::now() - started[i]).count();
+      CampaignRun run;
+      run.out = o.dir;
+      const CollectedRun c = collectRun(run);
+      if (o.exit_code == 0 && c.status == "finished") {
+        o.status = "simulated";
+        o.summary = c.summary;
+      } else {
+        o.status = "failed";
+        o.message = stages[i].scene + " ended with exit code " + std::to_string(o.exit_code) +
+                    " (" + c.status + "): " + lastLogLine(o.dir / "log.txt");
+      }
+      finish(i);
+      continue;
+    }
+    if (pid < 0 && errno != EINTR) break;  // no children left (should not happen)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const auto now = Clock::now();
+    if (options.progress && !running.empty() &&
+        std::chrono::duration<double>(now - lastProgress).count() >= 10.0) {
+      lastProgress = now;
+      std::string line = "[chain] elapsed " +
+                         formatDuration(std::chrono::duration<double>(now - t0).count()) + ", " +
+                         std::to_string(done) + "/" + std::to_string(n) + " stages done";
+      for (const auto& [p, i] : running) {
+        const std::string last = lastLogLine(out[i].dir / "log.txt");
+        line += "; " + stages[i].name + ": " + (last.empty() ? "starting" : last);
+      }
+      std::cerr << line << "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace rm

@@ -1,0 +1,52 @@
+// Stages of a simulated chain: scene runs, each a child process writing into its own folder,
+// started once the stages it reads have finished, at most `jobs` at a time. A stage whose
+// folder already holds a finished run of exactly the configuration it would run now (the
+// scene's resolved --print-config, hashed) is reused instead of run again, unless a stage it
+// reads was run again or the caller asks for a rerun.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace rm {
+
+struct ChainStage {
+  std::string name;                // folder under the chain's stages/, e.g. "drop_bottom"
+  std::string scene;               // scene executable next to this one, e.g. "drop_test"
+  std::string what;                // one line: what the stage simulates
+  std::vector<std::string> after;  // names of the stages whose outputs it reads
+  // Its --set assignments, computed when it is about to start (its inputs then exist).
+  // Throws std::runtime_error when an input says the stage cannot run.
+  std::function<std::vector<std::string>()> sets;
+  std::uint64_t seed = 1;
+};
+
+struct StageOutcome {
+  std::string status = "not_run";  // reused | simulated | failed | not_run (an input failed)
+  int exit_code = -1;              // the scene's (reused: 0)
+  double wall_s = 0;               // of this invocation's run (0 when reused)
+  std::string message;             // why it failed or was not run
+  std::filesystem::path dir;       // its run folder
+  nlohmann::json summary;          // its summary.json (finished runs)
+};
+
+struct StageRunOptions {
+  std::filesystem::path stagesDir;  // one folder per stage inside
+  int jobs = 2;                     // stages at a time
+  bool rerun = false;               // run every stage even if its folder holds the same run
+  bool progress = true;             // a progress line on stderr every few seconds
+};
+
+// Runs (or reuses) every stage in dependency order. Stages must be listed after the stages
+// they read. The scenes' stdout and stderr go to <stage>/log.txt; the progress line quotes
+// each running stage's latest progress. SIGINT/SIGTERM are forwarded to the running stages,
+// which stop and write what they have; later stages are then not run.
+std::vector<StageOutcome> runChainStages(const std::vector<ChainStage>& stages,
+                                         const StageRunOptions& options);
+
+}  // namespace rm

@@ -1,0 +1,60 @@
+#include "run/child_process.hpp"
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <fstream>
+#include <iterator>
+
+extern char** environ;
+
+namespace rm {
+
+std::filesystem::path executableDir() {
+  return std::filesystem::read_symlink("/proc/self/exe").parent_path();
+}
+
+pid_t spawnChild(const std::vector<std::string>& args, const std::string& stdoutPath,
+                 bool stderrToo) {
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, stdoutPath.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  if (stderrToo) posix_spawn_file_actions_adddup2(&fa, 1, 2);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  std::vector<char*> argv;
+  for (const auto& s : args) argv.push_back(const_cast<char*>(s.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, args[0].c_str(), &fa, &attr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  posix_spawnattr_destroy(&attr);
+  return rc == 0 ? pid : -1;
+}
+
+int waitChild(pid_t pid) {
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+int runCapture(const std::vector<std::string>& args, std::string& output) {
+  const auto tmp = std::filesystem::temp_directory_path() /
+                   ("rm_child_output_" + std::to_string(::getpid()) + ".txt");
+  const pid_t pid = spawnChild(args, tmp.string());
+  if (pid < 0) return -1;
+  const int rc = waitChild(pid);
+  std::ifstream in(tmp);
+  output.assign(std::istreambuf_iterator<char>(in), {});
+  std::filesystem::remove(tmp);
+  return rc;
+}
+
+}  // namespace rm
