@@ -62,6 +62,10 @@ ribbonmill_test(test_materials unit test_materials.cpp)
 add_test(NAME runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_runs.sh
   $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
 set_tests_properties(runs PROPERTIES LABELS unit TIMEOUT 120)
+# predict --simulate: the chain of scenes on a tiny case; reuse, determinism, failures, Ctrl-C.
+add_test(NAME chain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_chain.sh
+  $<TARGET_FILE_DIR:predict> ${CMAKE_SOURCE_DIR})
+set_tests_properties(chain PROPERTIES LABELS unit TIMEOUT 300)
 # campaign: unique runs, --out errors, signals and reaping, plan -> GNU parallel -> collect.
 add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.sh
   $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})

@@ -71,6 +71,25 @@ TEST(FinesModel, ShiftsAProductPsdKnownByConstruction) {
   EXPECT_NEAR(j["psd"]["A_50rpm_50mm"]["fraction_above_1mm"].get<double>(), kept, 1e-15);
   EXPECT_NEAR(j["psd"]["A_50rpm_50mm"]["fraction_below_250um"].get<double>(), 1 - kept, 1e-15);
   EXPECT_EQ(j["fines_model"]["applied"]["A_50rpm_50mm"]["events"].get<int>(), 5);
+  // Class by class, the PSD says which mass is the fragment's and which the law wore off: the
+  // 1-3.35 mm class holds the fragment's 0.75^5 kg, the class below the fines size holds the
+  // law's 1 - 0.75^5, and nothing else is anywhere.
+  EXPECT_NEAR(j["psd"]["A_50rpm_50mm"]["fines_model_kg"].get<double>(), 1 - kept, 1e-15);
+  const std::string csv = psdCsv(p);
+  EXPECT_NE(csv.find("origin,mass_fragments_kg,mass_fines_model_kg\n"), std::string::npos) << csv;
+  ASSERT_EQ(p.psd.size(), 1u);
+  const ProductPsd& d = p.psd[0];
+  double fragments = 0, model = 0;
+  for (std::size_t c = 0; c < d.analysis.retained.size(); ++c) {
+    EXPECT_LE(d.model.retained[c], d.analysis.retained[c] + 1e-15) << "class " << c;
+    fragments += d.analysis.retained[c] - d.model.retained[c];
+    model += d.model.retained[c];
+  }
+  EXPECT_NEAR(fragments, kept, 1e-15);
+  EXPECT_NEAR(model, 1 - kept, 1e-15);
+  EXPECT_NEAR(d.analysis.retained[1] - d.model.retained[1], kept, 1e-15);  // 1-3.35 mm
+  EXPECT_EQ(d.model.retained[1], 0.0);
+  EXPECT_NE(csv.find(",fragments+fines_model,"), std::string::npos) << csv;
   EXPECT_FALSE(j["fines_model"]["calibrated"].get<bool>());
   bool warned = false;
   for (const auto& n : p.notes) warned = warned || n.find("NOT CALIBRATED") != std::string::npos;

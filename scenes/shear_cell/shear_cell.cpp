@@ -30,14 +30,19 @@ const std::vector<MillCondition>& table8() {
   return rows;
 }
 
-const MillCondition& table8Row(const std::string& name) {
-  std::string names;
+const MillCondition* findTable8Row(const std::string& name) {
   for (const MillCondition& c : table8()) {
-    if (c.name == name) return c;
-    names += (names.empty() ? "" : ", ") + c.name;
+    if (c.name == name) return &c;
   }
+  return nullptr;
+}
+
+const MillCondition& table8Row(const std::string& name) {
+  if (const MillCondition* c = findTable8Row(name)) return *c;
+  std::string names;
+  for (const MillCondition& c : table8()) names += (names.empty() ? "" : ", ") + c.name;
   throw std::invalid_argument("load.condition: '" + name + "' is not a Table 8 condition (" +
-                              names + ")");
+                              names + "); another name needs load.normal_stress and load.strain");
 }
 
 }  // namespace
@@ -134,6 +139,11 @@ double ShearCellSpec::autoTimeStep() const {
 }
 
 std::string ShearCellSpec::shearConditionName() const {
+  // A condition that is not Table 8's (a simulated mill's, say) is its own shear condition,
+  // as long as it brings its stress and strain.
+  if (!findTable8Row(load.condition) && load.normal_stress > 0 && load.strain > 0) {
+    return load.condition;
+  }
   const MillCondition& c = table8Row(load.condition);
   return c.shear_conditions.empty() ? c.name : c.shear_conditions;
 }
@@ -266,6 +276,7 @@ int ShearCellSpec::maxSpheres() const {
 // ---------------------------------------------------------------------------------------------
 
 ShearCellScene::ShearCellScene(const ShearCellSpec& spec) : spec_(spec) {
+  spec.shearConditionName();  // throws for a condition that gives no stress and strain
   if (spec.bond.backend != BondBackend::Kernel) {
     throw std::invalid_argument(
         "bond.backend: the shear cell sieves fragments out of the world, which only the kernel "

@@ -74,9 +74,22 @@ std::vector<StageOutcome> runChainStages(const std::vector<ChainStage>& stages,
   const auto t0 = Clock::now();
   auto lastProgress = t0;
 
+  // Every stage's start and end is a line on stderr, so a chain shows progress at once.
+  auto say = [&](const std::string& line) {
+    if (options.progress) std::cerr << "[chain] " << line << "\n";
+  };
   auto finish = [&](std::size_t i) {
     state[i] = State::Done;
     ++done;
+    const StageOutcome& o = out[i];
+    if (o.status == "reused") {
+      say(stages[i].name + ": reused (" + o.dir.string() +
+          " holds a finished run of the same configuration)");
+    } else if (o.status == "simulated") {
+      say(stages[i].name + ": simulated in " + formatDuration(o.wall_s));
+    } else {
+      say(stages[i].name + ": " + o.status + ": " + o.message);
+    }
   };
   // Starts stage i, or settles it at once (reused, failed to configure, not run).
   auto start = [&](std::size_t i) {
@@ -139,6 +152,7 @@ std::vector<StageOutcome> runChainStages(const std::vector<ChainStage>& stages,
     state[i] = State::Running;
     running[pid] = i;
     started[i] = Clock::now();
+    say(s.name + ": running " + s.scene + " (log: " + (o.dir / "log.txt").string() + ")");
   };
 
   while (done < n) {

@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# predict --simulate on a tiny chain (seconds): every stage runs and the prediction is written;
+# the same command again reuses every stage and gives the same files; changing the drop tests
+# re-runs them and what reads them, and nothing else; a fresh folder with the same seed gives
+# the same numbers; bad options are refused with 2 before anything runs; a stage that fails
+# stops the chain with 4 and no prediction; Ctrl-C stops it with 130.
+# Usage: test_chain.sh BIN_DIR SOURCE_DIR
+bin=$1 src=$2
+source "$src/tests/shell_test_lib.sh"
+
+small="--ribbon-length 0.02 --clumped-ribbons 6 --drop-ribbons 2 --mill-ribbons 2 --mill-duration 0.5 --cell-pieces 4
+ --cell-max-events 3 --quiet"
+status() { awk -F, -v s="$2" '$1 == s { print $3 }' "$1/chain_stages.csv"; }
+
+# 1. Every stage simulated, the prediction written, the stage table and the comparison there.
+"$bin/predict" --simulate $small --out "$tmp/c" 2>"$tmp/c.log" || no "chain: exit $? ($(tail -3 "$tmp/c.log"))"
+for s in clumped_mill bonded_mill drop_top drop_bottom shear_cell; do
+  [ "$(status "$tmp/c" $s)" = simulated ] || no "run 1: $s is '$(status "$tmp/c" $s)', not simulated"
+done
+for f in residence_time.csv psd.csv summary.json stages/impact_fragments.csv \
+  stages/shear_cell_feed.csv stages/shear_cell/shear_events.csv; do
+  [ -s "$tmp/c/$f" ] || no "run 1: no $f"
+done
+[ "$(json "$tmp/c/summary.json" '["simulated"]["condition"]')" = A_50rpm_20mm ] ||
+  no "summary: no simulated condition"
+[ "$(json "$tmp/c/summary.json" '["versus_paper"][0]["paper_source"]')" != "" ] ||
+  no "summary: no comparison with the paper"
+grep -q ",fragments,[0-9.e+-]*,0$" "$tmp/c/psd.csv" || no "psd.csv: no per-class origin"
+# The cell was fed at most --cell-pieces fragments, none longer than the 20 mm annulus.
+feed=$(($(grep -vc '^#' "$tmp/c/stages/shear_cell_feed.csv") - 1))
+[ "$feed" -ge 1 ] && [ "$feed" -le 4 ] || no "cell feed has $feed fragments, expected 1-4"
+/usr/bin/python3 - "$tmp/c/stages/shear_cell_feed.csv" <<'EOF' || no "cell feed: a fragment longer than 20 mm"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+sys.exit(0 if all(float(r["longest_m"]) <= 0.02 for r in rows) else 1)
+EOF
+# The drop tests ran at the clumped mill's mean speeds.
+top=$(json "$tmp/c/stages/clumped_mill/summary.json" '["mean_bottom_speed_m_s"]')
+got=$(json "$tmp/c/stages/drop_bottom/summary.json" '["impact_speed_m_s"]')
+/usr/bin/python3 -c "import sys; sys.exit(abs($top - $got) > 1e-5 * $top)" ||
+  no "drop_bottom ran at $got m/s, the clumped mill's bottom mean is $top"
+cp "$tmp/c/residence_time.csv" "$tmp/rt1.csv"
+cp "$tmp/c/psd.csv" "$tmp/psd1.csv"
+
+# 2. The same command again: every stage reused, the same prediction.
+"$bin/predict" --simulate $small --out "$tmp/c" 2>"$tmp/c2.log" || no "rerun: exit $?"
+for s in clumped_mill bonded_mill drop_top drop_bottom shear_cell; do
+  [ "$(status "$tmp/c" $s)" = reused ] || no "run 2: $s is '$(status "$tmp/c" $s)', not reused"
+done
+cmp -s "$tmp/c/residence_time.csv" "$tmp/rt1.csv" || no "reused chain: residence_time.csv differs"
+cmp -s "$tmp/c/psd.csv" "$tmp/psd1.csv" || no "reused chain: psd.csv differs"
+
+# 3. More drop-test ribbons: the drop tests and the cell run again, the mills are reused.
+small3=${small/--drop-ribbons 2/--drop-ribbons 3}
+"$bin/predict" --simulate $small3 --out "$tmp/c" 2>"$tmp/c3.log" || no "run 3: exit $?"
+for s in clumped_mill bonded_mill; do
+  [ "$(status "$tmp/c" $s)" = reused ] || no "run 3: $s is '$(status "$tmp/c" $s)', not reused"
+done
+for s in drop_top drop_bottom shear_cell; do
+  [ "$(status "$tmp/c" $s)" = simulated ] || no "run 3: $s is '$(status "$tmp/c" $s)', not simulated"
+done
+[ "$(json "$tmp/c/stages/drop_top/summary.json" '["ribbons"]')" = 3 ] || no "run 3: drop_top not 3 ribbons"
+
+# 4. Determinism: a fresh folder, the same seed, the same numbers.
+"$bin/predict" --simulate $small --out "$tmp/d" 2>"$tmp/d.log" || no "fresh chain: exit $?"
+cmp -s "$tmp/d/residence_time.csv" "$tmp/rt1.csv" || no "same seed, fresh folder: residence_time.csv differs"
+cmp -s "$tmp/d/psd.csv" "$tmp/psd1.csv" || no "same seed, fresh folder: psd.csv differs"
+
+# 5. Bad options: exit 2, nothing run.
+expect2() {
+  local what=$1 pattern=$2
+  shift 2
+  "$bin/predict" "$@" >"$tmp/bad.log" 2>&1
+  local rc=$?
+  [ $rc -eq 2 ] || no "$what: exit $rc, expected 2"
+  grep -q -- "$pattern" "$tmp/bad.log" || no "$what: message: $(cat "$tmp/bad.log")"
+}
+expect2 "--formula C" "--formula C" --simulate --formula C --out "$tmp/e1"
+expect2 "--stage-set without a stage" "STAGE:key=value" --simulate --stage-set run.duration=1 --out "$tmp/e2"
+expect2 "--ribbon-length in mm" "in metres" --simulate --ribbon-length 50 --out "$tmp/e3"
+expect2 "--simulate with --from-paper" "excludes" --simulate --from-paper --out "$tmp/e4"
+expect2 "--mill-ribbons without --simulate" "requires" --from-paper --mill-ribbons 3 --out "$tmp/e5"
+[ -e "$tmp/e1/stages" ] && no "a refused chain created stages/"
+mkdir -p "$tmp/used" && touch "$tmp/used/notes.txt"
+expect2 "a used folder that holds no chain" "is not empty" --simulate $small --out "$tmp/used"
+
+# 6. A stage that refuses its configuration: exit 4, the stage named, no prediction.
+"$bin/predict" --simulate $small --stage-set bonded_mill:run.no_such_key=1 --out "$tmp/f" \
+  >"$tmp/f.log" 2>&1
+rc=$?
+[ $rc -eq 4 ] || no "failing stage: exit $rc, expected 4"
+grep -q "no_such_key" "$tmp/f.log" || no "failing stage: key not named: $(cat "$tmp/f.log")"
+[ "$(status "$tmp/f" shear_cell)" = not_run ] || no "failing stage: shear_cell not 'not_run'"
+[ -e "$tmp/f/residence_time.csv" ] && no "failing stage: a prediction was written"
+
+# 7. Ctrl-C while the bonded mill runs: 130, the stage table written, no prediction.
+interrupt_after 1 INT "$tmp/g.log" "$bin/predict" --simulate ${small/--mill-duration 0.5/--mill-duration 30} \
+  --out "$tmp/g"
+[ $rc -eq 130 ] || no "Ctrl-C: exit $rc, expected 130 ($(tail -3 "$tmp/g.log"))"
+[ -s "$tmp/g/chain_stages.csv" ] || no "Ctrl-C: no chain_stages.csv"
+[ -e "$tmp/g/residence_time.csv" ] && no "Ctrl-C: a prediction was written"
+
+exit $fail
