@@ -2,9 +2,12 @@
 """Plots of a `predict` run: residence time like the paper's Fig. 19 and product size
 distributions like Figs 16-18.
 
-Usage: /usr/bin/python3 render/plot_predict.py OUT_DIR
+Usage: /usr/bin/python3 render/plot_predict.py OUT_DIR [--paper PAPER_DIR]
 Reads OUT_DIR/residence_time.csv and OUT_DIR/psd.csv (whichever exist) and writes
-OUT_DIR/residence_time.png and OUT_DIR/psd.png. Uses Debian's python3 (matplotlib, numpy).
+OUT_DIR/residence_time.png and OUT_DIR/psd.png. With --paper, the residence-time curves of
+PAPER_DIR (a `predict --from-paper` run) for the same conditions are drawn beside them,
+dashed: a simulated prediction (`predict --simulate`) against the paper's. Uses Debian's
+python3 (matplotlib, numpy).
 """
 import csv
 import os
@@ -32,11 +35,14 @@ def formula_of(condition):
     return condition.split("_", 1)[0]
 
 
-def plot_residence(out_dir):
+def plot_residence(out_dir, paper_dir=None):
     path = os.path.join(out_dir, "residence_time.csv")
     if not os.path.exists(path):
         return None
     curves = by_condition(read_rows(path))
+    paper = {}
+    if paper_dir:
+        paper = by_condition(read_rows(os.path.join(paper_dir, "residence_time.csv")))
     formulas = sorted({formula_of(c) for c in curves})
     fig, axes = plt.subplots(1, len(formulas), figsize=(5.5 * len(formulas), 4.2), squeeze=False)
     for ax, formula in zip(axes[0], formulas):
@@ -46,7 +52,12 @@ def plot_residence(out_dir):
             # Start each curve at t = 0 with nothing exited, as a cumulative curve does.
             t = [0.0] + [float(r["t_res_s"]) for r in rows]
             x = [0.0] + [100 * float(r["fraction_exited"]) for r in rows]
-            ax.plot(t, x, marker="o", label=cond)
+            line, = ax.plot(t, x, marker="o", label=cond + (" simulated" if paper_dir else ""))
+            if cond in paper:
+                pt = [0.0] + [float(r["t_res_s"]) for r in paper[cond]]
+                px = [0.0] + [100 * float(r["fraction_exited"]) for r in paper[cond]]
+                ax.plot(pt, px, marker="s", ls="--", color=line.get_color(), alpha=0.6,
+                        label=cond + " paper (Tables 8, 9)")
         title = f"formula {formula}: mill residence time"
         if formula == "A":
             title += " (paper Fig. 19)"
@@ -82,6 +93,10 @@ def plot_psd(out_dir):
         if above and above[0] > 0:
             ax.annotate(f"{cond}: {above[0]:.1f} % > 3.35 mm", xy=(0.02, 0.95 - 0.05 * len(ax.texts)),
                         xycoords="axes fraction", fontsize=7)
+    if all(r.get("origin") == "fragments" for rows in curves.values() for r in rows):
+        ax.annotate("counted fragments only, no fines model: a class finer than the smallest\n"
+                    "fragment (one DEM sphere) holds no mass by construction",
+                    xy=(0.02, 0.80), xycoords="axes fraction", fontsize=7)
     ax.set_xscale("log")
     ax.set_xlabel("sieve mid-point (um)")
     ax.set_ylabel("mass fraction (%)")
@@ -97,10 +112,16 @@ def plot_psd(out_dir):
 
 
 def main():
-    if len(sys.argv) != 2:
-        sys.exit("usage: plot_predict.py OUT_DIR")
-    out_dir = sys.argv[1]
-    made = [p for p in (plot_residence(out_dir), plot_psd(out_dir)) if p]
+    args = sys.argv[1:]
+    paper_dir = None
+    if len(args) == 3 and args[1] == "--paper":
+        paper_dir = args[2]
+        if not os.path.exists(os.path.join(paper_dir, "residence_time.csv")):
+            sys.exit(f"plot_predict.py: --paper {paper_dir}: no residence_time.csv there")
+    elif len(args) != 1:
+        sys.exit("usage: plot_predict.py OUT_DIR [--paper PAPER_DIR]")
+    out_dir = args[0]
+    made = [p for p in (plot_residence(out_dir, paper_dir), plot_psd(out_dir)) if p]
     if not made:
         sys.exit(f"plot_predict.py: no residence_time.csv or psd.csv in {out_dir}")
     for p in made:

@@ -22,6 +22,10 @@
 
 namespace {
 
+std::string eventCount(int n) {
+  return std::to_string(n) + (n == 1 ? " event" : " events");
+}
+
 // The pipeline's results on stdout, stage by stage.
 void printPrediction(const rm::Prediction& p, const std::string& out) {
   if (p.impact) {
@@ -39,9 +43,9 @@ void printPrediction(const rm::Prediction& p, const std::string& out) {
     std::printf("  %-14s t_interval %.3f s, t_shear %.3f s (%s): ", c.condition.c_str(),
                 c.t_interval, r.t_shear, r.shear_conditions.c_str());
     if (c.events_to_all_passed) {
-      std::printf(
-          "all sheared mass out after %d events, t_res %.2f s (%.0f %% of impact product)\n",
-          c.events_to_all_passed, c.events_to_all_passed * c.t_cycle, 100 * c.shearable_fraction);
+      std::printf("all sheared mass out after %s, t_res %.2f s (%.0f %% of impact product)\n",
+                  eventCount(c.events_to_all_passed).c_str(), c.events_to_all_passed * c.t_cycle,
+                  100 * c.shearable_fraction);
     } else {
       std::printf("%.0f %% exited after %zu events\n", 100 * c.points.back().fraction_exited,
                   c.points.size());
@@ -88,13 +92,13 @@ void printChainStage(const rm::ChainStage& st, const rm::StageOutcome& o) {
                     s.value("bonds", 0));
     } else if (st.scene == "shear_cell") {
       const auto all = s.find("events_to_pass_all");
-      std::snprintf(
-          buf, sizeof buf, "%d pieces at %.1f kPa, %.1f deg per event: event 1 passes %.0f %%, %s",
-          s.value("pieces", 0), 1e-3 * s.value("target_normal_stress_Pa", 0.0),
-          s.value("rotation_per_event_deg", 0.0), s.value("first_event_passing_pct", 0.0),
-          all != s.end() && all->is_number()
-              ? ("all passed after " + std::to_string(all->get<int>()) + " events").c_str()
-              : "not all passed");
+      std::snprintf(buf, sizeof buf,
+                    "%d pieces at %.1f kPa, %.1f deg per event: event 1 passes %.0f %%, %s",
+                    s.value("pieces", 0), 1e-3 * s.value("target_normal_stress_Pa", 0.0),
+                    s.value("rotation_per_event_deg", 0.0), s.value("first_event_passing_pct", 0.0),
+                    all != s.end() && all->is_number()
+                        ? ("all passed after " + eventCount(all->get<int>())).c_str()
+                        : "not all passed");
     }
     result = buf;
   } else {
