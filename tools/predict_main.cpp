@@ -274,30 +274,28 @@ int main(int argc, char** argv) {
   auto* sim = app.add_flag("--simulate", simulate,
                            "make every stage with the scenes: clumped mill, drop tests, bonded "
                            "mill, shear cell, then this pipeline (reuses finished stages in OUT)");
-  auto simOpt = [&](CLI::Option* o) { o->needs(sim); };
+  auto simOpt = [&](CLI::Option* o) { o->needs(sim)->capture_default_str(); };
   simOpt(app.add_option("--formula", chain.formula, "--simulate: ribbon formula, A or B"));
-  simOpt(app.add_option("--speed-rpm", chain.speed_rpm, "--simulate: mill speed, rpm (50)"));
-  simOpt(app.add_option("--ribbon-length", chain.ribbon_length,
-                        "--simulate: ribbon length, m (0.05)"));
-  simOpt(app.add_option("--seed", chain.seed, "--simulate: seed of every stage (1)"));
+  simOpt(app.add_option("--speed-rpm", chain.speed_rpm, "--simulate: mill speed, rpm"));
+  simOpt(app.add_option("--ribbon-length", chain.ribbon_length, "--simulate: ribbon length, m"));
+  simOpt(app.add_option("--seed", chain.seed, "--simulate: seed of every stage"));
   simOpt(app.add_option("--clumped-ribbons", chain.clumped_ribbons,
-                        "--simulate: ribbons into the clumped mill (50)"));
+                        "--simulate: ribbons into the clumped mill"));
   simOpt(app.add_option("--drop-ribbons", chain.drop_ribbons,
-                        "--simulate: ribbons dropped per impact zone (10)"));
+                        "--simulate: ribbons dropped per impact zone"));
   simOpt(app.add_option("--mill-ribbons", chain.mill_ribbons,
-                        "--simulate: bonded ribbons in the bonded mill (2; paper 8)"));
+                        "--simulate: bonded ribbons in the bonded mill (paper 8)"));
   simOpt(app.add_option("--mill-duration", chain.mill_duration,
-                        "--simulate: bonded mill time after the last release, s (2)"));
+                        "--simulate: bonded mill time after the last release, s"));
   simOpt(app.add_option("--cell-pieces", chain.cell_pieces,
-                        "--simulate: impact fragments laid in the shear cell (12)"));
+                        "--simulate: impact fragments laid in the shear cell"));
   simOpt(app.add_option("--cell-max-events", chain.cell_max_events,
-                        "--simulate: shearing events at most (10)"));
+                        "--simulate: shearing events at most"));
   simOpt(app.add_option("--stage-set", chain.stage_sets,
                         "--simulate: STAGE:key=value, an extra key of one stage (clumped_mill, "
                         "drop_top, drop_bottom, bonded_mill, shear_cell); repeatable"));
   simOpt(app.add_flag("--rerun", rerun, "--simulate: run every stage again, reuse none"));
-  simOpt(
-      app.add_option("--jobs", jobs, "--simulate: stages at a time (2)")->check(CLI::Range(1, 64)));
+  simOpt(app.add_option("--jobs", jobs, "--simulate: stages at a time")->check(CLI::Range(1, 64)));
   for (const char* o :
        {"--from-paper", "--impact", "--impact-summary", "--conditions", "--passing",
         "--shear-events", "--shearable", "--impact-fragments", "--product-fragments", "--sieve"}) {
