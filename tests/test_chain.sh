@@ -18,7 +18,7 @@ for s in clumped_mill bonded_mill drop_top drop_bottom shear_cell; do
   [ "$(status "$tmp/c" $s)" = simulated ] || no "run 1: $s is '$(status "$tmp/c" $s)', not simulated"
 done
 for f in residence_time.csv psd.csv summary.json stages/impact_fragments.csv \
-  stages/shear_cell_feed.csv stages/shear_cell/shear_events.csv; do
+  stages/shear_cell/shear_events.csv; do
   [ -s "$tmp/c/$f" ] || no "run 1: no $f"
 done
 [ "$(json "$tmp/c/summary.json" '["simulated"]["condition"]')" = A_50rpm_20mm ] ||
@@ -27,9 +27,11 @@ done
   no "summary: no comparison with the paper"
 grep -q ",fragments,[0-9.e+-]*,0$" "$tmp/c/psd.csv" || no "psd.csv: no per-class origin"
 # The cell was fed at most --cell-pieces fragments, none longer than the 20 mm annulus.
-feed=$(($(grep -vc '^#' "$tmp/c/stages/shear_cell_feed.csv") - 1))
+feedfile=$(ls "$tmp/c/stages/"shear_cell_feed_*.csv 2>/dev/null | head -1)
+[ -n "$feedfile" ] || no "run 1: no shear_cell_feed_*.csv"
+feed=$(($(grep -vc '^#' "$feedfile") - 1))
 [ "$feed" -ge 1 ] && [ "$feed" -le 4 ] || no "cell feed has $feed fragments, expected 1-4"
-/usr/bin/python3 - "$tmp/c/stages/shear_cell_feed.csv" <<'EOF' || no "cell feed: a fragment longer than 20 mm"
+/usr/bin/python3 - "$feedfile" <<'EOF' || no "cell feed: a fragment longer than 20 mm"
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 sys.exit(0 if all(float(r["longest_m"]) <= 0.02 for r in rows) else 1)
@@ -49,6 +51,16 @@ for s in clumped_mill bonded_mill drop_top drop_bottom shear_cell; do
 done
 cmp -s "$tmp/c/residence_time.csv" "$tmp/rt1.csv" || no "reused chain: residence_time.csv differs"
 cmp -s "$tmp/c/psd.csv" "$tmp/psd1.csv" || no "reused chain: psd.csv differs"
+
+# Another cell feed from the same stage configurations (here: one more fragment appended to
+# a drop test's output): only the cell runs again, as its feed is part of its configuration.
+tail -n 1 "$feedfile" >>"$tmp/c/stages/drop_bottom/fragments.csv"
+"$bin/predict" --simulate $small --out "$tmp/c" 2>"$tmp/c2b.log" || no "run 2b: exit $?"
+for s in clumped_mill bonded_mill drop_top drop_bottom; do
+  [ "$(status "$tmp/c" $s)" = reused ] || no "run 2b: $s is '$(status "$tmp/c" $s)', not reused"
+done
+[ "$(status "$tmp/c" shear_cell)" = simulated ] || no "run 2b: a new cell feed did not re-run the cell"
+[ "$(ls "$tmp/c/stages/"shear_cell_feed_*.csv | wc -l)" = 1 ] || no "run 2b: the old feed file was left"
 
 # 3. More drop-test ribbons: the drop tests and the cell run again, the mills are reused.
 small3=${small/--drop-ribbons 2/--drop-ribbons 3}

@@ -14,6 +14,7 @@
 #include "core/csv_table.hpp"
 #include "core/random.hpp"
 #include "pipeline/stage_data.hpp"
+#include "run/campaign.hpp"
 #include "run/run_io.hpp"
 
 namespace rm {
@@ -251,7 +252,14 @@ std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) 
     const double theta = millSummary.value("theta_deg", 0.0) * std::numbers::pi / 180;
     const double turnTime = theta * kCellMedianRadius / kCellBaseSpeed;
     const double ramp = std::min(0.02, 0.5 * turnTime);
-    const fs::path feedFile = fs::absolute(stages / "shear_cell_feed.csv");
+    // The feed's content is in its file name, so a different draw (another --cell-pieces,
+    // other drop tests) is another configuration of the cell, never a reused one.
+    const std::string feedName = "shear_cell_feed_" + textHash(feed).substr(0, 12) + ".csv";
+    const fs::path feedFile = fs::absolute(stages / feedName);
+    for (const auto& e : fs::directory_iterator(stages)) {
+      const std::string n = e.path().filename().string();
+      if (n.rfind("shear_cell_feed", 0) == 0 && n != feedName) fs::remove(e.path());
+    }
     writeFileAtomic(feedFile, feed);
     return extra("shear_cell",
                  {"ribbon.formula=" + F, "load.condition=" + c.name,
