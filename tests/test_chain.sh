@@ -14,6 +14,7 @@ status() { awk -F, -v s="$2" '$1 == s { print $3 }' "$1/chain_stages.csv"; }
 
 # 1. Every stage simulated, the prediction written, the stage table and the comparison there.
 "$bin/predict" --simulate $small --out "$tmp/c" 2>"$tmp/c.log" || no "chain: exit $? ($(tail -3 "$tmp/c.log"))"
+[ -s "$tmp/c.log" ] && no "--quiet: stderr not quiet: $(head -3 "$tmp/c.log")"
 for s in clumped_mill bonded_mill drop_top drop_bottom shear_cell; do
   [ "$(status "$tmp/c" $s)" = simulated ] || no "run 1: $s is '$(status "$tmp/c" $s)', not simulated"
 done
@@ -106,8 +107,10 @@ grep -q "no_such_key" "$tmp/f.log" || no "failing stage: key not named: $(cat "$
 [ -e "$tmp/f/residence_time.csv" ] && no "failing stage: a prediction was written"
 
 # 7. Ctrl-C while the bonded mill runs: 130, the stage table written, no prediction.
-interrupt_after 1 INT "$tmp/g.log" "$bin/predict" --simulate ${small/--mill-duration 0.5/--mill-duration 30} \
-  --out "$tmp/g"
+# (Without --quiet: interrupt_after waits for the first progress line.)
+long=${small/--mill-duration 0.5/--mill-duration 30}
+interrupt_after 1 INT "$tmp/g.log" "$bin/predict" --simulate ${long/--quiet/} --out "$tmp/g"
+grep -q '^\[chain\] bonded_mill: running' "$tmp/g.log" || no "no stage line on stderr: $(head -3 "$tmp/g.log")"
 [ $rc -eq 130 ] || no "Ctrl-C: exit $rc, expected 130 ($(tail -3 "$tmp/g.log"))"
 [ -s "$tmp/g/chain_stages.csv" ] || no "Ctrl-C: no chain_stages.csv"
 [ -e "$tmp/g/residence_time.csv" ] && no "Ctrl-C: a prediction was written"

@@ -158,7 +158,7 @@ int runSimulate(const rm::ChainSpec& spec, const std::string& out, const std::st
   rm::StageRunOptions options;
   options.jobs = jobs;
   options.rerun = rerun;
-  options.progress = true;
+  options.progress = !quiet;  // the stage lines and progress on stderr, as the scenes' --quiet
   rm::ChainResult r;
   try {
     r = rm::runSimulatedChain(spec, out, options);
@@ -305,7 +305,9 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "output folder (new or empty, unless --force)")->required();
   app.add_flag("--force", force,
                "reuse a non-empty output folder: first delete what predict writes there");
-  app.add_flag("--quiet", quiet, "no summary on stdout");
+  app.add_flag(
+      "--quiet", quiet,
+      "no summary on stdout (with --simulate: no stage or progress lines on stderr either)");
   if (const int rc = rm::exit_code::parseCommandLine(app, argc, argv); rc >= 0) return rc;
   if (simulate) {
     chain.fines_model = given.fines_model;
