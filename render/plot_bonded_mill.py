@@ -3,12 +3,14 @@
 and the shearing events' statistics; with the trough sieve on, the residence-time distribution
 measured in the mill.
 
-Usage: plot_bonded_mill.py RUN_DIR [--out-dir DIR]
+Usage: plot_bonded_mill.py RUN_DIR [--out-dir DIR] [--predict PREDICT_DIR]
 
 RUN_DIR holds bar_series.csv, events.csv and summary.json written by bonded_mill (and
 trough_exits.csv with mill.trough_sieve on). bar_series.csv has one row per bar per
 run.series_interval: the step of largest force in it, with its sphere count c and stress
 sigma = F / (c d_p^2) (Eq. 1). Contact area is c d_p^2, as the paper's Eq. 1 takes it.
+With --predict, the residence-time plot also draws that predict run's Eqs 5-7 curve for the
+run's condition (e.g. the `predict --simulate` chain whose bonded mill this run is).
 """
 import argparse
 import csv
@@ -31,7 +33,12 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("run")
     ap.add_argument("--out-dir", default=None, help="folder for the PNGs (default: RUN_DIR/plots)")
+    ap.add_argument("--predict", default=None,
+                    help="a predict output folder: its Eqs 5-7 residence curve for this "
+                         "condition goes beside the trough's")
     a = ap.parse_args()
+    if a.predict and not os.path.isfile(os.path.join(a.predict, "residence_time.csv")):
+        sys.exit(f"plot_bonded_mill.py: --predict {a.predict}: no residence_time.csv there")
     series_path = os.path.join(a.run, "bar_series.csv")
     summary_path = os.path.join(a.run, "summary.json")
     if not (os.path.isfile(series_path) and os.path.isfile(summary_path)):
@@ -110,15 +117,37 @@ def main():
     if os.path.isfile(exits_path):
         ex = read_csv(exits_path)
         total = s.get("mass_kg", 0.0)
-        if ex and total > 0:
+        if total > 0 and (ex or a.predict):
             ex.sort(key=lambda e: float(e["residence_s"]))
-            t, cum, acc = [], [], 0.0
+            t, cum, acc = [0.0], [0.0], 0.0
             for e in ex:
                 acc += float(e["mass_kg"])
                 t.append(float(e["residence_s"]))
                 cum.append(100 * acc / total)
+            # The run lasted this long after its last release: the curve is known up to there.
+            t.append(float(s.get("simulated_time_s", t[-1])) - float(s.get("last_release_s", 0)))
+            cum.append(cum[-1])
             fig, ax = plt.subplots(figsize=(7, 4.5))
-            ax.step(t, cum, where="post", label="simulated: mass through the trough mesh")
+            sieve = s.get("trough_sieve")
+            aperture = sieve.get("aperture_m", 3e-3) if isinstance(sieve, dict) else 3e-3
+            ax.step(t, cum, where="post",
+                    label=f"bonded mill: mass through the {1e3 * aperture:.0f} mm trough mesh "
+                          f"({len(ex)} fragments)")
+            if a.predict:
+                cond = s.get("condition", "")
+                pts = [r for r in read_csv(os.path.join(a.predict, "residence_time.csv"))
+                       if r["condition"] == cond]
+                if pts:
+                    tp = [0.0] + [float(r["t_res_s"]) for r in pts]
+                    xp = [0.0] + [100 * float(r["fraction_exited"]) for r in pts]
+                    computed = len(tp)
+                    if tp[-1] < t[-1]:  # levelled: nothing more leaves by Eqs 5-7
+                        tp.append(t[-1])
+                        xp.append(xp[-1])
+                    ax.plot(tp, xp, markevery=list(range(computed)),
+                            marker="o", ls="--",
+                            label=f"Eqs 5-7 ({os.path.basename(os.path.normpath(a.predict))}): "
+                                  "shear-cell passing per bar pass")
             ax.set_xlabel("residence time since release (s)")
             ax.set_ylabel("cumulative mass out (% of feed)")
             ax.set_title(title + "residence time measured in the mill (trough sieve)")

@@ -42,6 +42,16 @@ top=$(json "$tmp/c/stages/clumped_mill/summary.json" '["mean_bottom_speed_m_s"]'
 got=$(json "$tmp/c/stages/drop_bottom/summary.json" '["impact_speed_m_s"]')
 /usr/bin/python3 -c "import sys; sys.exit(abs($top - $got) > 1e-5 * $top)" ||
   no "drop_bottom ran at $got m/s, the clumped mill's bottom mean is $top"
+# The plots, with the paper's prediction beside the simulated one.
+"$bin/predict" --from-paper --quiet --out "$tmp/paper" || no "predict --from-paper: exit $?"
+/usr/bin/python3 "$src/render/plot_predict.py" "$tmp/c" --paper "$tmp/paper" >/dev/null ||
+  no "plot_predict.py --paper: exit $?"
+for f in residence_time.png psd.png; do
+  [ "$(stat -c %s "$tmp/c/$f" 2>/dev/null || echo 0)" -gt 5000 ] || no "plot: $f missing or tiny"
+done
+/usr/bin/python3 "$src/render/plot_predict.py" "$tmp/c" --paper "$tmp/nowhere" 2>"$tmp/pp.log" &&
+  no "plot_predict.py --paper with no paper run: exit 0"
+grep -q "no residence_time.csv" "$tmp/pp.log" || no "plot_predict.py --paper: message $(cat "$tmp/pp.log")"
 cp "$tmp/c/residence_time.csv" "$tmp/rt1.csv"
 cp "$tmp/c/psd.csv" "$tmp/psd1.csv"
 
