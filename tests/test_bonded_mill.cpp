@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <btBulletDynamicsCommon.h>
+
 #include "bonded_mill/bonded_mill.hpp"
 #include "pipeline/stage_data.hpp"
 #include "scratch_dir.hpp"
@@ -178,6 +180,53 @@ TEST(BondedMill, TroughSieveConservesMass) {
   EXPECT_EQ(closed.exits.size(), 0u);
 }
 
+// The casing closes the mill. A ribbon thrown up and towards an end wall (1.5 m/s along the
+// axis, 0.5 m/s across, 2.8 m/s up: it would rise to 0.6 m and cross x = L/2 0.23 s later,
+// over the 0.39 m end wall) is stopped by the roof and the end wall, stays inside the
+// casing, and every sphere is still in a fragment. Without the casing the same throw leaves
+// the mill and the health check ends the run as unstable (a true escape).
+TEST(BondedMill, CasingHoldsARibbonThrownOverTheEndWall) {
+  auto throwRibbon = [](bool casing, double* highest, double* farthest) {
+    BondedMillSpec s = small(1, 0.6);
+    s.casing.enabled = casing;
+    BondedMillScene scene(s);
+    scene.step();  // releases the ribbon
+    const BondedRibbon& r = scene.ribbon(0);
+    for (int i = 0; i < r.sphereCount(); ++i) {
+      r.sphere(i)->setLinearVelocity(btVector3(1.5, 0.5, 2.8));
+      r.sphere(i)->setAngularVelocity(btVector3(0, 0, 0));
+      r.sphere(i)->activate(true);
+    }
+    *highest = -1e9;
+    *farthest = 0;
+    while (!scene.done()) {
+      scene.step();
+      for (int i = 0; i < r.sphereCount(); ++i) {
+        *highest = std::max(*highest, r.position(i).z());
+        *farthest = std::max(*farthest, std::fabs(r.position(i).x()));
+      }
+    }
+    int spheres = 0;
+    for (const RibbonFragment& f : scene.fragments()) spheres += f.spheres;
+    EXPECT_EQ(spheres, r.sphereCount());
+    return scene.status();
+  };
+  const BondedMillSpec s = small(1, 0.6);
+  const double rs = s.resolvedRibbon().sphere_radius;
+  double highest = 0, farthest = 0;
+  EXPECT_EQ(throwRibbon(true, &highest, &farthest), RunStatus::Finished);
+  // It reached the roof (a sphere's top at its underside, to a tenth of a radius of contact
+  // overlap) and went no farther, nor past the end wall.
+  EXPECT_GT(highest + rs, s.casing.roof_height - 0.1 * rs);
+  EXPECT_LT(highest + rs, s.casing.roof_height + 0.1 * rs);
+  EXPECT_LT(farthest + rs, 0.5 * s.mill.length() + 0.1 * rs);
+  // It came as far as the end wall: without it, it would have crossed.
+  EXPECT_GT(farthest + rs, 0.5 * s.mill.length() - 0.1 * rs);
+
+  EXPECT_EQ(throwRibbon(false, &highest, &farthest), RunStatus::Unstable);
+  EXPECT_GT(farthest, 0.5 * s.mill.length() + s.escape_margin);
+}
+
 // mill_conditions.csv is what `predict --conditions` reads: the row written for a case reads
 // back with the pipeline's own reader, values and condition name intact.
 TEST(BondedMill, MillConditionsReadByPredict) {
@@ -212,6 +261,20 @@ TEST(BondedMill, BadSpecNamesTheKey) {
     FAIL() << "a zero gap was accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("mill.bar_trough_gap"), std::string::npos);
+  }
+  // A roof below the mill's end walls' tops, or through a ribbon at its release (a 0.4 m
+  // ribbon reaches 0.54 m).
+  for (const double length : {0.05, 0.4}) {
+    s = small(1, 0.1);
+    s.ribbon.length = length;
+    if (length < 0.1) s.casing.roof_height = 0.3;
+    EXPECT_GT(s.releaseHighest(), s.releaseLowest() + 0.7 * length);
+    try {
+      s.validate();
+      FAIL() << "a roof at " << s.casing.roof_height << " m was accepted";
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("casing.roof_height"), std::string::npos);
+    }
   }
   s = small(1, 0.1);
   s.trough_sieve.enabled = true;

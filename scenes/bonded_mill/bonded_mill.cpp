@@ -69,6 +69,13 @@ void BondedMillSpec::registerParams(ParamSet& p) {
   p.real("release.spacing", &release.spacing, "m",
          "the next ribbon is let go once the one before is this far below its lowest point", 0.0,
          1.0);
+  p.flag("casing.enabled", &casing.enabled,
+         "close the mill: end walls and side walls carried up to a roof (false: open above the "
+         "mill's walls)");
+  p.real("casing.roof_height", &casing.roof_height, "m",
+         "underside of the casing's roof above the mill axis", 0.0, 10.0);
+  p.real("casing.thickness", &casing.thickness, "m", "thickness of the casing's walls and roof",
+         1e-3, 1.0);
   p.flag("mill.trough_sieve", &trough_sieve.enabled,
          "the trough is a mesh: fragments below mill.trough_aperture leave when they touch it");
   p.real("mill.trough_aperture", &trough_sieve.aperture, "m", "square hole side of the trough",
@@ -94,7 +101,9 @@ void BondedMillSpec::registerParams(ParamSet& p) {
   p.real("run.series_interval", &series_interval, "s", "per-bar time series row interval", 1e-7,
          1.0);
   p.real("run.escape_margin", &escape_margin, "m",
-         "a sphere this far outside the mill has escaped and the run is unstable", 1e-3, 10.0);
+         "a sphere this far outside the casing (without one: the mill) has escaped and the run is "
+         "unstable",
+         1e-3, 10.0);
   p.seed("run.seed", &seed, "seed of the bond strength draws");
 }
 
@@ -112,6 +121,17 @@ void BondedMillSpec::validate() const {
     throw std::invalid_argument(
         "mill.trough_sieve: needs bond.backend kernel and bond.substeps 1 (an exited fragment is "
         "taken out of the world while its bonds stay)");
+  }
+  if (casing.enabled) {
+    const double wallTop = 2 * mill.troughRadius() + 0.02;  // the mill's end walls (mill.cpp)
+    if (!(casing.roof_height > wallTop)) {
+      throw std::invalid_argument("casing.roof_height: must be above the mill's end walls (" +
+                                  std::to_string(wallTop) + " m)");
+    }
+    if (!(casing.roof_height > releaseHighest())) {
+      throw std::invalid_argument("casing.roof_height: must be above a ribbon at its release (" +
+                                  std::to_string(releaseHighest()) + " m)");
+    }
   }
   if (series_interval < timeStep()) {
     throw std::invalid_argument("run.series_interval: must be at least one time step");
@@ -143,6 +163,14 @@ double highestSphereTop(const BondedRibbon& r) {
 
 }  // namespace
 
+double BondedMillSpec::releaseHighest() const {
+  const RibbonSpec r = resolvedRibbon();
+  const Eigen::Isometry3d pose = releasePose(*this, r, releaseLowest());
+  double top = -1e9;
+  for (const Eigen::Vector3d& c : r.centres()) top = std::max(top, (pose * c).z());
+  return top + r.sphere_radius;
+}
+
 BondedMillScene::BondedMillScene(const BondedMillSpec& spec)
     : spec_(spec),
       ribbonSpec_(spec.resolvedRibbon()),
@@ -152,12 +180,13 @@ BondedMillScene::BondedMillScene(const BondedMillSpec& spec)
   dt_ = spec.timeStep();
   SolverSpec solver = spec.solver;
   solver.time_step = dt_;
-  // Exact-AABB sweep and prune over a cube holding the mill and the release height (the
-  // default broadphase pairs every two spheres within 5 cm; physics_world.hpp). Half extent
-  // 0.5 m: 15 um quantisation, under 1 % of a B sphere.
+  // Exact-AABB sweep and prune over a cube holding the mill, the release height and the
+  // casing (the default broadphase pairs every two spheres within 5 cm; physics_world.hpp).
+  // Half extent 0.5 m: 15 um quantisation, under 1 % of a B sphere.
   const double R = spec.mill.troughRadius();
   solver.broadphase_half_extent =
-      std::max({0.5, 0.6 * spec.mill.length(), 2 * R + ribbonSpec_.length + 0.1});
+      std::max({0.5, 0.6 * spec.mill.length(), 2 * R + ribbonSpec_.length + 0.1,
+                spec.casing.enabled ? spec.casing.roof_height + spec.casing.thickness : 0.0});
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
   mill_ = std::make_unique<Mill>(spec.mill, *world_, 0.0);
   if (spec.bar_contacts == BarContactModel::Hertz) {
@@ -176,7 +205,8 @@ BondedMillScene::BondedMillScene(const BondedMillSpec& spec)
           return s;
         });
   }
-  releaseZ_ = R + spec.release.clearance;
+  buildCasing();
+  releaseZ_ = spec.releaseLowest();
   bars_.assign(spec.mill.bar_count, {});
 }
 
@@ -291,13 +321,45 @@ void BondedMillScene::sieveThroughTrough() {
   }
 }
 
+void BondedMillScene::buildCasing() {
+  if (!spec_.casing.enabled) return;
+  const double R = spec_.mill.troughRadius();
+  const double halfL = 0.5 * spec_.mill.length();
+  const double t = spec_.casing.thickness;
+  const double roof = spec_.casing.roof_height;
+  const double sideTop = 2 * R;        // m, top of the mill's side walls (mill.cpp)
+  const double endTop = 2 * R + 0.02;  // m, top of the mill's 20 mm thick end walls
+  // Each wall starts where the mill's wall below it stops (no overlapping faces: a sphere at
+  // the seam meets two coplanar faces, one each) and reaches the roof's underside. Margins
+  // lie inside the boxes, 0.1 mm as the mill's walls'.
+  auto add = [this](const Eigen::Vector3d& half, const Eigen::Vector3d& centre, int index) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = centre;
+    world_->addStatic(world_->boxShape(half, 1e-4), pose,
+                      BodyInfo{nullptr, Material::Steel, kCasingTag, index});
+  };
+  for (int s : {-1, 1}) {
+    // End walls at x = +-L/2, across the side walls' full width.
+    add(Eigen::Vector3d(0.5 * t, R + t, 0.5 * (roof - endTop)),
+        Eigen::Vector3d(s * (halfL + 0.5 * t), 0, 0.5 * (roof + endTop)), 0);
+    // Side walls at y = +-R, along the end walls' full length.
+    add(Eigen::Vector3d(halfL + t, 0.5 * t, 0.5 * (roof - sideTop)),
+        Eigen::Vector3d(0, s * (R + 0.5 * t), 0.5 * (roof + sideTop)), 1);
+  }
+  // The roof over all of it.
+  add(Eigen::Vector3d(halfL + t, R + t, 0.5 * t), Eigen::Vector3d(0, 0, roof + 0.5 * t), 2);
+}
+
 void BondedMillScene::checkHealth() {
   const double R = spec_.mill.troughRadius();
   const double halfL = 0.5 * spec_.mill.length();
   const double m = spec_.escape_margin;
-  const Eigen::AlignedBox3d inside(
-      Eigen::Vector3d(-halfL - m, -R - m, -R - m),
-      Eigen::Vector3d(halfL + m, R + m, releaseZ_ + ribbonSpec_.length + 0.5));
+  // Inside the casing, or without one inside the mill's walls and below a ceiling well above
+  // the release height. A sphere beyond it has passed through a wall: a true instability.
+  const double top =
+      spec_.casing.enabled ? spec_.casing.roof_height : releaseZ_ + ribbonSpec_.length + 0.5;
+  const Eigen::AlignedBox3d inside(Eigen::Vector3d(-halfL - m, -R - m, -R - m),
+                                   Eigen::Vector3d(halfL + m, R + m, top + m));
   const auto fault = findUnhealthyBody(*world_, inside);
   if (!fault) return;
   std::ostringstream msg;

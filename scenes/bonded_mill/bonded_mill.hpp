@@ -62,6 +62,22 @@ struct TroughSieveSpec {
                            // surface is touching it
 };
 
+// The mill's casing (beyond the paper, whose model mill is open above its side walls; the real
+// mill is closed). Static steel boxes, met by ribbon spheres through Bullet's contacts with
+// Table 3's ribbon-steel pair, as the trough and the mill's walls are: the mill's end walls
+// carried up from their top (2 R + thickness) and its side walls from theirs (2 R) to the
+// roof, and a roof over the whole mill. The mill's own bodies (engine/mill.hpp) are unchanged.
+struct CasingSpec {
+  bool enabled = true;        // false: the mill is open above its walls (the earlier model)
+  double roof_height = 0.45;  // m, underside of the roof above the mill axis; must clear the
+                              // mill's end walls (2 R + thickness, 0.392 m) and the top of a
+                              // ribbon at its release (0.233 m for 50 mm, 0.276 m for 100 mm)
+  double thickness = 0.02;    // m, of each casing wall and the roof (the mill's walls': 20 mm)
+};
+
+// Tag of the casing's bodies (physics_world.hpp); index 0 end walls, 1 side walls, 2 roof.
+inline constexpr BodyTag kCasingTag = 10;
+
 // How ribbon spheres meet the bars.
 enum class BarContactModel {
   Hertz,  // explicit Hertz-Mindlin with Tsuji damping (engine/soft_contacts.hpp), EDEM's law:
@@ -79,6 +95,7 @@ struct BondedMillSpec {
   MillSpec mill{.bar_trough_gap = 1e-3};  // 1 mm bar-trough gap (paper 2.4)
   BondedReleaseSpec release;
   TroughSieveSpec trough_sieve;
+  CasingSpec casing;
   InteractionSpec contact;  // Table 3
   BarContactModel bar_contacts = BarContactModel::Hertz;
   SolverSpec solver{0.0, 10};     // time_step 0: automatic (timeStep())
@@ -87,7 +104,8 @@ struct BondedMillSpec {
   double merge_gap = 0.0;         // s, contact runs this close on a bar are one event (0: none)
   double cell_height = 0.9e-3;    // m, h of Eq. 4 (the paper's theta follow from h = 0.9 mm)
   double series_interval = 1e-3;  // s, per-bar time series: one row per bar per interval
-  double escape_margin = 0.05;    // m: a sphere this far outside the mill has escaped
+  double escape_margin = 0.05;    // m: a sphere this far outside the casing (or, without
+                                  // one, the mill's walls) has escaped
   std::uint64_t seed = 1;         // bond strength draws (ribbon k uses seed + k)
 
   // Stable explicit step for the bonds (bend_test.hpp explains the limit: a three-row strip
@@ -100,6 +118,9 @@ struct BondedMillSpec {
   // own height plus the spacing from rest) plus the duration.
   double plannedEndTime() const;
   ShearEventRules eventRules() const;
+  // m above the mill axis: a ribbon's lowest point at its release, and its highest.
+  double releaseLowest() const { return mill.troughRadius() + release.clearance; }
+  double releaseHighest() const;
   // The bend-test cut of the formula (paper 2.4: ribbons made as for the bend test).
   static RibbonSpec formulaRibbon(Formula which);
   RibbonSpec resolvedRibbon() const { return ribbon.over(formulaRibbon(formula)); }
@@ -157,6 +178,7 @@ class BondedMillScene : public SceneState {
   void probeBars();
   void record(int bar, double force, int contacts);
   void sieveThroughTrough();
+  void buildCasing();
   void checkHealth();
 
   BondedMillSpec spec_;
