@@ -70,8 +70,8 @@ struct TroughSieveSpec {
 struct CasingSpec {
   bool enabled = true;        // false: the mill is open above its walls (the earlier model)
   double roof_height = 0.45;  // m, underside of the roof above the mill axis; must clear the
-                              // mill's end walls (2 R + thickness, 0.392 m) and the top of a
-                              // ribbon at its release (0.233 m for 50 mm, 0.276 m for 100 mm)
+                              // mill's end walls (2 R + 20 mm, 0.392 m) and the top of a
+                              // ribbon at its release (A: 0.232 m for 50 mm, 0.276 m for 100 mm)
   double thickness = 0.02;    // m, of each casing wall and the roof (the mill's walls': 20 mm)
 };
 
