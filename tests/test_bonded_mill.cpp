@@ -206,6 +206,9 @@ TEST(BondedMill, CasingHoldsARibbonThrownOverTheEndWall) {
         *farthest = std::max(*farthest, std::fabs(r.position(i).x()));
       }
     }
+    // The scene's own record of the height agrees, and counts the steps above the mill.
+    EXPECT_DOUBLE_EQ(scene.highestTopReached(), *highest + s.resolvedRibbon().sphere_radius);
+    EXPECT_GT(scene.stepsAboveMillWalls(), 0);
     int spheres = 0;
     for (const RibbonFragment& f : scene.fragments()) spheres += f.spheres;
     EXPECT_EQ(spheres, r.sphereCount());

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <sstream>
@@ -371,6 +372,19 @@ void BondedMillScene::checkHealth() {
   statusMessage_ = msg.str();
 }
 
+void BondedMillScene::trackHeight() {
+  const double r = ribbonSpec_.sphere_radius;
+  double top = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < releasedCount(); ++k) {
+    const BondedRibbon& ribbon = *ribbons_[k];
+    for (int i = 0; i < ribbon.sphereCount(); ++i) {
+      if (!exited_[k][i]) top = std::max(top, ribbon.position(i).z() + r);
+    }
+  }
+  highestTop_ = std::max(highestTop_, top);
+  if (top > 2 * spec_.mill.troughRadius()) ++stepsAboveWalls_;
+}
+
 void BondedMillScene::step() {
   if (done()) return;
   releaseWhenDue();
@@ -383,6 +397,7 @@ void BondedMillScene::step() {
   probeBars();
   sieveThroughTrough();
   checkHealth();
+  trackHeight();
   if (status_ == RunStatus::Running && endTime_ >= 0 && time_ >= endTime_ - 0.5 * dt_) {
     status_ = RunStatus::Finished;
   }
@@ -508,6 +523,8 @@ BondedMillResult runBondedMill(const BondedMillSpec& spec, const BondedMillRunOp
   r.series_csv = barSeriesCsv(scene);
   r.ribbons_released = scene.releasedCount();
   r.last_release = scene.lastReleaseTime();
+  r.highest_sphere_top = scene.highestTopReached();
+  r.steps_above_mill_walls = scene.stepsAboveMillWalls();
   for (int k = 0; k < scene.releasedCount(); ++k) {
     const BondedRibbon& rb = scene.ribbon(k);
     r.spheres += rb.sphereCount();
@@ -538,6 +555,11 @@ nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMil
   j["bar_contact_model"] = spec.bar_contacts == BarContactModel::Hertz ? "hertz" : "rigid";
   j["ribbons_released"] = r.ribbons_released;
   j["last_release_s"] = r.last_release;
+  j["casing"] = {{"enabled", spec.casing.enabled},
+                 {"roof_height_m", spec.casing.roof_height},
+                 {"highest_sphere_top_m", r.highest_sphere_top},
+                 {"mill_wall_top_m", 2 * spec.mill.troughRadius()},
+                 {"steps_above_mill_walls", r.steps_above_mill_walls}};
   j["spheres"] = r.spheres;
   j["bonds"] = r.bonds_total;
   j["bonds_broken"] = r.bonds_broken;

@@ -19,6 +19,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -172,6 +173,11 @@ class BondedMillScene : public SceneState {
   // Fragments of every released ribbon now (exited ones included), with shapes.
   std::vector<RibbonFragment> fragments() const;
   int liveSpheres() const { return liveSpheres_; }
+  // Whether anything rose above the mill's own walls, where only the casing holds it: the
+  // highest sphere top so far (m above the axis; -inf before a release) and the steps that
+  // ended with a sphere top above the side walls (2 R).
+  double highestTopReached() const { return highestTop_; }
+  long long stepsAboveMillWalls() const { return stepsAboveWalls_; }
 
  private:
   void releaseWhenDue();
@@ -180,6 +186,7 @@ class BondedMillScene : public SceneState {
   void sieveThroughTrough();
   void buildCasing();
   void checkHealth();
+  void trackHeight();
 
   BondedMillSpec spec_;
   RibbonSpec ribbonSpec_;  // resolved
@@ -205,6 +212,8 @@ class BondedMillScene : public SceneState {
   double releaseZ_ = 0;  // m, lowest point of a ribbon at its release
   double endTime_ = -1;  // s, set at the last release
   int liveSpheres_ = 0;
+  double highestTop_ = -std::numeric_limits<double>::infinity();
+  long long stepsAboveWalls_ = 0;
 };
 
 // The whole case: the run's record, the events and Table 8's columns.
@@ -221,6 +230,8 @@ struct BondedMillResult : RunRecord {
   int bonds_total = 0, bonds_broken = 0;
   double total_mass = 0, fragment_mass = 0;  // kg: made, and in the fragments at the end
   double last_release = 0;                   // s
+  double highest_sphere_top = 0;             // m above the axis (BondedMillScene)
+  long long steps_above_mill_walls = 0;
 };
 
 using BondedMillRunOptions = SceneRunOptions<BondedMillScene>;

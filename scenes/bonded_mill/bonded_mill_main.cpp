@@ -74,6 +74,12 @@ int main(int argc, char** argv) {
                   p["max_stress_kPa"].get<double>(), p["average_stress_kPa"].get<double>(),
                   p["t_shear_s"].get<double>(), p["strain"].get<double>());
     }
+    char roof[32] = "none";
+    if (spec.casing.enabled) std::snprintf(roof, sizeof roof, "%.3f m", spec.casing.roof_height);
+    std::printf(
+        "  highest sphere top %.3f m (mill walls %.3f m, casing roof %s), %lld steps above the "
+        "mill walls\n",
+        r.highest_sphere_top, 2 * spec.mill.troughRadius(), roof, r.steps_above_mill_walls);
     if (summary.contains("trough_sieve")) {
       std::printf("  trough sieve: %d fragments left the mill (%.1f %% of the mass)\n",
                   summary["trough_sieve"]["exits"].get<int>(),
