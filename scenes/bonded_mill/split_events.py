@@ -69,6 +69,12 @@ def main():
         if sweeps:
             print("  sweep durations (s): " +
                   ", ".join(f"{e['duration_s']:.3f}" for e in sorted(sweeps, key=lambda e: e['start_s'])))
+            rpm = summary.get("speed_rpm")
+            if rpm:
+                # The rotor's turn during a sweep: duration x 6 rpm deg/s.
+                arcs = [6.0 * rpm * e["duration_s"] for e in sweeps]
+                print(f"  sweep arcs (rotor turn, deg): median {statistics.median(arcs):.0f}, "
+                      f"min {min(arcs):.0f}, max {max(arcs):.0f}")
 
 
 if __name__ == "__main__":
