@@ -31,11 +31,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 // Writes the tables from whatever runs have finished; returns how many runs did not.
 int writeTables(const fs::path& dir, const std::string& scene,
                 const std::vector<rm::CampaignRun>& runs, bool quiet) {
@@ -116,7 +111,7 @@ int main(int argc, char** argv) {
       if (!fs::is_regular_file(file)) {
         throw std::invalid_argument(file.string() + ": no campaign plan here");
       }
-      const auto j = nlohmann::json::parse(readText(file));
+      const auto j = nlohmann::json::parse(rm::readFileText(file));
       scene = j.at("scene").get<std::string>();
       runs = rm::campaignRunsFromJson(j);
       // The runs are read where they are now, so a campaign folder copied back from a

@@ -29,12 +29,6 @@ std::string fmt(double v) {
   return buf;
 }
 
-std::string readText(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) throw std::runtime_error(p.string() + ": cannot read");
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
 // The shear cell's annulus is 20 mm wide: longer impact fragments are set aside (paper 3.5).
 constexpr double kCellAnnulus = 0.02;  // m
 // The Ajax cell's median radius (60 and 80 mm radii) and the base speed the chain turns it
@@ -58,7 +52,7 @@ struct FeedRow {
 std::vector<FeedRow> dropFragments(const fs::path& csv, std::string* header) {
   const CsvTable t = CsvTable::read(csv.string());
   const std::size_t cL = t.column("longest_m");
-  std::istringstream in(readText(csv));
+  std::istringstream in(readFileText(csv));
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);) {
     if (!l.empty() && l[0] != '#') lines.push_back(l);
@@ -103,7 +97,7 @@ std::string drawCellFeed(const fs::path& top, const fs::path& bottom, double top
 std::string joinImpactFragments(const fs::path& top, const fs::path& bottom) {
   std::string out;
   for (const fs::path& p : {top, bottom}) {
-    std::istringstream in(readText(p));
+    std::istringstream in(readFileText(p));
     bool first = true;
     for (std::string l; std::getline(in, l);) {
       if (l.empty() || l[0] == '#') continue;
@@ -119,7 +113,7 @@ std::string joinImpactFragments(const fs::path& top, const fs::path& bottom) {
 }
 
 nlohmann::json readSummary(const fs::path& dir) {
-  return nlohmann::json::parse(readText(dir / "summary.json"));
+  return nlohmann::json::parse(readFileText(dir / "summary.json"));
 }
 
 }  // namespace

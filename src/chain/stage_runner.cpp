@@ -26,8 +26,8 @@ using Clock = std::chrono::steady_clock;
 // The last non-empty line of a stage's log, without its "[label] " prefix: the scene's
 // latest progress line while it runs, its last message when it has stopped.
 std::string lastLogLine(const fs::path& log) {
-  std::ifstream in(log, std::ios::binary);
-  const std::string text(std::istreambuf_iterator<char>(in), {});
+  if (!fs::exists(log)) return "";
+  const std::string text = readFileText(log);
   std::size_t end = text.find_last_not_of("\r\n \t");
   if (end == std::string::npos) return "";
   std::size_t start = text.find_last_of("\r\n", end);

@@ -15,6 +15,7 @@
 
 #include "core/paper_reference.hpp"
 #include "core/stats.hpp"
+#include "run/run_io.hpp"
 
 namespace rm {
 
@@ -344,13 +345,6 @@ std::string slurmArrayScript(const std::filesystem::path& jobsFile, int jobs,
   return s.str();
 }
 
-namespace {
-std::string readText(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-}  // namespace
-
 CollectedRun collectRun(const CampaignRun& run) {
   CollectedRun c;
   namespace fs = std::filesystem;
@@ -360,7 +354,7 @@ CollectedRun collectRun(const CampaignRun& run) {
     return c;
   }
   // config.yaml is "# run_id: <id>\n" and then the resolved configuration.
-  const std::string text = readText(config);
+  const std::string text = readFileText(config);
   const std::string tag = "# run_id: ";
   const auto eol = text.find('\n');
   if (text.rfind(tag, 0) != 0 || eol == std::string::npos) {
@@ -377,7 +371,7 @@ CollectedRun collectRun(const CampaignRun& run) {
     return c;
   }
   try {
-    c.summary = nlohmann::json::parse(readText(summary));
+    c.summary = nlohmann::json::parse(readFileText(summary));
   } catch (const std::exception&) {
     c.status = "not_finished";
     c.summary = nlohmann::json::object();

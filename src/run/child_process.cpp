@@ -9,6 +9,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "run/run_io.hpp"
+
 extern char** environ;
 
 namespace rm {
@@ -51,8 +53,7 @@ int runCapture(const std::vector<std::string>& args, std::string& output) {
   const pid_t pid = spawnChild(args, tmp.string());
   if (pid < 0) return -1;
   const int rc = waitChild(pid);
-  std::ifstream in(tmp);
-  output.assign(std::istreambuf_iterator<char>(in), {});
+  output = readFileText(tmp);
   std::filesystem::remove(tmp);
   return rc;
 }

@@ -7,6 +7,7 @@
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -14,6 +15,12 @@
 #include <unistd.h>
 
 namespace rm {
+
+std::string readFileText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot read");
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
 
 void writeFileAtomic(const std::filesystem::path& path, const std::string& content) {
   std::filesystem::path tmp = path;

@@ -14,6 +14,9 @@ namespace rm {
 // reader (or an interrupted run) never sees a half-written file.
 void writeFileAtomic(const std::filesystem::path& path, const std::string& content);
 
+// The whole file as bytes. Throws std::runtime_error naming it if it cannot be opened.
+std::string readFileText(const std::filesystem::path& path);
+
 // Creates the output folder (and parents) if needed; throws with a clear message if it cannot.
 void prepareOutputDir(const std::filesystem::path& dir);
 
