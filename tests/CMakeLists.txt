@@ -71,6 +71,7 @@ add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.sh
   $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
 set_tests_properties(campaign PROPERTIES LABELS unit TIMEOUT 180)
 ribbonmill_test(test_world_health unit test_world_health.cpp)
+ribbonmill_test(test_integration unit test_integration.cpp)
 ribbonmill_test(test_bonded_mill unit test_bonded_mill.cpp)
 ribbonmill_test(test_soft_contacts unit test_soft_contacts.cpp)
 ribbonmill_test(test_drop_test unit test_drop_test.cpp)

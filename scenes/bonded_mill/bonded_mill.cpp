@@ -188,6 +188,11 @@ BondedMillScene::BondedMillScene(const BondedMillSpec& spec)
   solver.broadphase_half_extent =
       std::max({0.5, 0.6 * spec.mill.length(), 2 * R + ribbonSpec_.length + 0.1,
                 spec.casing.enabled ? spec.casing.roof_height + spec.casing.thickness : 0.0});
+  // AABBs of the current poses: no CCD here, and the pose prediction that swept AABBs need
+  // costs two orientation integrations per sphere and step (physics_world.hpp), 8 % of a step
+  // with eight ribbons in the mill.
+  solver.swept_aabbs = false;
+  solver.series_integration = true;
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
   mill_ = std::make_unique<Mill>(spec.mill, *world_, 0.0);
   if (spec.bar_contacts == BarContactModel::Hertz) {
@@ -396,11 +401,13 @@ void BondedMillScene::step() {
   for (auto& r : ribbons_) r->bonds().checkBreakage(time_);
   probeBars();
   sieveThroughTrough();
-  checkHealth();
+  // The health check reads every sphere's state (2 % of a step with eight ribbons): every
+  // tenth step and the last, so an unstable run is stopped at most 10 steps (50 us) after it
+  // went wrong. A non-finite bar force stops the record at once (record()).
+  const bool last = endTime_ >= 0 && time_ >= endTime_ - 0.5 * dt_;
+  if (steps_ % 10 == 0 || last) checkHealth();
   trackHeight();
-  if (status_ == RunStatus::Running && endTime_ >= 0 && time_ >= endTime_ - 0.5 * dt_) {
-    status_ = RunStatus::Finished;
-  }
+  if (status_ == RunStatus::Running && last) status_ = RunStatus::Finished;
 }
 
 std::vector<RibbonFragment> BondedMillScene::fragments() const {

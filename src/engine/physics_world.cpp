@@ -4,6 +4,8 @@
 #include "engine/clump_collision.hpp"
 #include "engine/trough_shape.hpp"
 
+#include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -67,11 +69,12 @@ void tuneForMillimetreBodies(btDiscreteDynamicsWorld& world) {
 }
 
 // Bullet's world, with the one-step-ahead pose prediction optional (SolverSpec::swept_aabbs).
+// and the orientation update by series optional (SolverSpec::series_integration).
 class DynamicsWorld : public btDiscreteDynamicsWorld {
  public:
   DynamicsWorld(btDispatcher* d, btBroadphaseInterface* b, btConstraintSolver* s,
-                btCollisionConfiguration* c, bool predict)
-      : btDiscreteDynamicsWorld(d, b, s, c), predict_(predict) {}
+                btCollisionConfiguration* c, bool predict, bool series)
+      : btDiscreteDynamicsWorld(d, b, s, c), predict_(predict), series_(series) {}
 
  protected:
   void predictUnconstraintMotion(btScalar timeStep) override {
@@ -81,15 +84,67 @@ class DynamicsWorld : public btDiscreteDynamicsWorld {
     }
     // What the base does except predicting the pose (its damping; velocities are integrated
     // in the constraint solver). The interpolation pose stays the current one, which
-    // integrateTransforms sets after each step.
+    // integrateTransforms sets after each step. Undamped bodies (all of ours) are skipped:
+    // their damping factors are pow(1, dt) = 1 exactly, two pow calls per body and step (no
+    // body here uses Bullet's additional damping).
     for (int i = 0; i < m_nonStaticRigidBodies.size(); i++) {
       btRigidBody* body = m_nonStaticRigidBodies[i];
-      if (!body->isStaticOrKinematicObject()) body->applyDamping(timeStep);
+      if (body->isStaticOrKinematicObject()) continue;
+      if (body->getLinearDamping() == 0 && body->getAngularDamping() == 0) continue;
+      body->applyDamping(timeStep);
+    }
+  }
+
+  void integrateTransforms(btScalar timeStep) override {
+    // The base's loop is this one with Bullet's update per body; CCD (which needs the base)
+    // is never enabled with the series (m_useContinuous is off without swept AABBs).
+    if (!series_ || getDispatchInfo().m_useContinuous) {
+      btDiscreteDynamicsWorld::integrateTransforms(timeStep);
+      return;
+    }
+    for (int i = 0; i < m_nonStaticRigidBodies.size(); i++) {
+      btRigidBody* body = m_nonStaticRigidBodies[i];
+      body->setHitFraction(1);
+      if (body->isActive() && !body->isStaticOrKinematicObject()) integrate(body, timeStep);
     }
   }
 
  private:
+  // Bullet's btTransformUtil::integrateTransform, with its sin(h)/|w| and cos(h) (h = |w| dt/2,
+  // half the rotation angle) from their Taylor series: the first omitted terms, h^8/9! and
+  // h^10/10!, are under 1e-17 for h < 0.02.
+  static void integrate(btRigidBody* body, double dt) {
+    const btTransform& now = body->getWorldTransform();
+    const btVector3& v = body->getLinearVelocity();
+    const btVector3& w = body->getAngularVelocity();
+    const double h2 = 0.25 * w.length2() * dt * dt;
+    btTransform next;
+    if (h2 > 0.02 * 0.02) {
+      btTransformUtil::integrateTransform(now, v, w, dt, next);
+      body->proceedToTransform(next);
+      return;
+    }
+    next.setOrigin(now.getOrigin() + v * dt);
+    const double sinc = 0.5 * dt * (1 - h2 / 6 * (1 - h2 / 20 * (1 - h2 / 42)));
+    const double cosHalf = 1 - h2 / 2 * (1 - h2 / 12 * (1 - h2 / 30 * (1 - h2 / 56)));
+    const btQuaternion turn(w.x() * sinc, w.y() * sinc, w.z() * sinc, cosHalf);
+    btQuaternion q = turn * now.getRotation();
+    q.normalize();
+    next.setRotation(q);
+    const btVector3& inv = body->getInvInertiaDiagLocal();
+    if (inv.x() != inv.y() || inv.y() != inv.z()) {
+      body->proceedToTransform(next);
+      return;
+    }
+    // proceedToTransform without its inertia update (R diag(s) R^T = s I for any rotation R).
+    body->setInterpolationWorldTransform(next);
+    body->setInterpolationLinearVelocity(v);
+    body->setInterpolationAngularVelocity(w);
+    body->setWorldTransform(next);
+  }
+
   bool predict_;
+  bool series_;
 };
 
 }  // namespace
@@ -124,9 +179,9 @@ PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec
     broadphase_ = std::make_unique<btDbvtBroadphase>();
   }
   constraintSolver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
-  world_ =
-      std::make_unique<DynamicsWorld>(dispatcher_.get(), broadphase_.get(), constraintSolver_.get(),
-                                      configuration_.get(), solver.swept_aabbs);
+  world_ = std::make_unique<DynamicsWorld>(dispatcher_.get(), broadphase_.get(),
+                                           constraintSolver_.get(), configuration_.get(),
+                                           solver.swept_aabbs, solver.series_integration);
   // Without the prediction the swept AABB would be the current one twice.
   if (!solver.swept_aabbs) world_->getDispatchInfo().m_useContinuous = false;
   broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(&pairFilter_);

@@ -52,6 +52,13 @@ struct SolverSpec {
   // the contact threshold, so no pair within it is missed; a pair may enter the broadphase
   // one step later. Only the prediction's other user, CCD, needs it (not enabled).
   bool swept_aabbs = true;
+  // true: each step's orientation update evaluates Bullet's exponential map (a rotation by
+  // |w| dt about w) from its series instead of sin and cos, exact to rounding while half the
+  // angle is under 0.02 rad (w < 8,000 rad/s at 5 us; larger steps go to Bullet's own), and a
+  // body of isotropic inertia (a sphere) skips the world inertia tensor's update, which is
+  // the same diagonal whatever its orientation. 15-20 % of a bonded-mill step; results differ
+  // from Bullet's path by rounding only. false: Bullet's integrateTransforms.
+  bool series_integration = false;
 };
 
 class PhysicsWorld {

@@ -20,7 +20,8 @@ SoftCapsuleContacts::SoftCapsuleContacts(PhysicsWorld& world,
       capsuleMaterial_(capsuleMaterial),
       capsules_(std::move(capsules)),
       readings_(capsuleBodies_.size()),
-      state_(capsuleBodies_.size()) {
+      state_(capsuleBodies_.size()),
+      reach_(capsuleBodies_.size()) {
   hook_ = world_.addPreStepHook([this](double dt) { beforeStep(dt); });
 }
 
@@ -55,6 +56,8 @@ void SoftCapsuleContacts::addSphere(btRigidBody* sphere, double radius, Material
   radius_.push_back(radius);
   mass_.push_back(1.0 / sphere->getInvMass());
   law_.push_back(law);
+  histories_.push_back(0);
+  maxRadius_ = std::max(maxRadius_, radius);
   for (btRigidBody* c : capsuleBodies_) world_.setPairCollides(sphere, c, false);
 }
 
@@ -73,7 +76,9 @@ void SoftCapsuleContacts::removeSphere(btRigidBody* sphere) {
   radius_[i] = radius_[last];
   mass_[i] = mass_[last];
   law_[i] = law_[last];
+  histories_[i] = 0;
   spheres_.pop_back();
+  histories_.pop_back();
   radius_.pop_back();
   mass_.pop_back();
   law_.pop_back();
@@ -85,6 +90,9 @@ void SoftCapsuleContacts::beforeStep(double dt) {
   for (int c = 0; c < nc; ++c) {
     state_[c] = capsules_(c, t);
     readings_[c] = SoftContactReading();
+    const double grow = state_[c].radius + maxRadius_;
+    reach_[c] = Eigen::AlignedBox3d(state_[c].a.cwiseMin(state_[c].b).array() - grow,
+                                    state_[c].a.cwiseMax(state_[c].b).array() + grow);
   }
   const double kDamp = 2.0 * std::sqrt(5.0 / 6.0);
   for (std::size_t i = 0; i < spheres_.size(); ++i) {
@@ -94,6 +102,12 @@ void SoftCapsuleContacts::beforeStep(double dt) {
     for (int c = 0; c < nc; ++c) {
       const CapsuleState& cap = state_[c];
       const std::int64_t key = static_cast<std::int64_t>(i) * nc + c;
+      // Most spheres are far from every bar: a box test rejects them before the distance,
+      // and the history map is only searched for a sphere that has entries in it.
+      if (!reach_[c].contains(x)) {
+        if (histories_[i] > 0) histories_[i] -= static_cast<int>(history_.erase(key));
+        continue;
+      }
       // Closest point of the segment to the sphere's centre.
       const Eigen::Vector3d ab = cap.b - cap.a;
       const double s = std::clamp((x - cap.a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
@@ -102,7 +116,7 @@ void SoftCapsuleContacts::beforeStep(double dt) {
       const double dist = d.norm();
       const double overlap = r + cap.radius - dist;
       if (overlap <= 0 || dist <= 0) {
-        if (!history_.empty()) history_.erase(key);
+        if (histories_[i] > 0) histories_[i] -= static_cast<int>(history_.erase(key));
         continue;
       }
       const Law& law = laws_[law_[i]];
@@ -123,7 +137,9 @@ void SoftCapsuleContacts::beforeStep(double dt) {
       fn = std::max(0.0, fn);  // no pull at separation: the damping only resists approach
       // Tangential spring: the displacement of earlier steps turned into today's tangent
       // plane (keeping its length), plus this step's slip.
-      Eigen::Vector3d& xi = history_.try_emplace(key, Eigen::Vector3d::Zero()).first->second;
+      const auto [entry, added] = history_.try_emplace(key, Eigen::Vector3d::Zero());
+      if (added) ++histories_[i];
+      Eigen::Vector3d& xi = entry->second;
       const double len = xi.norm();
       xi -= xi.dot(n) * n;
       const double proj = xi.norm();

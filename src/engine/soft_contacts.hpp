@@ -94,13 +94,18 @@ class SoftCapsuleContacts {
   int hook_ = -1;
   std::vector<btRigidBody*> spheres_;
   std::vector<double> radius_, mass_;
-  std::vector<int> law_;  // index into laws_, per sphere
+  std::vector<int> law_;        // index into laws_, per sphere
+  std::vector<int> histories_;  // per sphere: its entries in history_ (most have none)
+  double maxRadius_ = 0;        // m, of the spheres added
   std::vector<Law> laws_;
   std::vector<Material> lawMaterial_;
   // Tangential displacement per (sphere index * capsules + capsule) in contact.
   std::unordered_map<std::int64_t, Eigen::Vector3d> history_;
   std::vector<SoftContactReading> readings_;
   std::vector<CapsuleState> state_;
+  // Per capsule, this step: the box of sphere centres that can touch it (its segment's box
+  // grown by its radius and the largest sphere radius).
+  std::vector<Eigen::AlignedBox3d> reach_;
 };
 
 }  // namespace rm
