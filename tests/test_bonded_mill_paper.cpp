@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include "bonded_mill/bonded_mill.hpp"
+#include "core/paper_reference.hpp"
+#include "pipeline/stage_data.hpp"
 
 namespace rm {
 namespace {
@@ -82,6 +84,38 @@ TEST(BondedMillPaper, RigidBarForceGrowsAsTheStepShrinks) {
   const FirstEvent c = firstEvent(dropOnBar(BarContactModel::Rigid, 0.1));
   std::printf("rigid: peak %.3f N at factor 0.4, %.3f N at 0.1\n", a.max_force, c.max_force);
   EXPECT_GT(c.max_force, 2.0 * a.max_force);
+}
+
+// Where we differ from Table 8, asserted (README, Scene 3): the band is a factor of two
+// about the paper's means; with Hertz bar contacts our events are mostly impacts of a ribbon on
+// a passing bar, harder and far shorter than the paper's sustained shear, so case 1 lies
+// outside that band on the far side in all three columns. Reduced case 1 (two ribbons, 0.6 s
+// after the second). Should this test fail, the model has moved towards the paper, and the
+// README's comparison must be redone.
+TEST(BondedMillPaper, CaseOneDeviatesFromTableEightAsDocumented) {
+  BondedMillSpec s;  // A, 50 mm, 50 rpm
+  s.release.ribbon_count = 2;
+  s.duration = 0.6;
+  BondedMillRunOptions o;
+  o.progress = false;
+  o.stopOnInterrupt = false;
+  const BondedMillResult r = runBondedMill(s, o);
+  ASSERT_EQ(r.status, RunStatus::Finished) << r.message;
+  const MillCondition* paper = nullptr;
+  const auto rows = readConditionsCsv(paperDataDir() + "/table8_mill_conditions.csv");
+  for (const MillCondition& c : rows) {
+    if (c.name == conditionName(s)) paper = &c;
+  }
+  ASSERT_NE(paper, nullptr) << conditionName(s);
+  std::printf(
+      "reduced case 1: %d events, max %.1f kPa (paper %.1f), average %.1f (%.1f), "
+      "t_shear %.4f s (%.2f)\n",
+      r.stats.events, 1e-3 * r.stats.max_stress, 1e-3 * paper->max_stress,
+      1e-3 * r.stats.average_stress, 1e-3 * paper->avg_stress, r.stats.t_shear, paper->t_shear);
+  ASSERT_GT(r.stats.events, 0);
+  EXPECT_GT(r.stats.max_stress, 2 * paper->max_stress);
+  EXPECT_GT(r.stats.average_stress, 2 * paper->avg_stress);
+  EXPECT_LT(r.stats.t_shear, 0.5 * paper->t_shear);
 }
 
 }  // namespace

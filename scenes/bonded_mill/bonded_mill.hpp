@@ -111,8 +111,9 @@ struct BondedMillSpec {
 
   // Stable explicit step for the bonds (bend_test.hpp explains the limit: a three-row strip
   // is stable up to factor 0.6 and fails at 0.7). 0.4 keeps a margin of 1.5 for the many
-  // contacts of a ribbon in the mill; test_bonded_mill checks that halving it leaves the
-  // event statistics within their scatter. A: 4.8 us, B: 1.4 us.
+  // contacts of a ribbon in the mill. test_bonded_mill_paper checks that one impact on a bar
+  // converges as it is halved twice; the README gives case 1's statistics at half the step
+  // beside their scatter between runs that differ by rounding only. A: 4.8 us, B: 1.4 us.
   double autoTimeStep() const;
   double timeStep() const { return solver.time_step > 0 ? solver.time_step : autoTimeStep(); }
   // Seconds, a safe upper bound on the run's length: the releases (each ribbon falls its
