@@ -39,11 +39,16 @@ struct FirstEvent {
   double duration = 0;    // s
 };
 
-FirstEvent firstEvent(const BondedMillSpec& s) {
+// The scene as the executable runs it, without progress lines or a Ctrl-C handler.
+BondedMillResult runQuietly(const BondedMillSpec& s) {
   BondedMillRunOptions o;
   o.progress = false;
   o.stopOnInterrupt = false;
-  const BondedMillResult r = runBondedMill(s, o);
+  return runBondedMill(s, o);
+}
+
+FirstEvent firstEvent(const BondedMillSpec& s) {
+  const BondedMillResult r = runQuietly(s);
   EXPECT_EQ(r.status, RunStatus::Finished) << r.message;
   const ShearEvent* first = nullptr;
   for (const ShearEvent& e : r.events) {
@@ -96,10 +101,7 @@ TEST(BondedMillPaper, CaseOneDeviatesFromTableEightAsDocumented) {
   BondedMillSpec s;  // A, 50 mm, 50 rpm
   s.release.ribbon_count = 2;
   s.duration = 0.6;
-  BondedMillRunOptions o;
-  o.progress = false;
-  o.stopOnInterrupt = false;
-  const BondedMillResult r = runBondedMill(s, o);
+  const BondedMillResult r = runQuietly(s);
   ASSERT_EQ(r.status, RunStatus::Finished) << r.message;
   const MillCondition* paper = nullptr;
   const auto rows = readConditionsCsv(paperDataDir() + "/table8_mill_conditions.csv");
