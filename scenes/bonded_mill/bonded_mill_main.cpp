@@ -37,6 +37,14 @@ int main(int argc, char** argv) {
     outputs.validate(spec.timeStep());
   };
   cmd.run = [&](const rm::RunContext& context) {
+    // The seed only draws bond strengths: with the paper's uniform strengths it changes
+    // nothing, and a "seed study" would be the same run again and again.
+    if (spec.resolvedBond().strength_cov == 0 && !context.quiet) {
+      std::fprintf(stderr,
+                   "bonded_mill: note: bond.strength_cov is 0, so run.seed changes nothing "
+                   "(every seed gives this same run); for run-to-run scatter vary "
+                   "mill.initial_phase_deg or bond.strength_cov\n");
+    }
     const std::filesystem::path out(context.outDir);
     rm::SceneOutputs observers(out, outputs, rm::bondedMillViewBounds(spec));
     rm::BondedMillRunOptions options;
