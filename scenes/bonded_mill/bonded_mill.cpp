@@ -488,6 +488,7 @@ BondedMillResult runBondedMill(const BondedMillSpec& spec, const BondedMillRunOp
   RunLoop<BondedMillScene> loop;
   loop.label = "bonded_mill";
   loop.end_time = spec.plannedEndTime();
+  loop.known_end = [](const BondedMillScene& s) { return s.endTime(); };
   loop.progress = options.progress;
   loop.stop_on_interrupt = options.stopOnInterrupt;
   loop.observer = options.observer;

@@ -116,8 +116,9 @@ struct BondedMillSpec {
   // beside their scatter between runs that differ by rounding only. A: 4.8 us, B: 1.4 us.
   double autoTimeStep() const;
   double timeStep() const { return solver.time_step > 0 ? solver.time_step : autoTimeStep(); }
-  // Seconds, a safe upper bound on the run's length: the releases (each ribbon falls its
-  // own height plus the spacing from rest) plus the duration.
+  // Seconds, an estimate of the run's length for the time-left display until the last
+  // release fixes it: the releases (each ribbon falls its own height plus the spacing from
+  // rest) plus the duration. A ribbon that lingers high (on a bar) delays the next release.
   double plannedEndTime() const;
   ShearEventRules eventRules() const;
   // m above the mill axis: a ribbon's lowest point at its release, and its highest.
@@ -167,6 +168,8 @@ class BondedMillScene : public SceneState {
   // Whether sphere i of ribbon k has left through the trough.
   bool exited(int k, int i) const { return exited_[k][i] != 0; }
   double lastReleaseTime() const { return releaseTimes_.empty() ? 0.0 : releaseTimes_.back(); }
+  // s, when the run ends: the last release plus the duration; -1 before the last release.
+  double endTime() const { return endTime_; }
   // Per bar, one sample per step since the first release.
   const std::vector<std::vector<BarSample>>& barSamples() const { return bars_; }
   double firstSampleTime() const { return firstSampleTime_; }

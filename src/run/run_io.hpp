@@ -45,6 +45,8 @@ class Progress {
   Progress(std::string label, double endTime, bool enabled, double periodSeconds = 2.0);
   void update(double simTime, const std::string& extra = "");
   void finish(double simTime, const std::string& extra = "");
+  // A better end than the one given at construction, once the run knows it.
+  void setEndTime(double endTime) { endTime_ = endTime; }
   double wallSeconds() const;
 
  private:

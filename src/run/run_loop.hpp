@@ -36,6 +36,8 @@ struct RunLoop {
   std::function<void(Scene&)> before_step;                 // e.g. skip idle time
   std::function<void(const Scene&)> observer;              // reads only: numbers unchanged
   std::function<std::string(const Scene&)> progress_text;  // what the progress line adds
+  // s, the scene's own end once it knows it (< 0: not yet), replacing end_time's estimate.
+  std::function<double(const Scene&)> known_end;
 
   // Runs `scene` to completion; the record's seed and time step are the caller's to fill.
   RunRecord run(Scene& scene) const {
@@ -49,6 +51,7 @@ struct RunLoop {
       scene.step();
       if (observer) observer(scene);
       if (progress && scene.steps() % progress_every == 0) {
+        if (known_end && known_end(scene) >= 0) bar.setEndTime(known_end(scene));
         bar.update(scene.time(), progress_text ? progress_text(scene) : std::string());
       }
     }
