@@ -11,8 +11,6 @@
 #include <gtest/gtest.h>
 
 #include "bonded_mill/bonded_mill.hpp"
-#include "core/paper_reference.hpp"
-#include "pipeline/stage_data.hpp"
 
 namespace rm {
 namespace {
@@ -91,8 +89,8 @@ TEST(BondedMillPaper, RigidBarForceGrowsAsTheStepShrinks) {
   EXPECT_GT(c.max_force, 2.0 * a.max_force);
 }
 
-// Where we differ from Table 8, asserted (README, Scene 3): the band is a factor of two
-// about the paper's means; with Hertz bar contacts our events are mostly impacts of a ribbon on
+// Where we differ from Table 8, asserted (README, Scene 3): the validation band is a factor of
+// two about the paper's means; with Hertz bar contacts our events are mostly impacts of a ribbon on
 // a passing bar, harder and far shorter than the paper's sustained shear, so case 1 lies
 // outside that band on the far side in all three columns. Reduced case 1 (two ribbons, 0.6 s
 // after the second). Should this test fail, the model has moved towards the paper, and the
@@ -103,12 +101,8 @@ TEST(BondedMillPaper, CaseOneDeviatesFromTableEightAsDocumented) {
   s.duration = 0.6;
   const BondedMillResult r = runQuietly(s);
   ASSERT_EQ(r.status, RunStatus::Finished) << r.message;
-  const MillCondition* paper = nullptr;
-  const auto rows = readConditionsCsv(paperDataDir() + "/table8_mill_conditions.csv");
-  for (const MillCondition& c : rows) {
-    if (c.name == conditionName(s)) paper = &c;
-  }
-  ASSERT_NE(paper, nullptr) << conditionName(s);
+  const std::optional<MillCondition> paper = paperTable8Row(s);
+  ASSERT_TRUE(paper.has_value()) << conditionName(s);
   std::printf(
       "reduced case 1: %d events, max %.1f kPa (paper %.1f), average %.1f (%.1f), "
       "t_shear %.4f s (%.2f)\n",

@@ -603,19 +603,25 @@ nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMil
                          {"exits", static_cast<int>(r.exits.size())},
                          {"exited_mass_fraction", r.total_mass > 0 ? m / r.total_mass : 0.0}};
   }
-  // The paper's row for this case, where it has one (Table 8).
-  const auto rows = readConditionsCsv(paperDataDir() + "/table8_mill_conditions.csv");
-  for (const MillCondition& c : rows) {
+  if (const std::optional<MillCondition> c = paperTable8Row(spec)) {
+    j["paper"] = {{"max_stress_kPa", 1e-3 * c->max_stress},
+                  {"average_stress_kPa", 1e-3 * c->avg_stress},
+                  {"t_shear_s", c->t_shear},
+                  {"strain", c->strain}};
+  }
+  return j;
+}
+
+std::optional<MillCondition> paperTable8Row(const BondedMillSpec& spec) {
+  const RibbonSpec ribbon = spec.resolvedRibbon();
+  for (const MillCondition& c : readConditionsCsv(paperDataDir() + "/table8_mill_conditions.csv")) {
     if (c.formula == formulaName(spec.formula) &&
         std::fabs(c.speed_rpm - spec.mill.speed_rpm) < 1e-9 &&
         std::fabs(c.ribbon_length - ribbon.length) < 1e-6) {
-      j["paper"] = {{"max_stress_kPa", 1e-3 * c.max_stress},
-                    {"average_stress_kPa", 1e-3 * c.avg_stress},
-                    {"t_shear_s", c.t_shear},
-                    {"strain", c.strain}};
+      return c;
     }
   }
-  return j;
+  return std::nullopt;
 }
 
 }  // namespace rm

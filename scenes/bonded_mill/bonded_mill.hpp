@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,7 @@
 #include "engine/physics_world.hpp"
 #include "engine/ribbon.hpp"
 #include "engine/soft_contacts.hpp"
+#include "pipeline/stage_data.hpp"
 #include "run/run_loop.hpp"
 #include "run/run_record.hpp"
 #include "run/scene_state.hpp"
@@ -252,5 +254,7 @@ std::string troughExitsCsv(const std::vector<TroughExit>& exits);
 std::string millConditionsCsv(const BondedMillSpec& spec, const ShearEventStats& stats);
 std::string conditionName(const BondedMillSpec& spec);  // e.g. "A_50rpm_50mm"
 nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMillResult& r);
+// The paper's Table 8 row for the case (formula, speed and ribbon length), if it has one.
+std::optional<MillCondition> paperTable8Row(const BondedMillSpec& spec);
 
 }  // namespace rm

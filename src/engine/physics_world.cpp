@@ -4,8 +4,6 @@
 #include "engine/clump_collision.hpp"
 #include "engine/trough_shape.hpp"
 
-#include <BulletCollision/CollisionDispatch/btSimulationIslandManager.h>
-
 #include <algorithm>
 #include <stdexcept>
 
@@ -68,7 +66,7 @@ void tuneForMillimetreBodies(btDiscreteDynamicsWorld& world) {
   world.getDispatchInfo().m_allowedCcdPenetration = 4e-5;
 }
 
-// Bullet's world, with the one-step-ahead pose prediction optional (SolverSpec::swept_aabbs).
+// Bullet's world, with the one-step-ahead pose prediction optional (SolverSpec::swept_aabbs)
 // and the orientation update by series optional (SolverSpec::series_integration).
 class DynamicsWorld : public btDiscreteDynamicsWorld {
  public:

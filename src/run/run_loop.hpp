@@ -51,7 +51,10 @@ struct RunLoop {
       scene.step();
       if (observer) observer(scene);
       if (progress && scene.steps() % progress_every == 0) {
-        if (known_end && known_end(scene) >= 0) bar.setEndTime(known_end(scene));
+        if (known_end) {
+          const double end = known_end(scene);
+          if (end >= 0) bar.setEndTime(end);
+        }
         bar.update(scene.time(), progress_text ? progress_text(scene) : std::string());
       }
     }
