@@ -14,6 +14,9 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# GCC's OpenMP (libgomp, part of the compiler): the engine's loops over bonds, contacts and
+# bodies run on SolverSpec::threads workers.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 
 function(ribbonmill_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow)

@@ -52,7 +52,7 @@ add_library(ribbonmill STATIC
 )
 target_include_directories(ribbonmill PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(ribbonmill PUBLIC Bullet::Bullet Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp CLI11::CLI11)
+  PRIVATE yaml-cpp CLI11::CLI11 OpenMP::OpenMP_CXX)
 # The paper's reference values are read from the source tree's data/paper by default
 # (core/paper_reference.hpp); RIBBONMILL_DATA_DIR in the environment overrides it.
 set_source_files_properties(core/paper_reference.cpp PROPERTIES

@@ -5,6 +5,8 @@
 #include "engine/trough_shape.hpp"
 
 #include <algorithm>
+
+#include <omp.h>
 #include <stdexcept>
 
 namespace rm {
@@ -163,6 +165,11 @@ PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec
                            const btVector3& gravity)
     : interactions_(interactions), solver_(solver) {
   if (!(solver.time_step > 0)) throw std::invalid_argument("time step must be positive");
+  if (solver.threads < 0) throw std::invalid_argument("threads must be >= 0 (0: every core)");
+  if (solver.contact_model == ContactModel::Hertz) {
+    throw std::logic_error("ContactModel::Hertz is not built yet");  // next commit
+  }
+  threads_ = solver.threads > 0 ? solver.threads : std::max(1, omp_get_num_procs());
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
   registerTroughAlgorithms(*dispatcher_);

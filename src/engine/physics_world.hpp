@@ -32,7 +32,24 @@ struct BodyInfo {
 
 const BodyInfo& bodyInfo(const btCollisionObject* object);
 
+// How the world resolves the contacts Bullet's collision detection finds.
+enum class ContactModel {
+  // Bullet's sequential-impulse solver: rigid contacts, restitution and friction as impulses,
+  // integrated by Bullet (btDiscreteDynamicsWorld::stepSimulation). A contact's force is its
+  // impulse over dt, so an impact's peak force grows as 1/dt.
+  Rigid,
+  // Penalty contacts: every manifold point Bullet's narrowphase reports with an overlap gets
+  // the Hertz-Mindlin law of its pair (contact_law.hpp, EDEM's model), and the world
+  // integrates the bodies itself (symplectic Euler); Bullet's solver and islands are not run.
+  // A contact resolves over tens of steps (a Rayleigh or bond time step resolves it).
+  Hertz,
+};
+
 struct SolverSpec {
+  ContactModel contact_model = ContactModel::Rigid;
+  // Worker threads for the loops over bonds, contacts and bodies (OpenMP); 0: every core.
+  // Forces are summed per body in a fixed order, so results do not depend on it.
+  int threads = 0;
   double time_step = 1e-4;  // s. Ribbons reach 4 m/s: 0.4 mm per step, under a quarter of a
                             // 1.8 mm sphere. At 2e-4 s sphere centres ended inside the bars.
   int iterations = 10;      // sequential-impulse iterations per step
@@ -133,6 +150,12 @@ class PhysicsWorld {
 
   double time() const { return time_; }  // s, simulated time: steps taken * timeStep()
   double timeStep() const { return solver_.time_step; }
+  ContactModel contactModel() const { return solver_.contact_model; }
+  // Worker threads the world's loops use (SolverSpec::threads, 0 resolved to every core).
+  int threads() const { return threads_; }
+  // J, elastic energy held in the Hertz contacts (normal and tangential springs) in the state
+  // the last step started from; 0 for rigid contacts.
+  double contactEnergy() const { return contactEnergy_; }
   btDiscreteDynamicsWorld& bullet() { return *world_; }
   const btDiscreteDynamicsWorld& bullet() const { return *world_; }
   const InteractionSpec& interactions() const { return interactions_; }
@@ -163,6 +186,8 @@ class PhysicsWorld {
   InteractionSpec interactions_;
   SolverSpec solver_;
   double time_ = 0;
+  int threads_ = 1;
+  double contactEnergy_ = 0;  // J
   int nextHookId_ = 0;
   std::vector<Hook> preHooks_, postHooks_;
   PairFilter pairFilter_;
