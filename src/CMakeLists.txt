@@ -31,6 +31,7 @@ add_library(ribbonmill STATIC
   engine/contact_probe.cpp
   engine/feeder.cpp
   engine/formula.cpp
+  engine/hertz_contacts.cpp
   engine/materials.cpp
   engine/mill.cpp
   engine/physics_world.cpp

@@ -2,6 +2,7 @@
 
 #include "engine/bullet_convert.hpp"
 #include "engine/clump_collision.hpp"
+#include "engine/hertz_contacts.hpp"
 #include "engine/trough_shape.hpp"
 
 #include <algorithm>
@@ -68,6 +69,39 @@ void tuneForMillimetreBodies(btDiscreteDynamicsWorld& world) {
   world.getDispatchInfo().m_allowedCcdPenetration = 4e-5;
 }
 
+// Bullet's btTransformUtil::integrateTransform, with its sin(h)/|w| and cos(h) (h = |w| dt/2,
+// half the rotation angle) from their Taylor series: the first omitted terms, h^8/9! and
+// h^10/10!, are under 1e-17 for h < 0.02.
+void integrateBySeries(btRigidBody* body, double dt) {
+  const btTransform& now = body->getWorldTransform();
+  const btVector3& v = body->getLinearVelocity();
+  const btVector3& w = body->getAngularVelocity();
+  const double h2 = 0.25 * w.length2() * dt * dt;
+  btTransform next;
+  if (h2 > 0.02 * 0.02) {
+    btTransformUtil::integrateTransform(now, v, w, dt, next);
+    body->proceedToTransform(next);
+    return;
+  }
+  next.setOrigin(now.getOrigin() + v * dt);
+  const double sinc = 0.5 * dt * (1 - h2 / 6 * (1 - h2 / 20 * (1 - h2 / 42)));
+  const double cosHalf = 1 - h2 / 2 * (1 - h2 / 12 * (1 - h2 / 30 * (1 - h2 / 56)));
+  const btQuaternion turn(w.x() * sinc, w.y() * sinc, w.z() * sinc, cosHalf);
+  btQuaternion q = turn * now.getRotation();
+  q.normalize();
+  next.setRotation(q);
+  const btVector3& inv = body->getInvInertiaDiagLocal();
+  if (inv.x() != inv.y() || inv.y() != inv.z()) {
+    body->proceedToTransform(next);
+    return;
+  }
+  // proceedToTransform without its inertia update (R diag(s) R^T = s I for any rotation R).
+  body->setInterpolationWorldTransform(next);
+  body->setInterpolationLinearVelocity(v);
+  body->setInterpolationAngularVelocity(w);
+  body->setWorldTransform(next);
+}
+
 // Bullet's world, with the one-step-ahead pose prediction optional (SolverSpec::swept_aabbs)
 // and the orientation update by series optional (SolverSpec::series_integration).
 class DynamicsWorld : public btDiscreteDynamicsWorld {
@@ -105,44 +139,11 @@ class DynamicsWorld : public btDiscreteDynamicsWorld {
     for (int i = 0; i < m_nonStaticRigidBodies.size(); i++) {
       btRigidBody* body = m_nonStaticRigidBodies[i];
       body->setHitFraction(1);
-      if (body->isActive() && !body->isStaticOrKinematicObject()) integrate(body, timeStep);
+      if (body->isActive() && !body->isStaticOrKinematicObject()) integrateBySeries(body, timeStep);
     }
   }
 
  private:
-  // Bullet's btTransformUtil::integrateTransform, with its sin(h)/|w| and cos(h) (h = |w| dt/2,
-  // half the rotation angle) from their Taylor series: the first omitted terms, h^8/9! and
-  // h^10/10!, are under 1e-17 for h < 0.02.
-  static void integrate(btRigidBody* body, double dt) {
-    const btTransform& now = body->getWorldTransform();
-    const btVector3& v = body->getLinearVelocity();
-    const btVector3& w = body->getAngularVelocity();
-    const double h2 = 0.25 * w.length2() * dt * dt;
-    btTransform next;
-    if (h2 > 0.02 * 0.02) {
-      btTransformUtil::integrateTransform(now, v, w, dt, next);
-      body->proceedToTransform(next);
-      return;
-    }
-    next.setOrigin(now.getOrigin() + v * dt);
-    const double sinc = 0.5 * dt * (1 - h2 / 6 * (1 - h2 / 20 * (1 - h2 / 42)));
-    const double cosHalf = 1 - h2 / 2 * (1 - h2 / 12 * (1 - h2 / 30 * (1 - h2 / 56)));
-    const btQuaternion turn(w.x() * sinc, w.y() * sinc, w.z() * sinc, cosHalf);
-    btQuaternion q = turn * now.getRotation();
-    q.normalize();
-    next.setRotation(q);
-    const btVector3& inv = body->getInvInertiaDiagLocal();
-    if (inv.x() != inv.y() || inv.y() != inv.z()) {
-      body->proceedToTransform(next);
-      return;
-    }
-    // proceedToTransform without its inertia update (R diag(s) R^T = s I for any rotation R).
-    body->setInterpolationWorldTransform(next);
-    body->setInterpolationLinearVelocity(v);
-    body->setInterpolationAngularVelocity(w);
-    body->setWorldTransform(next);
-  }
-
   bool predict_;
   bool series_;
 };
@@ -166,9 +167,6 @@ PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec
     : interactions_(interactions), solver_(solver) {
   if (!(solver.time_step > 0)) throw std::invalid_argument("time step must be positive");
   if (solver.threads < 0) throw std::invalid_argument("threads must be >= 0 (0: every core)");
-  if (solver.contact_model == ContactModel::Hertz) {
-    throw std::logic_error("ContactModel::Hertz is not built yet");  // next commit
-  }
   threads_ = solver.threads > 0 ? solver.threads : std::max(1, omp_get_num_procs());
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
@@ -199,6 +197,11 @@ PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec
   gCalculateCombinedFrictionCallback = &combinedFriction;
   gCalculateCombinedRollingFrictionCallback = &combinedRollingFriction;
   gCalculateCombinedSpinningFrictionCallback = &noSpinningFriction;
+  if (solver.contact_model == ContactModel::Hertz) {
+    hertz_ = std::make_unique<HertzContacts>(interactions_);
+    // No swept AABBs: nothing predicts poses here, and no CCD.
+    world_->getDispatchInfo().m_useContinuous = false;
+  }
 }
 
 PhysicsWorld::~PhysicsWorld() {
@@ -238,6 +241,7 @@ btRigidBody* PhysicsWorld::add(btCollisionShape* shape, double mass, const btVec
   }
   btRigidBody* raw = body.get();
   world_->addRigidBody(raw);
+  bodyListsStale_ = true;
   bodies_.push_back(std::move(body));
   if (motion) motionStates_.push_back(std::move(motion));
   return raw;
@@ -318,6 +322,7 @@ void PhysicsWorld::freeze(btRigidBody* body) {
   if (frozen_.count(body) != 0) return;
   world_->removeRigidBody(body);
   frozen_.insert(body);
+  bodyListsStale_ = true;
 }
 
 void PhysicsWorld::removeBody(btRigidBody* body) {
@@ -325,6 +330,7 @@ void PhysicsWorld::removeBody(btRigidBody* body) {
                          [body](const auto& b) { return b.get() == body; });
   if (it == bodies_.end()) throw std::logic_error("removeBody: not a body of this world");
   if (frozen_.erase(body) == 0) world_->removeRigidBody(body);
+  bodyListsStale_ = true;
   if (!pairFilter_.excluded.empty()) {
     std::erase_if(pairFilter_.excluded,
                   [body](const PairFilter::Key& k) { return k.first == body || k.second == body; });
@@ -342,11 +348,92 @@ void PhysicsWorld::setKinematicPose(btRigidBody* body, const btTransform& pose) 
 
 void PhysicsWorld::step() {
   for (const Hook& h : preHooks_) h.fn(solver_.time_step);
-  // maxSubSteps = 0: exactly one step of time_step, and bodies' world transforms are the
-  // simulated state (no interpolated motion states).
-  world_->stepSimulation(solver_.time_step, 0);
+  if (hertz_) {
+    stepHertz(solver_.time_step);
+  } else {
+    // maxSubSteps = 0: exactly one step of time_step, and bodies' world transforms are the
+    // simulated state (no interpolated motion states).
+    world_->stepSimulation(solver_.time_step, 0);
+  }
   time_ += solver_.time_step;
   for (const Hook& h : postHooks_) h.fn(solver_.time_step);
+}
+
+void PhysicsWorld::refreshBodyLists() {
+  dynamic_.clear();
+  kinematic_.clear();
+  const btCollisionObjectArray& objects = world_->getCollisionObjectArray();
+  for (int i = 0; i < objects.size(); ++i) {
+    btRigidBody* body = btRigidBody::upcast(objects[i]);
+    if (body == nullptr) continue;
+    if (body->isKinematicObject()) {
+      kinematic_.push_back(body);
+    } else if (!body->isStaticObject()) {
+      dynamic_.push_back(body);
+    }
+  }
+  bodyListsStale_ = false;
+}
+
+void PhysicsWorld::stepHertz(double dt) {
+  if (bodyListsStale_) refreshBodyLists();
+  const int nk = static_cast<int>(kinematic_.size());
+  const int nd = static_cast<int>(dynamic_.size());
+
+  // 1. Each kinematic body's velocity over the step, from its pose now to the one set for the
+  //    step's end (setKinematicPose): the surface velocity its contacts see this step.
+  std::vector<btTransform> end(nk);
+  for (int i = 0; i < nk; ++i) {
+    btRigidBody* body = kinematic_[i];
+    body->getMotionState()->getWorldTransform(end[i]);
+    btVector3 v, w;
+    btTransformUtil::calculateVelocity(body->getWorldTransform(), end[i], dt, v, w);
+    body->setLinearVelocity(v);
+    body->setAngularVelocity(w);
+  }
+
+  // 2. Bullet's collision detection (AABBs, broadphase, narrowphase) at the start-of-step
+  //    poses, and 3. the Hertz-Mindlin forces of its contacts, with whatever the pre-step
+  //    hooks applied (bonds, bar contacts) already on the bodies.
+  world_->performDiscreteCollisionDetection();
+  hertz_->apply(*dispatcher_, dt, threads_);
+  contactEnergy_ = hertz_->storedEnergy();
+
+  // 4. Symplectic Euler: v += (F/m + g) dt, w += I^-1 T dt, then the pose from the new
+  //    velocities (integrateBySeries, or Bullet's exponential map). Bullet's linear and angular
+  //    factors hold as in its solver (a body's applied forces already carry them). No
+  //    gyroscopic term: every dynamic body here is a sphere (isotropic inertia) except the
+  //    shear cell's lid, which cannot rotate (angular factor 0).
+  const bool series = solver_.series_integration;
+#pragma omp parallel for num_threads(threads_) schedule(static) if (nd > 512)
+  for (int i = 0; i < nd; ++i) {
+    btRigidBody* body = dynamic_[i];
+    if (body->getLinearDamping() != 0 || body->getAngularDamping() != 0) body->applyDamping(dt);
+    const btVector3 v = body->getLinearVelocity() +
+                        body->getTotalForce() * (body->getInvMass() * dt) +
+                        body->getLinearFactor() * body->getGravity() * dt;
+    const btVector3 w =
+        body->getAngularVelocity() + body->getInvInertiaTensorWorld() * body->getTotalTorque() * dt;
+    body->setLinearVelocity(v);
+    body->setAngularVelocity(w);
+    if (series) {
+      integrateBySeries(body, dt);
+    } else {
+      btTransform next;
+      btTransformUtil::integrateTransform(body->getWorldTransform(), v, w, dt, next);
+      body->proceedToTransform(next);
+    }
+    body->clearForces();
+  }
+
+  // 5. Kinematic bodies to their end-of-step poses.
+  for (int i = 0; i < nk; ++i) {
+    btRigidBody* body = kinematic_[i];
+    body->setWorldTransform(end[i]);
+    body->setInterpolationWorldTransform(end[i]);
+    body->setInterpolationLinearVelocity(body->getLinearVelocity());
+    body->setInterpolationAngularVelocity(body->getAngularVelocity());
+  }
 }
 
 int PhysicsWorld::addPreStepHook(StepHook hook) {

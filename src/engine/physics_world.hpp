@@ -21,6 +21,8 @@
 
 namespace rm {
 
+class HertzContacts;
+
 // Attached to every body (btCollisionObject user pointer).
 struct BodyInfo {
   const InteractionSpec* interactions = nullptr;
@@ -46,10 +48,6 @@ enum class ContactModel {
 };
 
 struct SolverSpec {
-  ContactModel contact_model = ContactModel::Rigid;
-  // Worker threads for the loops over bonds, contacts and bodies (OpenMP); 0: every core.
-  // Forces are summed per body in a fixed order, so results do not depend on it.
-  int threads = 0;
   double time_step = 1e-4;  // s. Ribbons reach 4 m/s: 0.4 mm per step, under a quarter of a
                             // 1.8 mm sphere. At 2e-4 s sphere centres ended inside the bars.
   int iterations = 10;      // sequential-impulse iterations per step
@@ -76,6 +74,10 @@ struct SolverSpec {
   // the same diagonal whatever its orientation. 15-20 % of a bonded-mill step; results differ
   // from Bullet's path by rounding only. false: Bullet's integrateTransforms.
   bool series_integration = false;
+  ContactModel contact_model = ContactModel::Rigid;
+  // Worker threads for the loops over bonds, contacts and bodies (OpenMP); 0: every core.
+  // Forces are summed per body in a fixed order, so results do not depend on it.
+  int threads = 0;
 };
 
 class PhysicsWorld {
@@ -130,7 +132,10 @@ class PhysicsWorld {
   static void setKinematicPose(btRigidBody* body, const btTransform& pose);
 
   // Advances exactly one fixed step of timeStep() (no interpolation, no sub-stepping):
-  // pre-step hooks (in the order added) -> Bullet's step -> post-step hooks.
+  // pre-step hooks (in the order added) -> the contact model's step -> post-step hooks.
+  // Rigid: Bullet's stepSimulation. Hertz: kinematic velocities for the step -> Bullet's
+  // collision detection at the start-of-step poses -> Hertz-Mindlin forces (HertzContacts) ->
+  // symplectic Euler for the dynamic bodies -> kinematic bodies to their end-of-step poses.
   void step();
 
   // Hooks around each step, e.g. explicit bond forces applied before it. Forces and torques a
@@ -163,6 +168,8 @@ class PhysicsWorld {
  private:
   btRigidBody* add(btCollisionShape* shape, double mass, const btVector3& inertia,
                    const btTransform& pose, const BodyInfo& info, bool kinematic);
+  void stepHertz(double dt);
+  void refreshBodyLists();
 
   // Bullet's default group/mask test, and no pair in `excluded`.
   struct PairFilter : btOverlapFilterCallback {
@@ -200,6 +207,11 @@ class PhysicsWorld {
   std::vector<std::unique_ptr<btRigidBody>> bodies_;
   std::vector<std::unique_ptr<btDefaultMotionState>> motionStates_;
   std::unordered_set<const btRigidBody*> frozen_;
+  std::unique_ptr<HertzContacts> hertz_;  // ContactModel::Hertz only
+  // Hertz: the bodies the world integrates and those it moves on their paths, in the world's
+  // order, rebuilt when a body is added, removed or frozen.
+  std::vector<btRigidBody*> dynamic_, kinematic_;
+  bool bodyListsStale_ = true;
   std::deque<BodyInfo> infos_;  // stable addresses: bodies point at them
 };
 

@@ -36,9 +36,9 @@ void SoftCapsuleContacts::addSphere(btRigidBody* sphere, double radius, Material
     if (lawMaterial_[k] == material) law = static_cast<int>(k);
   }
   if (law < 0) {
-    // The pair's constants from the one contact-law module (engine/contact_law.hpp). The
-    // force below is the same law with F_n clamped at zero (its limit_tension): a sphere
-    // leaves a bar at 0.47 of its approach speed for e = 0.4 (notes/contact-law.md).
+    // The pair's law from the one contact-law module (engine/contact_law.hpp), EDEM's form:
+    // F_n is not clamped at zero, so a sphere leaves a bar at e of its approach speed (with
+    // the clamp it left at 0.47 for e = 0.4, notes/contact-law.md).
     const HertzMindlinLaw l =
         HertzMindlinLaw::between(material, capsuleMaterial_, world_.interactions());
     laws_.push_back(l);
@@ -87,7 +87,6 @@ void SoftCapsuleContacts::beforeStep(double dt) {
     reach_[c] = Eigen::AlignedBox3d(state_[c].a.cwiseMin(state_[c].b).array() - grow,
                                     state_[c].a.cwiseMax(state_[c].b).array() + grow);
   }
-  const double kDamp = 2.0 * std::sqrt(5.0 / 6.0);
   for (std::size_t i = 0; i < spheres_.size(); ++i) {
     btRigidBody* body = spheres_[i];
     const Eigen::Vector3d x = toEigen(body->getCenterOfMassPosition());
@@ -112,50 +111,28 @@ void SoftCapsuleContacts::beforeStep(double dt) {
         if (histories_[i] > 0) histories_[i] -= static_cast<int>(history_.erase(key));
         continue;
       }
-      const HertzMindlinLaw& law = laws_[law_[i]];
-      const Eigen::Vector3d n = d / dist;  // from the capsule to the sphere
-      const double rStar = 1.0 / (1.0 / r + 1.0 / cap.radius);
-      const double root = std::sqrt(rStar * overlap);
-      const double sn = 2.0 * law.e_star * root;
-      const double st = 8.0 * law.g_star * root;
-      const double m = mass_[i];
-      // Relative velocity of the sphere's surface over the capsule's at the contact point.
+      const Eigen::Vector3d n = d / dist;                    // from the capsule to the sphere
       const Eigen::Vector3d arm = -(r - 0.5 * overlap) * n;  // centre to contact point
       const Eigen::Vector3d w = toEigen(body->getAngularVelocity());
-      const Eigen::Vector3d v =
-          toEigen(body->getLinearVelocity()) + w.cross(arm) - cap.velocityAt(x + arm);
-      const double vn = v.dot(n);
-      const Eigen::Vector3d vt = v - vn * n;
-      double fn = 2.0 / 3.0 * sn * overlap - kDamp * law.beta * std::sqrt(sn * m) * vn;
-      fn = std::max(0.0, fn);  // no pull at separation: the damping only resists approach
-      // Tangential spring: the displacement of earlier steps turned into today's tangent
-      // plane (keeping its length), plus this step's slip.
+      const Eigen::Vector3d surface = cap.velocityAt(x + arm);
+      ContactPoint contact;
+      contact.normal = n;
+      contact.overlap = overlap;
+      contact.r_star = 1.0 / (1.0 / r + 1.0 / cap.radius);
+      contact.m_star = mass_[i];  // the bar moves on its path, whatever the load
+      // The sphere's surface velocity over the capsule's at the contact point.
+      contact.velocity = toEigen(body->getLinearVelocity()) + w.cross(arm) - surface;
+      contact.angular_velocity = w - cap.angular_velocity;
       const auto [entry, added] = history_.try_emplace(key, Eigen::Vector3d::Zero());
       if (added) ++histories_[i];
-      Eigen::Vector3d& xi = entry->second;
-      const double len = xi.norm();
-      xi -= xi.dot(n) * n;
-      const double proj = xi.norm();
-      if (proj > 0) xi *= len / proj;
-      xi += vt * dt;
-      Eigen::Vector3d ft = -st * xi - kDamp * law.beta * std::sqrt(st * m) * vt;
-      const double limit = law.friction * fn;
-      const double ftn = ft.norm();
-      if (ftn > limit) {
-        ft *= limit / ftn;
-        xi = -ft / st;  // sliding: the spring holds what friction allows
-      }
-      const Eigen::Vector3d force = fn * n + ft;
-      Eigen::Vector3d torque = arm.cross(ft);
-      const Eigen::Vector3d wRel = w - cap.angular_velocity;
-      const double wn = wRel.norm();
-      Eigen::Vector3d rolling = Eigen::Vector3d::Zero();
-      if (wn > 1e-9 && law.rolling > 0) rolling = -law.rolling * r * fn * wRel / wn;
-      torque += rolling;
+      const ContactForce f = hertzMindlin(laws_[law_[i]], contact, entry->second, dt);
+      const Eigen::Vector3d& force = f.force;
+      const Eigen::Vector3d rolling = -arm.norm() * f.rolling_per_radius;
+      const Eigen::Vector3d torque = arm.cross(f.tangential) + rolling;
+      const double fn = f.normal;
       // The capsule's power on the sphere: the contact force at the capsule's surface velocity
       // and the rolling torque at its spin (the rest of F . v_sphere goes into the contact).
-      const double dw =
-          (force.dot(cap.velocityAt(x + arm)) + rolling.dot(cap.angular_velocity)) * dt;
+      const double dw = (force.dot(surface) + rolling.dot(cap.angular_velocity)) * dt;
       work_ += dw;
       grossWork_ += std::fabs(dw);
       body->applyCentralForce(toBullet(force));

@@ -4,23 +4,18 @@
 // Why: Bullet's contacts are rigid and impulse-based; a contact's force is its impulse over dt,
 // and an impact is resolved in one or two steps, so the peak force of an impact (and the
 // stress of Eq. 1) grows as 1/dt and an impact's duration is one step whatever the materials.
-// Here each sphere-capsule contact is the Hertz-Mindlin law with the damping of Tsuji et al.
-// (1992), which is also EDEM's default model (the paper's code):
-//   normal:     F_n = 4/3 E* sqrt(R* d) d  -  2 sqrt(5/6) beta sqrt(S_n m*) v_n,
-//               S_n = 2 E* sqrt(R* d),
-//   tangential: F_t = -S_t xi  -  2 sqrt(5/6) beta sqrt(S_t m*) v_t,  |F_t| <= mu F_n,
-//               S_t = 8 G* sqrt(R* d), xi the tangential displacement accumulated over the
-//               contact (rotated into the current tangent plane each step),
-//   rolling:    a torque mu_r R F_n against the relative rolling (EDEM's constant model),
-//   beta = ln e / sqrt(ln^2 e + pi^2), e the restitution, with the contact's overlap d, the
-//   effective radius R* = (1/r_s + 1/r_c)^-1, E* and G* from both materials (Table 2) and m*
-//   the sphere's mass (a bar moves on its path, whatever the load).
+// Here each sphere-capsule contact is the Hertz-Mindlin law of engine/contact_law.hpp (EDEM's
+// default model, the paper's code, with the damping of Tsuji et al. 1992), with R* =
+// (1/r_s + 1/r_c)^-1 from the sphere's and the capsule's radii and m* the sphere's mass (a bar
+// moves on its path, whatever the load). The contact's geometry is exact (the distance from
+// the sphere's centre to the capsule's segment) and found without Bullet's narrowphase: a box
+// around each capsule rejects the spheres far from it.
 // A formula A sphere meeting a bar at 2 m/s overlaps it by ~32 um for ~58 us (12 steps of
 // 4.8 us); its peak contact stiffness (~9e4 N/m) is that of a bond, so the bond's stable step
 // (bond_kernel.hpp) also holds for the contact.
 //
-// The forces are computed from the state at the start of each step, before Bullet's step (a
-// pre-step hook, as the bond kernel's) and integrated by Bullet with everything else. Each
+// The forces are computed from the state at the start of each step, before the world's step
+// (a pre-step hook, as the bond kernel's) and integrated with everything else. Each
 // sphere added here is filtered from Bullet's collision with every capsule.
 #pragma once
 
