@@ -68,8 +68,8 @@ Impact impact(double v, double dt, double restitution, double friction = 0.5,
       started = true;
       ++out.steps;
       out.peak = std::max(out.peak, r.normal_force);
-    } else if (started) {
-      break;
+    } else if (started && s->getCenterOfMassPosition().z() > kBar + kR) {
+      break;  // clear of the bar (the damping's pull can outlast the push)
     }
   }
   out.duration = out.steps * dt;
@@ -110,14 +110,21 @@ TEST(SoftContacts, ElasticImpactMatchesHertz) {
   }
 }
 
-// Damping takes energy out: the rebound is slower for lower restitution, and never faster
-// than the impact.
+// Damping takes energy out, and in EDEM's form (no clamp at F_n = 0) exactly as much as the
+// restitution says: the rebound tends to e v as dt -> 0. The damping force is taken from the
+// start-of-step velocity, an error first order in dt (5 % of e v for e = 0.2 at the ~25 steps
+// of this contact at 2.4 us), so the test is the convergence: halving dt brings the rebound
+// closer, and the first-order (Richardson) extrapolation 2 r(dt/2) - r(dt) is e v to 1 %,
+// the size of the second-order remainder at these steps. The clamped law gave 0.472 v for
+// e = 0.4 and converged there.
 TEST(SoftContacts, RestitutionDampsTheRebound) {
   const double v = 2.0;
-  const Impact e08 = impact(v, 2.4e-6, 0.8), e04 = impact(v, 2.4e-6, 0.4);
-  EXPECT_LT(e08.rebound, v);
-  EXPECT_LT(e04.rebound, e08.rebound);
-  EXPECT_GT(e04.rebound, 0.0);
+  for (double e : {0.8, 0.4, 0.2}) {
+    const double coarse = impact(v, 2.4e-6, e).rebound;
+    const double fine = impact(v, 1.2e-6, e).rebound;
+    EXPECT_LT(std::fabs(fine - e * v), std::fabs(coarse - e * v)) << "e " << e;
+    EXPECT_NEAR(2 * fine - coarse, e * v, 0.01 * e * v) << "e " << e;
+  }
 }
 
 // A sphere arriving with a large tangential speed slides through the whole contact (a sphere
