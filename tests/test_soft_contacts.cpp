@@ -112,18 +112,19 @@ TEST(SoftContacts, ElasticImpactMatchesHertz) {
 
 // Damping takes energy out, and in EDEM's form (no clamp at F_n = 0) exactly as much as the
 // restitution says: the rebound tends to e v as dt -> 0. The damping force is taken from the
-// start-of-step velocity, an error first order in dt (5 % of e v for e = 0.2 at the ~25 steps
-// of this contact at 2.4 us), so the test is the convergence: halving dt brings the rebound
-// closer, and the first-order (Richardson) extrapolation 2 r(dt/2) - r(dt) is e v to 1 %,
-// the size of the second-order remainder at these steps. The clamped law gave 0.472 v for
-// e = 0.4 and converged there.
+// start-of-step velocity, an error first order in dt: per step it misses about half a step's
+// change of the damping force, and summed over the contact that is of order beta omega dt of
+// the impact speed (omega = pi / T, T the contact's duration), the bound checked here at three
+// steps. The clamped law gave 0.472 v for e = 0.4 at every step.
 TEST(SoftContacts, RestitutionDampsTheRebound) {
   const double v = 2.0;
+  const double omega = std::numbers::pi / hertz(v).duration;
   for (double e : {0.8, 0.4, 0.2}) {
-    const double coarse = impact(v, 2.4e-6, e).rebound;
-    const double fine = impact(v, 1.2e-6, e).rebound;
-    EXPECT_LT(std::fabs(fine - e * v), std::fabs(coarse - e * v)) << "e " << e;
-    EXPECT_NEAR(2 * fine - coarse, e * v, 0.01 * e * v) << "e " << e;
+    const double lne = std::log(e);
+    const double beta = -lne / std::sqrt(lne * lne + std::numbers::pi * std::numbers::pi);
+    for (double dt : {2.4e-6, 1.2e-6, 0.6e-6}) {
+      EXPECT_NEAR(impact(v, dt, e).rebound / v, e, beta * omega * dt) << "e " << e << ", dt " << dt;
+    }
   }
 }
 
