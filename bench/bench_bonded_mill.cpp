@@ -1,5 +1,6 @@
 // Speed of Scene 3 (bonded mill): sphere-steps per second and wall time per simulated second
-// with the ribbons in the mill, for both bar contact laws, and the whole default case.
+// with the ribbons in the mill, for both contact laws (contact.model), and the whole default
+// case.
 //
 //   build/bench/bench_bonded_mill --benchmark_filter=Steps     # ribbons in the mill, ~1 min
 //   build/bench/bench_bonded_mill --benchmark_filter=WholeCase # A, 50 mm, 50 rpm (long)
@@ -9,19 +10,19 @@
 
 namespace {
 
-rm::BondedMillSpec spec(int ribbons, rm::BarContactModel bars) {
+rm::BondedMillSpec spec(int ribbons, rm::ContactModel contacts) {
   rm::BondedMillSpec s;
   s.formula = rm::Formula::A;
   s.release.ribbon_count = ribbons;
-  s.bar_contacts = bars;
+  s.solver.contact_model = contacts;
   return s;
 }
 
 // The steps of the run after every ribbon has been let go and the first has reached the
 // trough (0.3 s in: the ribbons then lie in the trough, against each other and the bars).
 void Steps(benchmark::State& state) {
-  const auto bars = state.range(1) == 0 ? rm::BarContactModel::Hertz : rm::BarContactModel::Rigid;
-  rm::BondedMillSpec s = spec(static_cast<int>(state.range(0)), bars);
+  const auto law = state.range(1) == 0 ? rm::ContactModel::Hertz : rm::ContactModel::Rigid;
+  rm::BondedMillSpec s = spec(static_cast<int>(state.range(0)), law);
   s.duration = 1e3;
   rm::BondedMillScene scene(s);
   while (scene.time() < 0.3 || scene.releasedCount() < s.release.ribbon_count) scene.step();
@@ -38,7 +39,7 @@ void Steps(benchmark::State& state) {
 }
 
 void WholeCase(benchmark::State& state) {
-  rm::BondedMillSpec s = spec(8, rm::BarContactModel::Hertz);
+  rm::BondedMillSpec s = spec(8, rm::ContactModel::Hertz);
   rm::BondedMillRunOptions o;
   rm::BondedMillResult r;
   for (auto _ : state) r = rm::runBondedMill(s, o);
@@ -50,7 +51,8 @@ void WholeCase(benchmark::State& state) {
 
 }  // namespace
 
-// Args: ribbons, bar law (0 Hertz, 1 rigid).
+// Args: ribbons, contact law (0 Hertz: bars on soft capsule contacts, the rest Hertz in the
+// world; 1 rigid: every contact Bullet's).
 BENCHMARK(Steps)->Args({2, 0})->Args({2, 1})->Args({8, 0})->Iterations(20000)->Unit(
     benchmark::kMillisecond);
 BENCHMARK(WholeCase)->Unit(benchmark::kSecond)->Iterations(1);

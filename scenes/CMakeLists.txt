@@ -14,6 +14,7 @@ add_library(ribbonmill_scenes STATIC
   drop_test/drop_test.cpp
   common/ribbon_fragments.cpp
   common/formula_bond.cpp
+  common/contact_solver.cpp
   shear_cell/shear_cell.cpp
 )
 target_include_directories(ribbonmill_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

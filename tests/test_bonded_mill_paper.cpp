@@ -15,14 +15,14 @@
 namespace rm {
 namespace {
 
-BondedMillSpec dropOnBar(BarContactModel model, double factor) {
+BondedMillSpec dropOnBar(ContactModel model, double factor) {
   BondedMillSpec s;
   s.formula = Formula::A;
   s.ribbon.width = 12.6e-3;
   s.ribbon.length = 25.2e-3;
   s.release.ribbon_count = 1;
   s.release.tilt_deg = 30;
-  s.bar_contacts = model;
+  s.solver.contact_model = model;
   s.time_step_factor = factor;
   // From rest, 2 mm above the mill top and 5 mm above bar 0's top at 90 deg, the ribbon's
   // lowest sphere lands after ~0.032 s; at 50 rpm the bar turns 9.6 deg meanwhile.
@@ -62,10 +62,10 @@ FirstEvent firstEvent(const BondedMillSpec& s) {
 // per contact, and the ribbon's bond dynamics converge as O(dt). Halving the time step twice
 // must leave the peak force and stress within 10 % and the duration within 10 % + 2 steps.
 TEST(BondedMillPaper, HertzBarForceConvergesWithTimeStep) {
-  const FirstEvent a = firstEvent(dropOnBar(BarContactModel::Hertz, 0.4));
-  const FirstEvent b = firstEvent(dropOnBar(BarContactModel::Hertz, 0.2));
-  const FirstEvent c = firstEvent(dropOnBar(BarContactModel::Hertz, 0.1));
-  const double dt = dropOnBar(BarContactModel::Hertz, 0.4).timeStep();
+  const FirstEvent a = firstEvent(dropOnBar(ContactModel::Hertz, 0.4));
+  const FirstEvent b = firstEvent(dropOnBar(ContactModel::Hertz, 0.2));
+  const FirstEvent c = firstEvent(dropOnBar(ContactModel::Hertz, 0.1));
+  const double dt = dropOnBar(ContactModel::Hertz, 0.4).timeStep();
   for (const FirstEvent* e : {&a, &b, &c}) {
     std::printf("hertz: peak %.3f N, %.1f kPa, %.1f us\n", e->max_force, 1e-3 * e->max_stress,
                 1e6 * e->duration);
@@ -83,8 +83,8 @@ TEST(BondedMillPaper, HertzBarForceConvergesWithTimeStep) {
 // a peak at least twice as large (4x if the impulse stays in one step); this is why the scene
 // defaults to Hertz contacts and why rigid stresses are not compared with Table 8.
 TEST(BondedMillPaper, RigidBarForceGrowsAsTheStepShrinks) {
-  const FirstEvent a = firstEvent(dropOnBar(BarContactModel::Rigid, 0.4));
-  const FirstEvent c = firstEvent(dropOnBar(BarContactModel::Rigid, 0.1));
+  const FirstEvent a = firstEvent(dropOnBar(ContactModel::Rigid, 0.4));
+  const FirstEvent c = firstEvent(dropOnBar(ContactModel::Rigid, 0.1));
   std::printf("rigid: peak %.3f N at factor 0.4, %.3f N at 0.1\n", a.max_force, c.max_force);
   EXPECT_GT(c.max_force, 2.0 * a.max_force);
 }

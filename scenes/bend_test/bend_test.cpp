@@ -24,10 +24,18 @@ Eigen::Isometry3d at(double x, double y, double z) {
 }
 }  // namespace
 
-double BendTestSpec::autoTimeStep() const {
+TimeStepLimits BendTestSpec::stepLimits() const {
   const RibbonSpec rb = resolvedRibbon();
-  const BondSection s = bondSection(resolvedBond(), rb.sphere_radius, 2 * rb.sphere_radius);
-  return time_step_factor * std::sqrt(rb.sphereMass() / s.k_normal);
+  const BondSpec bd = resolvedBond();
+  const BondSection s = bondSection(bd, rb.sphere_radius, 2 * rb.sphere_radius);
+  return timeStepLimits(solver.contact_model, rb.sphereMass(), s.k_normal, rb.sphere_radius,
+                        rb.density, bd.substeps);
+}
+
+double BendTestSpec::autoTimeStep() const {
+  // Hertz contacts: the smaller of the bond's and the Rayleigh limit; the bond's governs for
+  // both formulas (A 12.0 us against 19.5 us, B 3.55 us against 12.9 us).
+  return time_step_factor * stepLimits().governing();
 }
 
 double BendTestSpec::firstBendingPeriod() const {
@@ -70,12 +78,16 @@ void BendTestSpec::registerParams(ParamSet& p) {
   p.real("blade.start_gap", &blade.start_gap, "m", "blade clearance above the ribbon at t = 0", 0.0,
          0.01);
   contact.registerParams(p, "contact");
+  registerContactSolver(p, solver, "supports and blade included");
   p.real("solver.time_step", &solver.time_step, "s",
-         "fixed time step; 0 = automatic (solver.time_step_factor * sqrt(m / k_n))", 0.0, 1e-3);
+         "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,
+         1e-3);
   p.real("solver.time_step_factor", &time_step_factor, "-",
-         "automatic time step as a fraction of sqrt(sphere mass / bond k_n); the bonds are stable "
-         "below 0.60 (a whole A or B ribbon; 0.89 for a one-row strip), so at most 0.40 is "
-         "allowed (margin 1.5), as in the other bonded scenes",
+         "automatic time step as a fraction of sqrt(sphere mass / bond k_n), with contact.model "
+         "hertz of the smaller of that and the ribbon sphere's Rayleigh time step (the bond's "
+         "governs for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us); the bonds are "
+         "stable below 0.60 (a whole A or B ribbon; 0.89 for a one-row strip), so at most 0.40 "
+         "is allowed (margin 1.5), as in the other bonded scenes",
          0.01, 0.4);
   p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
   p.real("run.max_displacement", &max_displacement, "m",
@@ -369,6 +381,7 @@ BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& optio
   r.seed = spec.seed;
   r.time_step = scene.dt();
   r.bond_time_step = spec.timeStep();
+  r.threads = scene.threads();
   r.samples = scene.samples();
   r.broken = scene.ribbon().bonds().broken();
   const double window = spec.transientTravel();
@@ -497,6 +510,7 @@ nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResul
   j["bond_youngs_modulus_Pa"] = bond.youngs_modulus;
   j["bond_tensile_strength_Pa"] = bond.tensile_strength;
   j["bond_time_step_s"] = r.bond_time_step;
+  writeSolverSummary(j, spec.solver.contact_model, r.threads, spec.stepLimits());
   j["bond_backend"] = bond.backend == BondBackend::Kernel ? "kernel" : "constraint";
   j["bond_substeps"] = bond.substeps;
   j["effective_span_m"] = r.effective_span;

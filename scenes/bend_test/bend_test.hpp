@@ -19,6 +19,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "common/contact_solver.hpp"
 #include "common/formula_bond.hpp"
 #include "engine/bond.hpp"
 #include "engine/bonded_ribbon.hpp"
@@ -68,9 +69,11 @@ struct BendTestSpec {
   BondOverrides bond_overrides;
   BendSupportSpec support;
   BladeSpec blade;
-  InteractionSpec contact;         // Table 3; supports and blade are steel (the ribbon-steel pair)
-  SolverSpec solver{0.0, 10};      // time_step 0: automatic, see autoTimeStep()
-  double time_step_factor = 0.2;   // -, automatic dt = factor * sqrt(m / k_n)
+  InteractionSpec contact;  // Table 3; supports and blade are steel (the ribbon-steel pair)
+  // contact.model (default hertz: every contact Hertz-Mindlin), solver.threads; time_step 0:
+  // automatic, see autoTimeStep()
+  SolverSpec solver{.time_step = 0.0, .iterations = 10, .contact_model = ContactModel::Hertz};
+  double time_step_factor = 0.2;   // -, automatic dt = factor * the governing limit (stepLimits)
   double max_displacement = 5e-3;  // m of blade travel after touching: the run ends here
   double drop_fraction = 0.4;      // -, the run ends once bonds have broken and the force has
                                    // fallen below this fraction of the peak (the sudden drop)
@@ -92,7 +95,11 @@ struct BendTestSpec {
   // between 0.8 and 0.9. 0.2 leaves a factor of three. The peak is converged in dt with
   // frictionless contacts; with friction 0.5 Bullet's stick improves at smaller steps and
   // the peak rises (A strip: +1.1 % at 0.1, +3.2 % at 0.05; notes/bond-kernel.md).
+  // With Hertz contacts the factor multiplies the smaller of sqrt(m / k_n) and the ribbon
+  // sphere's Rayleigh time step (over bond.substeps); for the formulas the bond's governs (A:
+  // 12.0 us against 19.5 us, B: 3.55 us against 12.9 us; common/contact_solver.hpp).
   double autoTimeStep() const;
+  TimeStepLimits stepLimits() const;
   // The bond step (solver.time_step, or automatic), and the world's (contact) step: the bond
   // step times bond.substeps (1: the same; kernel bonds only, bond_kernel.hpp).
   double timeStep() const { return solver.time_step > 0 ? solver.time_step : autoTimeStep(); }
@@ -137,6 +144,7 @@ class BendTestScene : public SceneState {
   void step();
 
   double dt() const { return dt_; }
+  int threads() const { return world_->threads(); }  // -, the world's worker threads
   long long sphereSteps() const { return steps_ * ribbon_->sphereCount(); }
   double displacement() const;  // m, blade travel since touching
   const std::vector<ForceSample>& samples() const { return samples_; }
@@ -199,6 +207,7 @@ struct BendTestResult : RunRecord {
   double effective_span = 0;  // m
   double bond_time_step = 0;  // s, bond step; RunRecord::time_step is the world (contact)
                               // step, bond_time_step * bond.substeps
+  int threads = 0;            // -, worker threads the world used (solver.threads resolved)
 };
 
 using BendRunOptions = SceneRunOptions<BendTestScene>;

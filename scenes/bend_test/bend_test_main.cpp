@@ -83,6 +83,8 @@ int main(int argc, char** argv) {
     std::printf("  %d bonds broken, %d fragments; dt %.3g s, wall %.1f s, %.3g sphere-steps/s\n",
                 static_cast<int>(r.broken.size()), r.fragments, r.bond_time_step, r.wall_seconds,
                 summary["sphere_steps_per_s"].get<double>());
+    std::printf("  %s\n",
+                rm::solverReport(spec.solver.contact_model, r.threads, spec.stepLimits()).c_str());
     for (const auto& note : observers.finish()) std::printf("  %s\n", note.c_str());
     if (outputs.plots) {
       const std::string fig =

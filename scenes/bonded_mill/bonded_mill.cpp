@@ -24,10 +24,18 @@ RibbonSpec BondedMillSpec::formulaRibbon(Formula which) {
   return formulaBondedRibbon(which);
 }
 
-double BondedMillSpec::autoTimeStep() const {
+TimeStepLimits BondedMillSpec::stepLimits() const {
   const RibbonSpec r = resolvedRibbon();
   const BondSection s = bondSection(resolvedBond(), r.sphere_radius, 2 * r.sphere_radius);
-  return time_step_factor * std::sqrt(r.sphereMass() / s.k_normal);
+  // The world step is the bond step here (kernel bonds sub-cycle within it).
+  return timeStepLimits(solver.contact_model, r.sphereMass(), s.k_normal, r.sphere_radius,
+                        r.density);
+}
+
+double BondedMillSpec::autoTimeStep() const {
+  // Hertz contacts: the smaller of the bond's and the Rayleigh limit; the bond's governs for
+  // both formulas (A 12.0 us against 19.5 us, B 3.55 us against 12.9 us).
+  return time_step_factor * stepLimits().governing();
 }
 
 double BondedMillSpec::plannedEndTime() const {
@@ -86,17 +94,19 @@ void BondedMillSpec::registerParams(ParamSet& p) {
   p.real("mill.trough_touch", &trough_sieve.touch, "-",
          "a sphere within this fraction of its radius of the trough touches it", 0.0, 1.0);
   contact.registerParams(p, "contact");
-  p.choice("contact.bar_model", &bar_contacts,
-           {{"hertz", BarContactModel::Hertz}, {"rigid", BarContactModel::Rigid}},
-           "sphere-bar contacts: hertz (explicit Hertz-Mindlin from Table 2's moduli, EDEM's law) "
-           "or rigid (Bullet's impulses; forces = impulse / dt)");
+  registerContactSolver(p, solver,
+                        "the bars through their own capsule contacts, the trough, walls, casing "
+                        "and sphere pairs through the world's");
   p.real("solver.time_step", &solver.time_step, "s",
-         "fixed time step; 0 = automatic (solver.time_step_factor * sqrt(m / k_n))", 0.0, 1e-3);
+         "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,
+         1e-3);
   p.real("solver.time_step_factor", &time_step_factor, "-",
-         "automatic time step as a fraction of sqrt(sphere mass / bond k_n); the bonds are stable "
-         "below 0.60 (formula A and B bonds; unstable from there: bonds break and energy grows), "
-         "so at most 0.40 is allowed (margin 1.5; a bond of other poisson_ratio, damping_ratio "
-         "or radius_multiplier is checked against its own limit)",
+         "automatic time step as a fraction of sqrt(sphere mass / bond k_n), with contact.model "
+         "hertz of the smaller of that and the ribbon sphere's Rayleigh time step (the bond's "
+         "governs for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us); the bonds are "
+         "stable below 0.60 (formula A and B bonds; unstable from there: bonds break and energy "
+         "grows), so at most 0.40 is allowed (margin 1.5; a bond of other poisson_ratio, "
+         "damping_ratio or radius_multiplier is checked against its own limit)",
          0.01, 0.4);
   p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
   p.real("run.duration", &duration, "s", "simulated time after the last release", 0.0, 1000.0);
@@ -118,9 +128,9 @@ void BondedMillSpec::validate() const {
   validateSetup();
   const RibbonSpec r = resolvedRibbon();
   const BondSpec b = resolvedBond();
-  const BondSection s = bondSection(b, r.sphere_radius, 2 * r.sphere_radius);
+  // The factor multiplies the governing limit (the bond's for the formulas).
   checkBondStep(
-      timeStep(), solver.time_step, time_step_factor, std::sqrt(r.sphereMass() / s.k_normal),
+      timeStep(), solver.time_step, time_step_factor, stepLimits().governing(),
       gridBondStepLimit(b, r.sphere_radius, r.sphereMass(), r.spheresLong(), r.spheresWide()));
 }
 
@@ -209,7 +219,9 @@ BondedMillScene::BondedMillScene(const BondedMillSpec& spec)
   solver.series_integration = true;
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
   mill_ = std::make_unique<Mill>(spec.mill, *world_, 0.0);
-  if (spec.bar_contacts == BarContactModel::Hertz) {
+  if (spec.solver.contact_model == ContactModel::Hertz) {
+    // Hertz contacts: the bars on their own capsule law (the world's Hertz contacts see them
+    // as Bullet's capsules, which the soft contacts filter out), the rest in the world's.
     // The bars as mill.cpp makes them: capsules along the axis stopping one bar radius short
     // of each end wall, turning rigidly with the rotor about the mill axis.
     const MillSpec m = spec.mill;
@@ -417,7 +429,10 @@ void BondedMillScene::auditEnergy() {
     rigidWork_ = ContactWork();
   }
   const BondTally bonds = tallyBonds(ribbons_);
-  const auto excess = audit_.afterStep(*world_, bonds.energy);
+  // Bonds and the elastic energy held in the world's Hertz contacts (0 for rigid). The soft
+  // bars' springs are not in it (SoftCapsuleContacts does not report theirs): during a bar
+  // contact the audit sees less energy than there is, never more.
+  const auto excess = audit_.afterStep(*world_, bonds.energy + world_->contactEnergy());
   if (!excess) return;
   char buf[800];
   std::snprintf(buf, sizeof buf,
@@ -591,6 +606,7 @@ BondedMillResult runBondedMill(const BondedMillSpec& spec, const BondedMillRunOp
   static_cast<RunRecord&>(r) = loop.run(scene);
   r.seed = spec.seed;
   r.time_step = scene.dt();
+  r.threads = scene.threads();
   r.rules = spec.eventRules();
 
   // Events per bar: from the first release on, one sample per step. An event still open at
@@ -654,7 +670,7 @@ nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMil
   j["bond_tensile_strength_Pa"] = bond.tensile_strength;
   j["bar_trough_gap_m"] = spec.mill.bar_trough_gap;
   j["bar_speed_m_s"] = spec.mill.barSpeed();
-  j["bar_contact_model"] = spec.bar_contacts == BarContactModel::Hertz ? "hertz" : "rigid";
+  writeSolverSummary(j, spec.solver.contact_model, r.threads, spec.stepLimits());
   j["ribbons_released"] = r.ribbons_released;
   j["last_release_s"] = r.last_release;
   j["casing"] = {{"enabled", spec.casing.enabled},

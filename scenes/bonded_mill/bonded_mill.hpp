@@ -28,6 +28,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "bonded_mill/shear_events.hpp"
+#include "common/contact_solver.hpp"
 #include "common/formula_bond.hpp"
 #include "common/ribbon_fragments.hpp"
 #include "engine/bond.hpp"
@@ -82,13 +83,6 @@ struct CasingSpec {
 // Tag of the casing's bodies (physics_world.hpp); index 0 end walls, 1 side walls, 2 roof.
 inline constexpr BodyTag kCasingTag = 10;
 
-// How ribbon spheres meet the bars.
-enum class BarContactModel {
-  Hertz,  // explicit Hertz-Mindlin with Tsuji damping (engine/soft_contacts.hpp), EDEM's law:
-          // physical contact durations, forces independent of dt
-  Rigid   // Bullet's impulse contacts: F = impulse / dt, an impact lasts a step or two
-};
-
 struct BondedMillSpec {
   Formula formula = Formula::A;  // the ribbon and bond the fields below leave unset
                                  // (A: r 0.9 mm, 50 x 20 mm, 4000 kg/m^3, E 60 MPa, 2.9 MPa;
@@ -101,11 +95,17 @@ struct BondedMillSpec {
   TroughSieveSpec trough_sieve;
   CasingSpec casing;
   InteractionSpec contact;  // Table 3
-  BarContactModel bar_contacts = BarContactModel::Hertz;
-  SolverSpec solver{0.0, 10};     // time_step 0: automatic (timeStep())
-  double time_step_factor = 0.4;  // -, automatic dt = factor * sqrt(m / k_n) (see timeStep());
-                                  // the bonds are stable below 0.60 (bond.hpp), so at most
-                                  // 0.40 is allowed (margin 1.5)
+  // contact.model, the law of every contact. Hertz (default): explicit Hertz-Mindlin with
+  // Tsuji damping, EDEM's law, physical contact durations and forces independent of dt; the
+  // bars on their own capsule contacts (engine/soft_contacts.hpp), every other contact (trough,
+  // walls, casing, sphere pairs) in the world's. Rigid: Bullet's impulse contacts everywhere,
+  // bars included (F = impulse / dt, an impact lasts a step or two). solver.threads; time_step
+  // 0: automatic (timeStep()).
+  SolverSpec solver{.time_step = 0.0, .iterations = 10, .contact_model = ContactModel::Hertz};
+  double time_step_factor = 0.4;  // -, automatic dt = factor * the governing limit (stepLimits:
+                                  // sqrt(m / k_n), with Hertz contacts also the Rayleigh time
+                                  // step; see timeStep()); the bonds are stable below 0.60
+                                  // (bond.hpp), so at most 0.40 is allowed (margin 1.5)
   double duration = 2.0;          // s simulated after the last release
   double merge_gap = 0.0;         // s, contact runs this close on a bar are one event (0: none)
   double cell_height = 0.9e-3;    // m, h of Eq. 4 (the paper's theta follow from h = 0.9 mm)
@@ -119,7 +119,11 @@ struct BondedMillSpec {
   // contacts of a ribbon in the mill. test_bonded_mill_paper checks that one impact on a bar
   // converges as it is halved twice; the README gives case 1's statistics at half the step
   // beside their scatter between runs that differ by rounding only. A: 4.8 us, B: 1.4 us.
+  // With Hertz contacts the factor multiplies the smaller of sqrt(m / k_n) and the ribbon
+  // sphere's Rayleigh time step; for the formulas the bond's governs (A: 12.0 us against
+  // 19.5 us, B: 3.55 us against 12.9 us; common/contact_solver.hpp).
   double autoTimeStep() const;
+  TimeStepLimits stepLimits() const;
   double timeStep() const { return solver.time_step > 0 ? solver.time_step : autoTimeStep(); }
   // Seconds, an estimate of the run's length for the time-left display until the last
   // release fixes it: the releases (each ribbon falls its own height plus the spacing from
@@ -168,6 +172,7 @@ class BondedMillScene : public SceneState {
   void step();
 
   double dt() const { return dt_; }
+  int threads() const { return world_->threads(); }  // -, the world's worker threads
   const BondedMillSpec& spec() const { return spec_; }
   const RibbonSpec& ribbonSpec() const { return ribbonSpec_; }
   const Mill& mill() const { return *mill_; }
@@ -219,7 +224,7 @@ class BondedMillScene : public SceneState {
     std::vector<double> sieve;  // m per fragment; -1: not computed
   };
   std::vector<FragmentCache> fragmentCache_;       // per ribbon (trough sieve)
-  ContactProbe barProbe_;                          // rigid bar contacts
+  ContactProbe barProbe_;                          // rigid bar contacts (contact.model rigid)
   std::unique_ptr<SoftCapsuleContacts> softBars_;  // Hertz bar contacts
   std::vector<std::vector<BarSample>> bars_;
   double firstSampleTime_ = 0;
@@ -256,6 +261,7 @@ struct BondedMillResult : RunRecord {
   double highest_sphere_top = 0;             // m above the axis (BondedMillScene)
   long long steps_above_mill_walls = 0;
   double energy_excess = 0;  // -, the energy audit's largest excess / scale (world_health.hpp)
+  int threads = 0;           // -, worker threads the world used (solver.threads resolved)
 };
 
 using BondedMillRunOptions = SceneRunOptions<BondedMillScene>;

@@ -102,6 +102,8 @@ int main(int argc, char** argv) {
         "%.3g sphere-steps/s\n",
         r.total_mass, r.fragment_mass, r.time_step, r.wall_seconds, r.cpu_seconds,
         summary["sphere_steps_per_s"].get<double>());
+    std::printf("  %s\n",
+                rm::solverReport(spec.solver.contact_model, r.threads, spec.stepLimits()).c_str());
     for (const auto& note : observers.finish()) std::printf("  %s\n", note.c_str());
     if (outputs.plots) {
       const std::string plots = (out / "plots").string();

@@ -56,10 +56,18 @@ DropTestSpec::DropTestSpec() {
   solver.broadphase_half_extent = 0.15;
 }
 
-double DropTestSpec::autoTimeStep() const {
+TimeStepLimits DropTestSpec::stepLimits() const {
   const RibbonSpec r = resolvedRibbon();
-  const BondSection s = bondSection(resolvedBond(), r.sphere_radius, 2 * r.sphere_radius);
-  return time_step_factor * std::sqrt(r.sphereMass() / s.k_normal);
+  const BondSpec b = resolvedBond();
+  const BondSection s = bondSection(b, r.sphere_radius, 2 * r.sphere_radius);
+  return timeStepLimits(solver.contact_model, r.sphereMass(), s.k_normal, r.sphere_radius,
+                        r.density, b.substeps);
+}
+
+double DropTestSpec::autoTimeStep() const {
+  // Hertz contacts: the smaller of the bond's and the Rayleigh limit; the bond's governs for
+  // both formulas (A 12.0 us against 19.5 us, B 3.55 us against 12.9 us).
+  return time_step_factor * stepLimits().governing();
 }
 
 void DropTestSpec::validate() const {
@@ -68,9 +76,9 @@ void DropTestSpec::validate() const {
     throw std::invalid_argument("ribbon.length, ribbon.width: the ribbon has no spheres");
   }
   const BondSpec b = resolvedBond();
-  const BondSection s = bondSection(b, r.sphere_radius, 2 * r.sphere_radius);
+  // The factor multiplies the governing limit (the bond's for the formulas).
   checkBondStep(
-      timeStep(), solver.time_step, time_step_factor, std::sqrt(r.sphereMass() / s.k_normal),
+      timeStep(), solver.time_step, time_step_factor, stepLimits().governing(),
       gridBondStepLimit(b, r.sphere_radius, r.sphereMass(), r.spheresLong(), r.spheresWide()));
   // The ribbon lands on a corner and falls flat (the slap-down) about its landing point near
   // the floor's centre: lying flat in any orientation it reaches its half diagonal from there.
@@ -136,13 +144,17 @@ void DropTestSpec::registerParams(ParamSet& p) {
   p.real("base.thickness", &base.thickness, "m", "thickness of the floor", 1e-4, 1.0);
   p.real("base.margin", &base.margin, "m", "Bullet collision margin of the floor box", 0.0, 1e-3);
   contact.registerParams(p, "contact");
+  registerContactSolver(p, solver, "the base included");
   p.real("solver.time_step", &solver.time_step, "s",
-         "fixed time step; 0 = automatic (solver.time_step_factor * sqrt(m / k_n))", 0.0, 1e-3);
+         "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,
+         1e-3);
   p.real("solver.time_step_factor", &time_step_factor, "-",
-         "automatic time step as a fraction of sqrt(sphere mass / bond k_n); the bonds are stable "
-         "below 0.60 (formula A and B bonds; unstable from there: bonds break and energy grows), "
-         "so at most 0.40 is allowed (margin 1.5; a bond of other poisson_ratio, damping_ratio "
-         "or radius_multiplier is checked against its own limit)",
+         "automatic time step as a fraction of sqrt(sphere mass / bond k_n), with contact.model "
+         "hertz of the smaller of that and the ribbon sphere's Rayleigh time step (the bond's "
+         "governs for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us); the bonds are "
+         "stable below 0.60 (formula A and B bonds; unstable from there: bonds break and energy "
+         "grows), so at most 0.40 is allowed (margin 1.5; a bond of other poisson_ratio, "
+         "damping_ratio or radius_multiplier is checked against its own limit)",
          0.01, 0.4);
   p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
   p.real("solver.broadphase_half_extent", &solver.broadphase_half_extent, "m",
@@ -203,6 +215,7 @@ void DropTestScene::startRibbon() {
   // contact threshold, miss no pair (physics_world.hpp).
   solver.swept_aabbs = false;
   world_ = std::make_unique<PhysicsWorld>(spec_.contact, solver);
+  threads_ = world_->threads();
   BodyInfo steel;
   steel.material = Material::Steel;
   steel.tag = kDropBaseTag;
@@ -367,7 +380,9 @@ void DropTestScene::checkHealth() {
 
 void DropTestScene::auditEnergy() {
   const BondNetwork& bonds = ribbon_->bonds();
-  const auto excess = audit_.afterStep(*world_, bonds.storedEnergy() + bonds.brokenEnergy());
+  // Bonds (stored and broken) and the elastic energy held in Hertz contacts (0 for rigid).
+  const auto excess = audit_.afterStep(
+      *world_, bonds.storedEnergy() + bonds.brokenEnergy() + world_->contactEnergy());
   rec_.energy_excess = audit_.maxFraction();
   if (!excess) return;
   status_ = RunStatus::Unstable;
@@ -492,6 +507,7 @@ DropTestResult runDropTest(const DropTestSpec& spec, const DropRunOptions& optio
   r.seed = spec.seed;
   r.time_step = scene.dt();
   r.bond_time_step = spec.timeStep();
+  r.threads = scene.threads();
   r.records = scene.records();
   r.stats = dropStats(r.records);
   r.spheres = spec.resolvedRibbon().sphereCount();
@@ -568,6 +584,7 @@ nlohmann::json dropTestSummaryJson(const DropTestSpec& spec, const DropTestResul
   j["bond_youngs_modulus_Pa"] = spec.resolvedBond().youngs_modulus;
   j["bond_tensile_strength_Pa"] = spec.resolvedBond().tensile_strength;
   j["bond_time_step_s"] = r.bond_time_step;
+  writeSolverSummary(j, spec.solver.contact_model, r.threads, spec.stepLimits());
   j["bond_strength_cov"] = spec.bond.strength_cov;
   const DropStats& s = r.stats;
   j["stats"] = {{"speed_m_s", spec.impact.speed},

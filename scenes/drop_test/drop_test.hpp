@@ -23,6 +23,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "common/contact_solver.hpp"
 #include "common/formula_bond.hpp"
 #include "common/ribbon_fragments.hpp"
 #include "engine/bond.hpp"
@@ -82,12 +83,15 @@ struct DropTestSpec {
   BondOverrides bond_overrides;  // unset: the formula's calibrated bond
   DropImpactSpec impact;
   DropBaseSpec base;
-  InteractionSpec contact;        // Table 3; the base is steel (the ribbon-steel pair)
-  SolverSpec solver{0.0, 10};     // time_step 0: automatic, see autoTimeStep(); the
-                                  // broadphase half extent is set in the constructor
-  double time_step_factor = 0.2;  // -, automatic dt = factor * sqrt(m / k_n), as the bend test;
-                                  // stable below 0.60 for the formulas' bonds (bond.hpp,
-                                  // bondStableTimeStep), allowed up to 0.40 (margin 1.5)
+  InteractionSpec contact;  // Table 3; the base is steel (the ribbon-steel pair)
+  // contact.model (default hertz: every contact Hertz-Mindlin), solver.threads; time_step 0:
+  // automatic, see autoTimeStep(); the broadphase half extent is set in the constructor
+  SolverSpec solver{.time_step = 0.0, .iterations = 10, .contact_model = ContactModel::Hertz};
+  double time_step_factor = 0.2;  // -, automatic dt = factor * the governing limit (stepLimits:
+                                  // sqrt(m / k_n), with Hertz contacts also the Rayleigh time
+                                  // step), as the bend test; stable below 0.60 for the
+                                  // formulas' bonds (bond.hpp, bondStableTimeStep), allowed up
+                                  // to 0.40 (margin 1.5)
   int ribbons = 10;               // -, dropped one after another (paper 2.5: ten per condition)
   ImpactZone zone = ImpactZone::Auto;  // the zone label of impact_fragments.csv
   // End of a ribbon's run, after its first contact with the base. Bonds break only while an
@@ -117,8 +121,12 @@ struct DropTestSpec {
                                    // there (its record says so)
   std::uint64_t seed = 1;          // ribbon k's bonds draw from a seed derived from (seed, k)
 
-  // The bonds' stable explicit step (bend_test.hpp explains the factor 0.2).
+  // The bonds' stable explicit step (bend_test.hpp explains the factor 0.2). With Hertz
+  // contacts the factor multiplies the smaller of sqrt(m / k_n) and the ribbon sphere's
+  // Rayleigh time step (over bond.substeps); for the formulas the bond's governs (A: 12.0 us
+  // against 19.5 us, B: 3.55 us against 12.9 us; common/contact_solver.hpp).
   double autoTimeStep() const;
+  TimeStepLimits stepLimits() const;
   // Throws std::invalid_argument naming the keys when the spec cannot give a valid run: a
   // bond step above the bonds' stable limit over kBondStepMargin (bond.hpp), or a base too
   // small for the ribbon to land on.
@@ -175,6 +183,7 @@ class DropTestScene : public SceneState {
   void step();
 
   double dt() const { return dt_; }
+  int threads() const { return threads_; }  // -, worker threads of the ribbons' worlds
 
   const DropTestSpec& spec() const { return spec_; }
   const RibbonSpec& ribbonSpec() const { return ribbonSpec_; }
@@ -203,6 +212,7 @@ class DropTestScene : public SceneState {
   RibbonSpec ribbonSpec_;  // resolved
   BondSpec bondSpec_;      // resolved
   double dt_ = 0;
+  int threads_ = 0;
   std::unique_ptr<btBoxShape> baseShape_;
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<BondedRibbon> ribbon_;
@@ -239,6 +249,7 @@ struct DropTestResult : RunRecord {
   DropStats stats;
   int spheres = 0;            // per ribbon
   double bond_time_step = 0;  // s; RunRecord::time_step is the world (contact) step
+  int threads = 0;            // -, worker threads the worlds used (solver.threads resolved)
 };
 
 using DropRunOptions = SceneRunOptions<DropTestScene>;

@@ -75,6 +75,8 @@ int main(int argc, char** argv) {
     std::printf("  dt %.3g s; per ribbon wall %.2f s, CPU %.2f s; %.3g sphere-steps/s\n",
                 r.bond_time_step, cost["wall_s"].get<double>(), cost["cpu_s"].get<double>(),
                 summary["sphere_steps_per_s"].get<double>());
+    std::printf("  %s\n",
+                rm::solverReport(spec.solver.contact_model, r.threads, spec.stepLimits()).c_str());
     for (const auto& note : observers.finish()) std::printf("  %s\n", note.c_str());
     return rm::runExitCode("drop_test", r);
   };

@@ -119,14 +119,18 @@ void ShearCellSpec::registerParams(ParamSet& p) {
   p.real("run.mass_scale", &mass_scale, "-",
          "mass scaling of spheres and lid (gravity divided by it); 1: none", 1.0, 1e6);
   contact.registerParams(p, "contact");
+  registerContactSolver(p, solver, "base, walls and lid included");
   p.real("solver.time_step", &solver.time_step, "s",
-         "fixed time step; 0 = automatic (solver.time_step_factor * sqrt(scaled m / k_n))", 0.0,
+         "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,
          1e-2);
   p.real("solver.time_step_factor", &time_step_factor, "-",
-         "automatic time step as a fraction of sqrt(scaled sphere mass / bond k_n); the bonds are "
-         "stable below 0.60 (formula A and B bonds; unstable from there: bonds break and energy "
-         "grows), so at most 0.40 is allowed (margin 1.5; a bond of other poisson_ratio, "
-         "damping_ratio or radius_multiplier is checked against its own limit)",
+         "automatic time step as a fraction of sqrt(scaled sphere mass / bond k_n), with "
+         "contact.model hertz of the smaller of that and the scaled sphere's Rayleigh time step "
+         "(the bond's governs for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us, "
+         "both times sqrt(run.mass_scale)); the bonds are stable below 0.60 (formula A and B "
+         "bonds; unstable from there: bonds break and energy grows), so at most 0.40 is allowed "
+         "(margin 1.5; a bond of other poisson_ratio, damping_ratio or radius_multiplier is "
+         "checked against its own limit)",
          0.01, 0.4);
   p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
   p.seed("run.seed", &seed, "seed of the bond strength draws");
@@ -137,10 +141,10 @@ void ShearCellSpec::validate() const {
   const double r = sphereRadius();
   const double m = mass_scale * sphereMass();  // the simulated (scaled) mass
   const BondSpec b = resolvedBond();
-  const BondSection s = bondSection(b, r, 2 * r);
   // Pieces at least 3 x 3 have spheres with four bonds (the stiffest case); smaller pieces
-  // are held to the same limit.
-  checkBondStep(timeStep(), solver.time_step, time_step_factor, std::sqrt(m / s.k_normal),
+  // are held to the same limit. The factor multiplies the governing limit (the bond's for the
+  // formulas).
+  checkBondStep(timeStep(), solver.time_step, time_step_factor, stepLimits().governing(),
                 gridBondStepLimit(b, r, m, 3, 3));
 }
 
@@ -211,9 +215,17 @@ double ShearCellSpec::sphereMass() const {
   return trueDensity() * 4.0 / 3.0 * std::numbers::pi * r * r * r;
 }
 
-double ShearCellSpec::autoTimeStep() const {
+TimeStepLimits ShearCellSpec::stepLimits() const {
   const BondSection s = bondSection(resolvedBond(), sphereRadius(), 2 * sphereRadius());
-  return time_step_factor * std::sqrt(mass_scale * sphereMass() / s.k_normal);
+  // The simulated (scaled) mass and density: both limits grow by sqrt(mass_scale).
+  return timeStepLimits(solver.contact_model, mass_scale * sphereMass(), s.k_normal, sphereRadius(),
+                        mass_scale * trueDensity());
+}
+
+double ShearCellSpec::autoTimeStep() const {
+  // Hertz contacts: the smaller of the bond's and the Rayleigh limit; the bond's governs for
+  // both formulas (A 12.0 us against 19.5 us, B 3.55 us against 12.9 us, before scaling).
+  return time_step_factor * stepLimits().governing();
 }
 
 std::string ShearCellSpec::shearConditionName() const {
@@ -499,7 +511,9 @@ void ShearCellScene::stopLid() {
 
 void ShearCellScene::auditEnergy() {
   const BondTally bonds = tallyBonds(pieces_);
-  const auto excess = audit_.afterStep(*world_, bonds.energy + pressForce() * lidZBefore_);
+  // Bonds, the press's potential and the elastic energy held in Hertz contacts (0 for rigid).
+  const auto excess = audit_.afterStep(
+      *world_, bonds.energy + pressForce() * lidZBefore_ + world_->contactEnergy());
   if (!excess) return;
   char buf[800];
   std::snprintf(buf, sizeof buf,
@@ -694,6 +708,7 @@ ShearCellResult runShearCell(const ShearCellSpec& spec, const ShearCellRunOption
   static_cast<RunRecord&>(r) = loop.run(scene);
   r.seed = spec.seed;
   r.time_step = scene.dt();
+  r.threads = scene.threads();
   r.events = scene.events();
   r.passing = scene.passing();
   r.initial = scene.initialContents();
@@ -819,6 +834,7 @@ nlohmann::json shearCellSummaryJson(const ShearCellSpec& spec, const ShearCellRe
   j["scene"] = "shear_cell";
   writeRunRecord(j, r);
   j["formula"] = formulaName(spec.formula);
+  writeSolverSummary(j, spec.solver.contact_model, r.threads, spec.stepLimits());
   j["condition"] = spec.load.condition;
   j["shear_conditions"] = spec.shearConditionName();
   j["target_normal_stress_Pa"] = r.target_stress;

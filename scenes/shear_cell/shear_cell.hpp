@@ -26,6 +26,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "common/contact_solver.hpp"
 #include "common/formula_bond.hpp"
 #include "common/ribbon_fragments.hpp"
 #include "engine/annular_cell.hpp"
@@ -112,11 +113,15 @@ struct ShearCellSpec {
                               // simulation, gravity divided by it (weights unchanged): the
                               // time step grows by its square root. Allowed because the cell is
                               // quasi-static; the summary reports the energy ratio that shows it
-  InteractionSpec contact;        // Table 3; base and lid are steel (the ribbon-steel pair)
-  SolverSpec solver{0.0, 10};     // time_step 0: automatic
+  InteractionSpec contact;  // Table 3; base and lid are steel (the ribbon-steel pair)
+  // contact.model (default hertz: every contact Hertz-Mindlin), solver.threads; time_step 0:
+  // automatic
+  SolverSpec solver{.time_step = 0.0, .iterations = 10, .contact_model = ContactModel::Hertz};
   double time_step_factor = 0.2;  // -, automatic dt = factor * sqrt(mass_scale m / k_n), as the
                                   // bend test (3x under the bonds' stability limit, 0.60 for
-                                  // the formulas' bonds, bond.hpp); at most 0.40 (margin 1.5)
+                                  // the formulas' bonds, bond.hpp); at most 0.40 (margin 1.5).
+                                  // With Hertz contacts, factor * the smaller of that and the
+                                  // Rayleigh time step of a mass-scaled sphere (stepLimits)
   std::uint64_t seed = 1;         // bond strength draws
 
   double sphereRadius() const {
@@ -133,6 +138,10 @@ struct ShearCellSpec {
   void validateSetup() const;
 
   double sphereMass() const;  // kg, true
+  // Both limits in the mass-scaled world (each grows by sqrt(mass_scale)); for the formulas
+  // the bond's governs (A: 12.0 us against 19.5 us, B: 3.55 us against 12.9 us, times
+  // sqrt(mass_scale); common/contact_solver.hpp).
+  TimeStepLimits stepLimits() const;
   double autoTimeStep() const;
   double timeStep() const { return solver.time_step > 0 ? solver.time_step : autoTimeStep(); }
   // The load and strain actually applied (keys, or the Table 8 condition's values).
@@ -212,6 +221,7 @@ class ShearCellScene : public SceneState {
   // -> energy and work -> schedule (end of rotation, sieve) -> health check.
   void step();
   double dt() const { return dt_; }
+  int threads() const { return world_->threads(); }  // -, the world's worker threads
 
   const ShearCellSpec& spec() const { return spec_; }
   int pieceCount() const { return static_cast<int>(pieces_.size()); }
@@ -307,6 +317,7 @@ struct ShearCellResult : RunRecord {
   int bonds_broken = 0;           // all, settling and events
   double energy_excess = 0;       // -, the energy audit's largest excess / scale
   int events_off_target = 0;      // events flagged stress_off_target
+  int threads = 0;                // -, worker threads the world used (solver.threads resolved)
 };
 
 using ShearCellRunOptions = SceneRunOptions<ShearCellScene>;

@@ -80,6 +80,8 @@ int main(int argc, char** argv) {
     std::printf("  energy ratio %.2g, dt %.3g s, wall %.1f s, %.3g sphere-steps/s\n",
                 r.energy_ratio, r.time_step, r.wall_seconds,
                 summary["sphere_steps_per_s"].get<double>());
+    std::printf("  %s\n",
+                rm::solverReport(spec.solver.contact_model, r.threads, spec.stepLimits()).c_str());
     if (r.set_aside_count > 0) {
       std::printf("  %d pieces (%.3g kg) set aside: longer than %.0f mm\n", r.set_aside_count,
                   r.set_aside_mass, 1e3 * spec.feed.max_longest);

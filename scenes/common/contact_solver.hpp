@@ -1,0 +1,62 @@
+// The bonded scenes' world solver: the law of every contact (contact.model), the engine's
+// worker threads (solver.threads) and the two limits the automatic time step is a fraction of.
+// The bend test, the bonded mill, the drop test and the shear cell all register these keys
+// and report them the same way.
+//
+// Two limits of an explicit step, each the time scale of one stiffness on one sphere:
+//   bond:     sqrt(m / k_n), m a sphere's mass and k_n its bond's normal stiffness
+//             (bond.hpp: the bonds are stable up to 0.60 of it for the formulas' bonds);
+//   Rayleigh: pi r sqrt(rho / G) / (0.1631 nu + 0.8766) (contact_law.hpp), r and rho the
+//             ribbon sphere's radius and density, G and nu the ribbon's (Table 2): the time a
+//             Rayleigh wave takes to cross a sphere, which a Hertz contact needs resolved.
+// With Hertz contacts the automatic step is solver.time_step_factor times the smaller; with
+// rigid ones (Bullet's impulses) only the bond's applies. For the formulas' bonded ribbons the
+// bond's is the smaller, so it governs under both laws:
+//   A (r 0.9 mm, 4000 kg/m^3, E_b 60 MPa):  bond 12.0 us, Rayleigh 19.5 us;
+//   B (r 0.45 mm, 7000 kg/m^3, E_b 300 MPa): bond 3.55 us, Rayleigh 12.9 us.
+// (Mass scaling, the shear cell's run.mass_scale s, multiplies both by sqrt(s).)
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "engine/physics_world.hpp"
+
+namespace rm {
+
+class ParamSet;
+
+const char* contactModelName(ContactModel m);  // "hertz", "rigid"
+
+// contact.model (into solver.contact_model) and solver.threads. `hertzText` says what hertz
+// means in the scene (e.g. how its bars meet the spheres), appended to the key's description.
+void registerContactSolver(ParamSet& params, SolverSpec& solver, const std::string& hertzText = "");
+
+struct TimeStepLimits {
+  ContactModel model = ContactModel::Hertz;
+  double bond = 0;      // s, sqrt(m / k_n) of a sphere on its bond's normal spring
+  double rayleigh = 0;  // s, Rayleigh time step of a ribbon sphere (computed for both laws)
+  int substeps = 1;     // -, bond steps per world step (bond.substeps): the Rayleigh limit
+                        // bounds the world (contact) step, so the bond step's is rayleigh / it
+  // s, of the bond step: what solver.time_step_factor multiplies. With Hertz contacts the
+  // smaller of bond and rayleigh / substeps, with rigid ones the bond's.
+  double governing() const;
+  const char* governingName() const;  // "bond" or "rayleigh"
+};
+
+// `mass` kg and `kNormal` N/m of the bond; `radius` m and `density` kg/m^3 of a ribbon sphere
+// in the simulation (mass-scaled where the scene scales masses); G and nu are the ribbon's.
+TimeStepLimits timeStepLimits(ContactModel model, double mass, double kNormal, double radius,
+                              double density, int substeps = 1);
+
+// The summary's solver fields: contact_model, threads (the workers the world used),
+// bond_time_step_limit_s, rayleigh_time_step_s, time_step_limit ("bond" or "rayleigh").
+void writeSolverSummary(nlohmann::json& j, ContactModel model, int threads,
+                        const TimeStepLimits& limits);
+
+// One console line: "contacts hertz, 2 threads; step limits: bond 12 us, Rayleigh 19.5 us
+// (bond governs)".
+std::string solverReport(ContactModel model, int threads, const TimeStepLimits& limits);
+
+}  // namespace rm
