@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "bend_test/bend_test.hpp"
+#include "contact_solver_keys.hpp"
 
 namespace rm {
 namespace {
@@ -222,6 +223,45 @@ TEST(BendTest, SameSeedSameCurve) {
   for (std::size_t i = 0; i < a.samples.size(); ++i) {
     EXPECT_EQ(a.samples[i].force, b.samples[i].force) << "sample " << i;
   }
+}
+
+// contact.model and solver.threads parse and are refused naming the key; the automatic step is
+// the factor of the governing limit (the bond's for A and B under both laws; the Rayleigh
+// time step under Hertz once the bond is soft enough), and the summary carries both limits.
+TEST(BendTest, ContactModelKeysAndStepLimits) {
+  testing::expectContactSolverKeys<BendTestSpec>();
+  for (ContactModel m : {ContactModel::Hertz, ContactModel::Rigid}) {
+    for (Formula f : {Formula::A, Formula::B}) {
+      BendTestSpec s;
+      s.formula = f;
+      s.solver.contact_model = m;
+      const TimeStepLimits l = s.stepLimits();
+      // A: 12.0 us against 19.5 us; B: 3.55 us against 12.9 us.
+      EXPECT_NEAR(l.bond, f == Formula::A ? 12.0e-6 : 3.55e-6, 0.01e-6);
+      EXPECT_NEAR(l.rayleigh, f == Formula::A ? 19.49e-6 : 12.89e-6, 0.01e-6);
+      EXPECT_STREQ(l.governingName(), "bond");
+      EXPECT_DOUBLE_EQ(s.timeStep(), s.time_step_factor * l.bond);
+      BendTestResult r;
+      r.threads = 2;
+      testing::expectSolverSummary(bendTestSummaryJson(s, r), m, 2, l);
+    }
+  }
+  // A bond 60 times softer (1 MPa): sqrt(m / k_n) is 93 us, so the Rayleigh time step governs
+  // with Hertz contacts and only the bond's with rigid ones.
+  BendTestSpec soft;
+  soft.bond_overrides.youngs_modulus = 1e6;
+  const TimeStepLimits hertz = soft.stepLimits();
+  EXPECT_GT(hertz.bond, hertz.rayleigh);
+  EXPECT_STREQ(hertz.governingName(), "rayleigh");
+  EXPECT_DOUBLE_EQ(soft.timeStep(), soft.time_step_factor * hertz.rayleigh);
+  soft.solver.contact_model = ContactModel::Rigid;
+  EXPECT_STREQ(soft.stepLimits().governingName(), "bond");
+  EXPECT_DOUBLE_EQ(soft.timeStep(), soft.time_step_factor * hertz.bond);
+  // Sub-cycled bonds: the world step is the bond step times bond.substeps, and it is the one
+  // the Rayleigh limit bounds.
+  soft.solver.contact_model = ContactModel::Hertz;
+  soft.bond.substeps = 4;
+  EXPECT_DOUBLE_EQ(soft.contactTimeStep(), soft.time_step_factor * hertz.rayleigh);
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bonded_mill/bonded_mill.hpp"
+#include "contact_solver_keys.hpp"
 #include "engine/world_health.hpp"
 #include "pipeline/stage_data.hpp"
 #include "scratch_dir.hpp"
@@ -338,6 +339,39 @@ TEST(BondedMill, NoShearingEventGivesNullNotZero) {
   const std::string row = csv.substr(csv.find('\n') + 1);
   EXPECT_NE(row.find(",,,,,"), std::string::npos) << row;
   EXPECT_EQ(row.find(",0,"), std::string::npos) << row;
+}
+
+// contact.model (which replaced contact.bar_model) and solver.threads parse and are refused
+// naming the key; a short run under each law carries the law, the threads it used and both
+// time-step limits into the summary.
+TEST(BondedMill, ContactModelKeysAndStepLimits) {
+  testing::expectContactSolverKeys<BondedMillSpec>();
+  {
+    BondedMillSpec s;
+    ParamSet p;
+    s.registerParams(p);
+    EXPECT_THROW(
+        {
+          p.readAssignment("contact.bar_model=rigid");
+          p.apply();
+        },
+        ConfigError)
+        << "contact.bar_model is gone";
+  }
+  for (ContactModel m : {ContactModel::Hertz, ContactModel::Rigid}) {
+    BondedMillSpec s = small(1, 0.01);
+    s.solver.contact_model = m;
+    s.solver.threads = 1;
+    const TimeStepLimits l = s.stepLimits();
+    EXPECT_NEAR(l.bond, 12.0e-6, 0.01e-6);
+    EXPECT_NEAR(l.rayleigh, 19.49e-6, 0.01e-6);
+    EXPECT_DOUBLE_EQ(s.timeStep(), s.time_step_factor * l.bond);  // 4.8 us
+    const BondedMillResult r = run(s);
+    EXPECT_EQ(r.threads, 1);
+    const nlohmann::json j = bondedMillSummaryJson(s, r);
+    testing::expectSolverSummary(j, m, 1, l);
+    EXPECT_FALSE(j.contains("bar_contact_model"));
+  }
 }
 
 }  // namespace

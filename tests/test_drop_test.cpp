@@ -14,6 +14,7 @@
 
 #include <gtest/gtest.h>
 
+#include "contact_solver_keys.hpp"
 #include "drop_test/drop_test.hpp"
 #include "engine/world_health.hpp"
 #include "pipeline/stage_data.hpp"
@@ -229,6 +230,24 @@ TEST(DropTest, ValidateRefusesUnstableStepsAndASmallFloor) {
     ADD_FAILURE() << "a 20 mm floor accepted";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("base.half_width"), std::string::npos) << e.what();
+  }
+}
+
+// contact.model and solver.threads parse and are refused naming the key; the summary carries
+// the law, the threads and both time-step limits (the bond's governs: A 12.0 us, Rayleigh
+// 19.5 us).
+TEST(DropTest, ContactModelKeysAndStepLimits) {
+  testing::expectContactSolverKeys<DropTestSpec>();
+  for (ContactModel m : {ContactModel::Hertz, ContactModel::Rigid}) {
+    DropTestSpec s = strip();
+    s.solver.contact_model = m;
+    const TimeStepLimits l = s.stepLimits();
+    EXPECT_NEAR(l.bond, 12.0e-6, 0.01e-6);
+    EXPECT_NEAR(l.rayleigh, 19.49e-6, 0.01e-6);
+    EXPECT_DOUBLE_EQ(s.timeStep(), s.time_step_factor * l.bond);
+    DropTestResult r;
+    r.threads = 1;
+    testing::expectSolverSummary(dropTestSummaryJson(s, r), m, 1, l);
   }
 }
 

@@ -17,6 +17,7 @@
 
 #include <gtest/gtest.h>
 
+#include "contact_solver_keys.hpp"
 #include "core/config.hpp"
 #include "engine/world_health.hpp"
 #include "pipeline/shear_sequence.hpp"
@@ -260,6 +261,28 @@ TEST(ShearCell, ValidateNamesTheKeys) {
   s.feed.fragments_csv = p.string();
   EXPECT_NE(message(s).find("feed.fragments_csv"), std::string::npos) << message(s);
   std::filesystem::remove(p);
+}
+
+// contact.model and solver.threads parse and are refused naming the key; both limits are the
+// mass-scaled world's (each sqrt(run.mass_scale) times the true one) and the summary carries
+// them.
+TEST(ShearCell, ContactModelKeysAndStepLimits) {
+  testing::expectContactSolverKeys<ShearCellSpec>();
+  for (ContactModel m : {ContactModel::Hertz, ContactModel::Rigid}) {
+    ShearCellSpec s;
+    s.solver.contact_model = m;
+    ShearCellSpec unscaled = s;
+    unscaled.mass_scale = 1;
+    const TimeStepLimits l = s.stepLimits(), u = unscaled.stepLimits();
+    EXPECT_NEAR(u.bond, 12.0e-6, 0.01e-6);
+    EXPECT_NEAR(u.rayleigh, 19.49e-6, 0.01e-6);
+    EXPECT_NEAR(l.bond, std::sqrt(s.mass_scale) * u.bond, 1e-12 * l.bond);
+    EXPECT_NEAR(l.rayleigh, std::sqrt(s.mass_scale) * u.rayleigh, 1e-12 * l.rayleigh);
+    EXPECT_DOUBLE_EQ(s.timeStep(), s.time_step_factor * l.bond);
+    ShearCellResult r;
+    r.threads = 1;
+    testing::expectSolverSummary(shearCellSummaryJson(s, r), m, 1, l);
+  }
 }
 
 }  // namespace
