@@ -21,6 +21,8 @@ rm::BendTestSpec wholeRibbon(rm::Formula f, rm::BondBackend backend) {
   rm::BendTestSpec spec;
   spec.formula = f;
   spec.bond.backend = backend;
+  // Constraint bonds are solved by Bullet's sequential-impulse solver: rigid contacts.
+  if (backend == rm::BondBackend::Constraint) spec.solver.contact_model = rm::ContactModel::Rigid;
   return spec;
 }
 

@@ -134,7 +134,7 @@ head -n 1 "$tmp/calo/calibrated_bond.yaml" | grep -qE "\+[0-9.]+ % off the targe
 # Item 25: an interrupted calibrate marks no trial chosen; a finished clumped_mill says why.
 interrupt_after 5 INT "$tmp/cali.log" "$bin/calibrate" --set calibration.rows=2 \
   --set calibration.modulus_count=3 --set calibration.replicates=3 --set blade.speed=0.05 \
-  --set bond.backend=constraint --out "$tmp/cali"
+  --set bond.backend=constraint --set contact.model=rigid --out "$tmp/cali"
 [ $rc -eq 130 ] || no "calibrate Ctrl-C: exit $rc, expected 130"
 /usr/bin/python3 - "$tmp/cali/trials.csv" "$tmp/cali/summary.json" <<'PY' || no "interrupted calibrate chose a trial"
 import csv, json, sys

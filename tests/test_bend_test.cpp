@@ -8,6 +8,8 @@
 // (notes/bonds-and-bend-test.md).
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -170,11 +172,13 @@ TEST(BendTest, PeakForceFormulaBDeviatesFromPaperAsTheBeamRelationPredicts) {
 // relative rotation slightly differently (a rotation vector rather than Bullet's Euler
 // angles, forces at each sphere's frame origin) and breaks a bond one step earlier (before
 // it acts rather than after): differences of second order in the bond's rotation and of one
-// step of loading (5e-5 of the run).
+// step of loading (5e-5 of the run). Both under rigid contacts: constraint bonds are solved by
+// Bullet's sequential-impulse solver, which a Hertz world does not run (it refuses them).
 class BackendAgreement : public ::testing::TestWithParam<Formula> {};
 
 TEST_P(BackendAgreement, PeakSlopeAndBrokenBonds) {
   BendTestSpec s = strip(GetParam(), 1);
+  s.solver.contact_model = ContactModel::Rigid;
   s.bond.backend = BondBackend::Kernel;
   const BendTestResult k = run(s);
   s.bond.backend = BondBackend::Constraint;
@@ -262,6 +266,18 @@ TEST(BendTest, ContactModelKeysAndStepLimits) {
   soft.solver.contact_model = ContactModel::Hertz;
   soft.bond.substeps = 4;
   EXPECT_DOUBLE_EQ(soft.contactTimeStep(), soft.time_step_factor * hertz.rayleigh);
+  // Constraint bonds need Bullet's solver: refused under Hertz, naming both keys.
+  BendTestSpec constraint;
+  constraint.bond.backend = BondBackend::Constraint;
+  try {
+    constraint.validate();
+    ADD_FAILURE() << "constraint bonds accepted under Hertz contacts";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("bond.backend, contact.model"), std::string::npos)
+        << e.what();
+  }
+  constraint.solver.contact_model = ContactModel::Rigid;
+  EXPECT_NO_THROW(constraint.validate());
 }
 
 }  // namespace

@@ -282,8 +282,22 @@ TEST(BondedMill, BadSpecNamesTheKey) {
   }
   s = small(1, 0.1);
   s.trough_sieve.enabled = true;
+  s.solver.contact_model = ContactModel::Rigid;  // constraint bonds need Bullet's solver
   s.bond.backend = BondBackend::Constraint;
-  EXPECT_THROW(s.validate(), std::invalid_argument);
+  try {
+    s.validate();
+    ADD_FAILURE() << "constraint bonds accepted with the trough sieve";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("mill.trough_sieve"), std::string::npos) << e.what();
+  }
+  s.solver.contact_model = ContactModel::Hertz;
+  try {
+    s.validate();
+    ADD_FAILURE() << "constraint bonds accepted under Hertz contacts";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("bond.backend, contact.model"), std::string::npos)
+        << e.what();
+  }
 }
 
 // A bond step above the stable limit is refused up front, naming the key.

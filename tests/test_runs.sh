@@ -86,11 +86,12 @@ rows=$(($(wc -l <"$tmp/kin/impacts.csv") - 1))
 grep -q "^\[clumped_mill\] t = " "$tmp/kin.log" || no "kinematic mode printed no progress"
 
 # calibrate: Ctrl-C stops the search; only whole trials are written, no bond is chosen.
-# The constraint bonds keep this search slow enough (~10 s) for the signal to land mid-search;
-# with the default kernel bonds it can finish within the 3 s.
+# The constraint bonds (under rigid contacts, which they need) keep this search slow enough
+# (~10 s) for the signal to land mid-search; with the default kernel bonds it can finish within
+# the 3 s.
 interrupt_after 3 INT "$tmp/cal.log" "$bin/calibrate" --set calibration.rows=2 \
   --set calibration.modulus_count=3 --set calibration.replicates=3 --set blade.speed=0.05 \
-  --set bond.backend=constraint --out "$tmp/cal"
+  --set bond.backend=constraint --set contact.model=rigid --out "$tmp/cal"
 [ $rc -eq 130 ] || no "calibrate Ctrl-C: exit $rc, expected 130"
 [ "$(json "$tmp/cal/summary.json" '["status"]')" = interrupted ] || no "calibrate Ctrl-C: status"
 [ -e "$tmp/cal/calibrated_bond.yaml" ] && no "calibrate Ctrl-C: wrote calibrated_bond.yaml"

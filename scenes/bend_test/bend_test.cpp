@@ -142,6 +142,7 @@ void BendTestSpec::validate() const {
     throw std::invalid_argument("bond.substeps, bond.backend: " + std::to_string(bd.substeps) +
                                 " sub-steps need bond.backend: kernel (constraint bonds take 1)");
   }
+  checkBondBackend(solver.contact_model, bd.backend);
   if (!(sample_interval < max_displacement)) {
     throw std::invalid_argument("run.sample_interval, run.max_displacement: a force sample every " +
                                 formatReal(sample_interval) +

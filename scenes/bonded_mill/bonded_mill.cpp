@@ -142,6 +142,7 @@ void BondedMillSpec::validateSetup() const {
     throw std::invalid_argument(
         "mill.bar_trough_gap: must be > 0 (Eq. 2 divides by the gap; the paper's is 1 mm)");
   }
+  checkBondBackend(solver.contact_model, bd.backend);
   if (trough_sieve.enabled && (bd.backend != BondBackend::Kernel || bd.substeps != 1)) {
     throw std::invalid_argument(
         "mill.trough_sieve: needs bond.backend kernel and bond.substeps 1 (an exited fragment is "

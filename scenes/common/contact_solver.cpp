@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
@@ -29,6 +30,15 @@ void registerContactSolver(ParamSet& p, SolverSpec& solver, const std::string& h
             "worker threads of the engine's loops over bonds, contacts and bodies (0: every "
             "core); results are the same for any count",
             0, 64);
+}
+
+void checkBondBackend(ContactModel model, BondBackend backend) {
+  if (model == ContactModel::Hertz && backend == BondBackend::Constraint) {
+    throw std::invalid_argument(
+        "bond.backend, contact.model: constraint bonds are Bullet constraints, solved by its "
+        "sequential-impulse solver, which contact.model hertz does not run (the world "
+        "integrates the bodies itself): set bond.backend kernel, or contact.model rigid");
+  }
 }
 
 double TimeStepLimits::governing() const {

@@ -21,6 +21,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "engine/bond.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -32,6 +33,11 @@ const char* contactModelName(ContactModel m);  // "hertz", "rigid"
 // contact.model (into solver.contact_model) and solver.threads. `hertzText` says what hertz
 // means in the scene (e.g. how its bars meet the spheres), appended to the key's description.
 void registerContactSolver(ParamSet& params, SolverSpec& solver, const std::string& hertzText = "");
+
+// Throws std::invalid_argument naming bond.backend and contact.model for constraint bonds
+// under Hertz contacts: they are Bullet constraints, solved by its sequential-impulse solver,
+// which a Hertz world does not run (the bonds would hold nothing).
+void checkBondBackend(ContactModel model, BondBackend backend);
 
 struct TimeStepLimits {
   ContactModel model = ContactModel::Hertz;

@@ -76,6 +76,7 @@ void DropTestSpec::validate() const {
     throw std::invalid_argument("ribbon.length, ribbon.width: the ribbon has no spheres");
   }
   const BondSpec b = resolvedBond();
+  checkBondBackend(solver.contact_model, b.backend);
   // The factor multiplies the governing limit (the bond's for the formulas).
   checkBondStep(
       timeStep(), solver.time_step, time_step_factor, stepLimits().governing(),
@@ -194,6 +195,7 @@ DropTestScene::DropTestScene(const DropTestSpec& spec)
   if (ribbonSpec_.spheresLong() < 1 || ribbonSpec_.spheresWide() < 1) {
     throw std::invalid_argument("ribbon.length, ribbon.width: the ribbon has no spheres");
   }
+  checkBondBackend(spec.solver.contact_model, bondSpec_.backend);
   dt_ = spec.contactTimeStep();
   // The floor: a box whose top face is z = 0. Bullet rounds a box's edges by its margin;
   // a small margin keeps the face flat to that.
