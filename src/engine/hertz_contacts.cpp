@@ -132,6 +132,7 @@ void HertzContacts::apply(btDispatcher& dispatcher, double dt, int threads) {
     const void* b0 = man->getBody0();
     const void* b1 = man->getBody1();
     const bool flip = b1 < b0;
+    const std::size_t first = points_.size();
     for (int i = 0; i < man->getNumContacts(); ++i) {
       btManifoldPoint& pt = man->getContactPoint(i);
       pt.m_appliedImpulse = 0;
@@ -146,7 +147,20 @@ void HertzContacts::apply(btDispatcher& dispatcher, double dt, int threads) {
         p.key.parts[0] = pt.m_partId0, p.key.parts[1] = pt.m_index0;
         p.key.parts[2] = pt.m_partId1, p.key.parts[3] = pt.m_index1;
       }
-      points_.push_back(p);
+      // One contact per pair of parts: a sphere meets a convex part (a sphere, a box, a
+      // capsule, a compound's child) or the trough at one point, but a persistent manifold
+      // can hold a second, older point of the same contact for a step or two (until Bullet's
+      // refresh drops it). Rigid contacts share the load among such points; a penalty force
+      // would count it twice. The deepest point is the contact.
+      bool merged = false;
+      for (std::size_t k = first; k < points_.size(); ++k) {
+        if (!(points_[k].key == p.key)) continue;
+        merged = true;
+        if (pt.getDistance() < man->getContactPoint(points_[k].index).getDistance()) {
+          points_[k].index = i;
+        }
+      }
+      if (!merged) points_.push_back(p);
     }
   }
 

@@ -395,7 +395,14 @@ void PhysicsWorld::stepHertz(double dt) {
   // 2. Bullet's collision detection (AABBs, broadphase, narrowphase) at the start-of-step
   //    poses, and 3. the Hertz-Mindlin forces of its contacts, with whatever the pre-step
   //    hooks applied (bonds, bar contacts) already on the bodies.
-  world_->performDiscreteCollisionDetection();
+  if (solver_.aabb_skin > 0) {
+    updateAabbsWithSkin();
+  } else {
+    world_->updateAabbs();
+  }
+  world_->computeOverlappingPairs();
+  dispatcher_->dispatchAllCollisionPairs(broadphase_->getOverlappingPairCache(),
+                                         world_->getDispatchInfo(), dispatcher_.get());
   hertz_->apply(*dispatcher_, dt, threads_);
   contactEnergy_ = hertz_->storedEnergy();
 
@@ -433,6 +440,33 @@ void PhysicsWorld::stepHertz(double dt) {
     body->setInterpolationWorldTransform(end[i]);
     body->setInterpolationLinearVelocity(body->getLinearVelocity());
     body->setInterpolationAngularVelocity(body->getAngularVelocity());
+  }
+}
+
+void PhysicsWorld::updateAabbsWithSkin() {
+  // A body's exact box, padded by the contact threshold as Bullet pads it; the broadphase keeps
+  // the box it was last given (the proxy's m_aabbMin/Max), so a body whose exact box is still
+  // inside it needs nothing. Every pair whose exact boxes overlap then overlaps in the
+  // broadphase, so no contact is missed.
+  const btVector3 pad(gContactBreakingThreshold, gContactBreakingThreshold,
+                      gContactBreakingThreshold);
+  const btScalar s = solver_.aabb_skin;
+  const btVector3 skin(s, s, s);
+  const btCollisionObjectArray& objects = world_->getCollisionObjectArray();
+  for (int i = 0; i < objects.size(); ++i) {
+    btCollisionObject* o = objects[i];
+    btBroadphaseProxy* proxy = o->getBroadphaseHandle();
+    btVector3 lo, hi;
+    o->getCollisionShape()->getAabb(o->getWorldTransform(), lo, hi);
+    lo -= pad;
+    hi += pad;
+    const btVector3& plo = proxy->m_aabbMin;
+    const btVector3& phi = proxy->m_aabbMax;
+    if (lo.x() >= plo.x() && lo.y() >= plo.y() && lo.z() >= plo.z() && hi.x() <= phi.x() &&
+        hi.y() <= phi.y() && hi.z() <= phi.z()) {
+      continue;
+    }
+    broadphase_->setAabb(proxy, lo - skin, hi + skin, dispatcher_.get());
   }
 }
 

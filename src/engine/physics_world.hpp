@@ -78,6 +78,12 @@ struct SolverSpec {
   // Worker threads for the loops over bonds, contacts and bodies (OpenMP); 0: every core.
   // Forces are summed per body in a fixed order, so results do not depend on it.
   int threads = 0;
+  // m, Hertz only. > 0: each body's broadphase box is its exact one grown by this skin, and is
+  // set again only once the body has moved out of it (LAMMPS's neighbour-list skin): a sphere
+  // moving 5 um a step crosses a 0.2 r skin of 90 um every ~18 steps instead of updating
+  // Bullet's sweep-and-prune every step. Pairs within the skin enter the pair cache and cost a
+  // narrowphase test each step. 0: Bullet's update of every box every step.
+  double aabb_skin = 0;
 };
 
 class PhysicsWorld {
@@ -169,6 +175,7 @@ class PhysicsWorld {
   btRigidBody* add(btCollisionShape* shape, double mass, const btVector3& inertia,
                    const btTransform& pose, const BodyInfo& info, bool kinematic);
   void stepHertz(double dt);
+  void updateAabbsWithSkin();
   void refreshBodyLists();
 
   // Bullet's default group/mask test, and no pair in `excluded`.
