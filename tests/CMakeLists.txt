@@ -96,3 +96,7 @@ set_tests_properties(plumbing PROPERTIES LABELS unit TIMEOUT 300)
 add_test(NAME config_roundtrip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_config_roundtrip.sh
   $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
 set_tests_properties(config_roundtrip PROPERTIES LABELS unit TIMEOUT 120)
+# The Hertz-Mindlin contact model through the whole world (ContactModel::Hertz): impacts against
+# Hertz's closed forms, restitution, oblique impacts, rolling friction, kinematic strikes and
+# thread-count determinism.
+ribbonmill_test(test_hertz_world validation test_hertz_world.cpp)
