@@ -68,8 +68,8 @@ Impact impact(double v, double dt, double restitution, double friction = 0.5,
       started = true;
       ++out.steps;
       out.peak = std::max(out.peak, r.normal_force);
-    } else if (started) {
-      break;
+    } else if (started && s->getCenterOfMassPosition().z() > kBar + kR) {
+      break;  // clear of the bar (the damping's pull can outlast the push)
     }
   }
   out.duration = out.steps * dt;
@@ -110,14 +110,22 @@ TEST(SoftContacts, ElasticImpactMatchesHertz) {
   }
 }
 
-// Damping takes energy out: the rebound is slower for lower restitution, and never faster
-// than the impact.
+// Damping takes energy out, and in EDEM's form (no clamp at F_n = 0) exactly as much as the
+// restitution says: the rebound tends to e v as dt -> 0. The damping force is taken from the
+// start-of-step velocity, an error first order in dt: per step it misses about half a step's
+// change of the damping force, and summed over the contact that is of order beta omega dt of
+// the impact speed (omega = pi / T, T the contact's duration), the bound checked here at three
+// steps. The clamped law gave 0.472 v for e = 0.4 at every step.
 TEST(SoftContacts, RestitutionDampsTheRebound) {
   const double v = 2.0;
-  const Impact e08 = impact(v, 2.4e-6, 0.8), e04 = impact(v, 2.4e-6, 0.4);
-  EXPECT_LT(e08.rebound, v);
-  EXPECT_LT(e04.rebound, e08.rebound);
-  EXPECT_GT(e04.rebound, 0.0);
+  const double omega = std::numbers::pi / hertz(v).duration;
+  for (double e : {0.8, 0.4, 0.2}) {
+    const double lne = std::log(e);
+    const double beta = -lne / std::sqrt(lne * lne + std::numbers::pi * std::numbers::pi);
+    for (double dt : {2.4e-6, 1.2e-6, 0.6e-6}) {
+      EXPECT_NEAR(impact(v, dt, e).rebound / v, e, beta * omega * dt) << "e " << e << ", dt " << dt;
+    }
+  }
 }
 
 // A sphere arriving with a large tangential speed slides through the whole contact (a sphere
