@@ -96,3 +96,5 @@ set_tests_properties(plumbing PROPERTIES LABELS unit TIMEOUT 300)
 add_test(NAME config_roundtrip COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_config_roundtrip.sh
   $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
 set_tests_properties(config_roundtrip PROPERTIES LABELS unit TIMEOUT 120)
+# The kernel bonds on one and two threads: the same bits (bond_kernel.hpp).
+ribbonmill_test(test_bond_threads unit test_bond_threads.cpp)
