@@ -153,6 +153,7 @@ std::vector<BrokenBond> BondKernel::takeBroken() {
 
 void BondKernel::gather() {
   const int nb = static_cast<int>(bodies_.size());
+#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (nb > kBodyThreshold)
   for (int j = 0; j < nb; ++j) {
     if (!bodyBonded_[j]) continue;
     const btRigidBody* body = bodies_[j];
@@ -165,12 +166,22 @@ void BondKernel::gather() {
 }
 
 void BondKernel::forces(double time, bool recordEnergy) {
-  force_.setZero();
-  torque_.setZero();
-  double stored = 0;
   const int n = size();
+  if (fb_.cols() != n) {
+    fb_.resize(3, n);
+    tb_.resize(3, n);
+    ta_.resize(3, n);
+    energy_.resize(n);
+    outcome_.resize(n);
+  }
+  // Phase 1, in parallel: each bond's loads, stress check, force and moments into its own
+  // slots (outcome_, energy_, fb_, tb_, ta_), reading only the gathered state.
+#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (n > kBondThreshold)
   for (int i = 0; i < n; ++i) {
-    if (!alive_[i]) continue;
+    if (!alive_[i]) {
+      outcome_[i] = kDead;
+      continue;
+    }
     const int ia = a_[i], ib = b_[i];
     const Eigen::Matrix3d& Ra = R_[ia];
     const Eigen::Matrix3d& Rb = R_[ib];
@@ -216,11 +227,41 @@ void BondKernel::forces(double time, bool recordEnergy) {
     const double shearStress = shear / section_(1, i) + torsion * section_(0, i) / section_(3, i);
     if (tensile > strength_(0, i) || shearStress > strength_(1, i) ||
         compressive > strength_(2, i)) {
+      // Breaks before it acts: a bond never carries a load its strength does not allow. The
+      // record is made in phase 2; this slot carries what it needs: the midpoint in fb_, and
+      // the energy lost with the bond in energy_. That is all the bond held except its
+      // compression: a compressed pair is left overlapping, and Bullet's contact then pushes
+      // the spheres apart by position correction (split impulse, outside the audit's books),
+      // which hands that energy back to the neighbours' bonds. So only the rest counts as
+      // dissipated.
+      alive_[i] = 0;
+      outcome_[i] = kBroke;
+      fb_.col(i) = 0.5 * (pa + pb);
+      energy_[i] = energy - (d.x() < 0 ? 0.5 * k_(0, i) * d.x() * d.x() : 0.0);
+      continue;
+    }
+    outcome_[i] = kActs;
+    energy_[i] = energy;
+    const Eigen::Vector3d Fw = Ea * F, Mw = Ea * M;  // on b; minus these on a
+    fb_.col(i) = Fw;
+    tb_.col(i) = Mw + lb.cross(Fw);
+    ta_.col(i) = Mw + la.cross(Fw);
+  }
+
+  // Phase 2, serial, in bond order: the sums per body and of the energies, and the records of
+  // the broken bonds, in the order (and so to the bit) of a plain loop over the bonds.
+  force_.setZero();
+  torque_.setZero();
+  double stored = 0;
+  for (int i = 0; i < n; ++i) {
+    if (outcome_[i] == kDead) continue;
+    const int ia = a_[i], ib = b_[i];
+    if (outcome_[i] == kBroke) {
       BondLoad l;
-      l.normal = normal;
-      l.shear = shear;
-      l.bending = bending;
-      l.torsion = torsion;
+      l.normal = load_(0, i);
+      l.shear = load_(1, i);
+      l.bending = load_(2, i);
+      l.torsion = load_(3, i);
       BondSection s;
       s.radius = section_(0, i);
       s.area = section_(1, i);
@@ -229,31 +270,23 @@ void BondKernel::forces(double time, bool recordEnergy) {
       const BondStress st = bondStress(s, l);
       BreakMode mode = BreakMode::Tension;
       bondFails(st, {strength_(0, i), strength_(1, i), strength_(2, i)}, &mode);
-      // Breaks before it acts: a bond never carries a load its strength does not allow.
-      alive_[i] = 0;
-      // The energy the bond held is lost with it, except its compression: a compressed pair
-      // is left overlapping, and Bullet's contact then pushes the spheres apart by position
-      // correction (split impulse, outside the audit's books), which hands that energy back
-      // to the neighbours' bonds. So only the rest counts as dissipated.
-      brokenEnergy_ += energy - (d.x() < 0 ? 0.5 * k_(0, i) * d.x() * d.x() : 0.0);
+      brokenEnergy_ += energy_[i];
       BrokenBond r;
       r.time = time;
       r.bond = i;
       r.mode = mode;
-      r.position = 0.5 * (pa + pb);
+      r.position = fb_.col(i);
       r.load = l;
       r.stress = st;
       broken_.push_back(r);
       world_.setPairCollides(bodies_[ia], bodies_[ib], true);
       continue;
     }
-
-    stored += energy;
-    const Eigen::Vector3d Fw = Ea * F, Mw = Ea * M;  // on b; minus these on a
-    force_.col(ib) += Fw;
-    force_.col(ia) -= Fw;
-    torque_.col(ib) += Mw + lb.cross(Fw);
-    torque_.col(ia) -= Mw + la.cross(Fw);
+    stored += energy_[i];
+    force_.col(ib) += fb_.col(i);
+    force_.col(ia) -= fb_.col(i);
+    torque_.col(ib) += tb_.col(i);
+    torque_.col(ia) -= ta_.col(i);
   }
   if (recordEnergy) stored_ = stored;
 }
@@ -263,6 +296,7 @@ void BondKernel::beforeStep(double Dt) {
   const int nb = static_cast<int>(bodies_.size());
   if (substeps_ == 1) {
     forces(world_.time(), true);
+#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (nb > kBodyThreshold)
     for (int j = 0; j < nb; ++j) {
       if (!bodyBonded_[j]) continue;
       bodies_[j]->applyCentralForce(toBullet(force_.col(j)));
@@ -274,6 +308,7 @@ void BondKernel::beforeStep(double Dt) {
   // Sub-cycling (see the header): symplectic Euler of the bonded bodies under bond forces and
   // the forces already applied to them (constant over the step), from the state at t.
   const double dt = Dt / substeps_;
+#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (nb > kBodyThreshold)
   for (int j = 0; j < nb; ++j) {
     if (!bodyBonded_[j]) continue;
     btRigidBody* body = bodies_[j];
@@ -287,6 +322,7 @@ void BondKernel::beforeStep(double Dt) {
   const Eigen::Matrix3Xd x0 = x_;
   for (int s = 0; s < substeps_; ++s) {
     forces(world_.time() + s * dt, s == 0);
+#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (nb > kBodyThreshold)
     for (int j = 0; j < nb; ++j) {
       if (!bodyBonded_[j] || invMass_(j) == 0) continue;
       v_.col(j) += (dt * invMass_(j)) * (force_.col(j) + userForce_.col(j));
@@ -306,6 +342,7 @@ void BondKernel::beforeStep(double Dt) {
   }
   // Bullet gets the force and torque that take v0 to v_f over Dt (replacing the ones already
   // applied, which the sub-steps used), and the correction for after its step.
+#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (nb > kBodyThreshold)
   for (int j = 0; j < nb; ++j) {
     if (!bodyBonded_[j] || invMass_(j) == 0) continue;
     btRigidBody* body = bodies_[j];
@@ -321,6 +358,7 @@ void BondKernel::beforeStep(double Dt) {
 void BondKernel::afterStep(double Dt) {
   // x = x_f + (v' - v_f) Dt = Bullet's x' + offset; q = exp((w' - w_f) Dt) q_f.
   const int nb = static_cast<int>(bodies_.size());
+#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (nb > kBodyThreshold)
   for (int j = 0; j < nb; ++j) {
     if (!bodyBonded_[j] || invMass_(j) == 0) continue;
     btRigidBody* body = bodies_[j];

@@ -29,6 +29,24 @@
 //
 // The stress check runs in the same pass: a bond whose load exceeds its strength breaks
 // before its force is applied, and the world starts testing its two spheres for contact.
+//
+// Threads (PhysicsWorld::threads(), OpenMP). The pass has two phases. Phase 1, in parallel
+// over the bonds: each bond's loads, stress check, force and moments, from the gathered state
+// only, into slots of its own (per-bond arrays): nothing is shared, so nothing is locked.
+// Phase 2, serial, in bond order: the per-body sums (for bond i: force on b += F, on a -= F,
+// torques likewise), the stored and broken energies and the broken-bond records. Floating-
+// point addition is not associative, so a per-body sum in an order that followed the threads
+// (atomics, per-thread partial sums) would change the last bits with the thread count, and a
+// chaotic impact or breakage run would then diverge. In the fixed order the result is the
+// same to the bit for any thread count, and the same as the single loop this pass replaces
+// (the same operations on the same values in the same order; FMA contraction is off,
+// CMakeLists.txt): test_bond_threads checks 1 against 2 threads, and its runs gave the same
+// bits before and after the pass was split in two. The world is only touched (a broken pair
+// made to collide) in phase 2. Phase 2 is a handful of
+// additions a bond; phase 1 is the cost (two 3 x 3 rotations, the rotation vector).
+// The loops over bodies (gather, apply, the sub-steps' integration and the correction after
+// the step) touch one body each and run in parallel as they are.
+// Below kBondThreshold bonds or kBodyThreshold bodies a loop stays serial (see there).
 #pragma once
 
 #include <cstdint>
@@ -90,6 +108,20 @@ class BondKernel {
   void beforeStep(double dt);  // pre-step hook
   void afterStep(double dt);   // post-step hook (sub-cycling only)
 
+  // A loop runs on the world's threads only past these sizes, because starting and joining
+  // an OpenMP team is not free. Measured on one thread (formula-A bend-test ribbon: 577 bonds,
+  // 308 spheres): the pass 56-66 us, ~0.1 us a bond; gather 5.5 us and apply 4.3 us, under
+  // 20 ns a body (B ribbon, 1,624 spheres: gather 52 us, 32 us on two threads). A team costs
+  // ~1 us on idle cores, and 30-70 us when other jobs share them (a waiting thread has to be
+  // scheduled again: the A ribbon's pass then took 79 us on two threads against 56 on one, and
+  // milliseconds with libgomp's default spin-waiting; OMP_WAIT_POLICY=passive avoids the
+  // latter). So a loop only goes parallel with at least ~20 us of serial work: 256 bonds,
+  // 1,024 bodies; smaller ribbons (a one-row strip: 16 spheres, 15 bonds) stay serial.
+  static constexpr int kBondThreshold = 256;
+  static constexpr int kBodyThreshold = 1024;
+  // What phase 1 found for a bond (outcome_).
+  static constexpr std::uint8_t kDead = 0, kActs = 1, kBroke = 2;
+
   PhysicsWorld& world_;
   int substeps_ = 1;
   int preHook_ = -1, postHook_ = -1;
@@ -123,6 +155,12 @@ class BondKernel {
   // Last load: normal (tension positive), |shear|, |bending|, |torsion|.
   Eigen::Array4Xd load_;
   std::vector<BrokenBond> broken_;
+  // Phase 1's results per bond, summed in phase 2: force on b (world), torques on b and (to be
+  // subtracted) on a about their centres, the elastic energy; for a bond that broke in the
+  // pass, fb_ holds its midpoint and energy_ the energy lost with it.
+  Eigen::Matrix3Xd fb_, tb_, ta_;         // N, N m
+  std::vector<double> energy_;            // J
+  std::vector<std::uint8_t> outcome_;     // kDead, kActs, kBroke
   double stored_ = 0, brokenEnergy_ = 0;  // J
 };
 
