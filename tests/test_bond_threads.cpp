@@ -31,38 +31,37 @@ void push(std::vector<double>* out, const btVector3& v) {
   out->insert(out->end(), {v.x(), v.y(), v.z()});
 }
 
-// A 30 x 8 formula-A ribbon (240 spheres, 442 bonds: past the kernel's serial thresholds)
-// with bond strengths spread 25 % about 2.9 MPa. Its two end rows are pulled apart with a
-// force ramped to 12 N a sphere over the first 200 steps (a bond holds 7.4 N in tension), and
-// its two middle rows start at 1 m/s out of its plane and 0.5 m/s along it, so bonds stretch,
-// bend and ring; about a quarter of them break in the run (105 at one sub-step, 90 at two),
-// which the test checks for, so that breakage is part of what is compared.
-Trace run(int threads, int substeps, int steps, int every) {
+// A formula-A ribbon of `along` x `across` spheres with bond strengths spread 25 % about
+// 2.9 MPa. Its two end rows are pulled apart with a force ramped to 12 N a sphere over the
+// first 200 steps (a bond holds 7.4 N in tension), and its two middle rows start at 1 m/s out
+// of its plane and 0.5 m/s along it, so bonds stretch, bend and ring and some break.
+Trace run(int threads, int substeps, int steps, int every, int along, int across) {
   InteractionSpec contact;
   SolverSpec solver;
   solver.threads = threads;
   solver.time_step = 2e-6 * substeps;  // s: bond step 2 us, under the pair limit (test_bond)
   PhysicsWorld world(contact, solver, btVector3(0, 0, -9.81));
   RibbonSpec spec;
-  spec.length = 54e-3;
-  spec.width = 14.4e-3;
+  spec.length = along * spec.sphereDiameter();
+  spec.width = across * spec.sphereDiameter();
   BondSpec bond;
   bond.strength_cov = 0.25;
   bond.substeps = substeps;
   BondedRibbon ribbon(world, spec, bond, Eigen::Isometry3d::Identity(), 3);
   const int nl = spec.spheresLong(), nw = spec.spheresWide();
-  for (int along = nl / 2 - 1; along <= nl / 2; ++along) {
-    for (int across = 0; across < nw; ++across) {
-      ribbon.sphere(ribbon.id(along, across))->setLinearVelocity(btVector3(0, 1.0, 0.5));
+  EXPECT_EQ(nl * nw, along * across);
+  for (int i = nl / 2 - 1; i <= nl / 2; ++i) {
+    for (int j = 0; j < nw; ++j) {
+      ribbon.sphere(ribbon.id(i, j))->setLinearVelocity(btVector3(0, 1.0, 0.5));
     }
   }
   Trace t;
   t.bonds = ribbon.bonds().size();
   for (int k = 0; k < steps; ++k) {
     const double f = 12.0 * std::min(1.0, k / 200.0);  // N
-    for (int across = 0; across < nw; ++across) {
-      ribbon.sphere(ribbon.id(0, across))->applyCentralForce(btVector3(0, 0, -f));
-      ribbon.sphere(ribbon.id(nl - 1, across))->applyCentralForce(btVector3(0, 0, f));
+    for (int j = 0; j < nw; ++j) {
+      ribbon.sphere(ribbon.id(0, j))->applyCentralForce(btVector3(0, 0, -f));
+      ribbon.sphere(ribbon.id(nl - 1, j))->applyCentralForce(btVector3(0, 0, f));
     }
     world.step();
     ribbon.bonds().checkBreakage(world.time());
@@ -96,26 +95,35 @@ long long firstDifference(const std::vector<double>& a, const std::vector<double
   return a.size() == b.size() ? -1 : static_cast<long long>(std::min(a.size(), b.size()));
 }
 
-void expectSameBits(int substeps) {
-  const int steps = 400 / substeps, every = 10;
-  const Trace one = run(1, substeps, steps, every);
-  const Trace two = run(2, substeps, steps, every);
-  // The case must break bonds, but not all of them, for the comparison to cover breakage.
-  EXPECT_GT(one.brokenCount, 0);
-  EXPECT_LT(one.brokenCount, one.bonds / 2);
-  ASSERT_EQ(one.state.size(), two.state.size());
+// Returns the number of bonds broken (on one thread).
+int expectSameBits(int substeps, int steps, int along, int across) {
+  const int every = 10;
+  const Trace one = run(1, substeps, steps, every, along, across);
+  const Trace two = run(2, substeps, steps, every, along, across);
+  EXPECT_LT(one.brokenCount, one.bonds / 2);  // the ribbon still rings
+  EXPECT_EQ(one.state.size(), two.state.size());
   EXPECT_EQ(firstDifference(one.state, two.state), -1)
       << "per sample: 13 doubles a sphere, then stored and broken energy";
   EXPECT_EQ(one.brokenCount, two.brokenCount);
   EXPECT_EQ(firstDifference(one.broken, two.broken), -1) << "12 doubles a broken bond";
+  return one.brokenCount;
 }
 
+// 30 x 8 spheres, 442 bonds: the pass over the bonds runs on two threads (past the kernel's
+// kBondThreshold), the loops over bodies on one. About a quarter of the bonds break (105 at
+// one sub-step, 90 at two), so breakage is part of what is compared.
 TEST(BondThreads, OneAndTwoThreadsGiveTheSameBits) {
-  expectSameBits(1);
+  EXPECT_GT(expectSameBits(1, 400, 30, 8), 50);
 }
 
 TEST(BondThreads, SubCycledOneAndTwoThreadsGiveTheSameBits) {
-  expectSameBits(2);
+  EXPECT_GT(expectSameBits(2, 200, 30, 8), 50);
+}
+
+// 34 x 32 spheres (1,088, past kBodyThreshold): the loops over bodies too, for a shorter run.
+TEST(BondThreads, LargeRibbonBodyLoopsGiveTheSameBits) {
+  expectSameBits(1, 20, 34, 32);
+  expectSameBits(2, 20, 34, 32);
 }
 
 }  // namespace
