@@ -40,6 +40,9 @@ Trace run(int threads, int substeps, int steps, int every, int along, int across
   SolverSpec solver;
   solver.threads = threads;
   solver.time_step = 2e-6 * substeps;  // s: bond step 2 us, under the pair limit (test_bond)
+  // Past a few hundred spheres, sweep-and-prune: Bullet's default broadphase would pair every
+  // two spheres of the ribbon (physics_world.hpp).
+  if (along * across > 500) solver.broadphase_half_extent = 0.1;
   PhysicsWorld world(contact, solver, btVector3(0, 0, -9.81));
   RibbonSpec spec;
   spec.length = along * spec.sphereDiameter();
