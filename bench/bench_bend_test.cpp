@@ -1,4 +1,4 @@
-// Bend-test throughput: sphere-steps per CPU second of the whole formula-A ribbon (11 x 28
+// Bend-test throughput: sphere-steps per (wall) second of the whole formula-A ribbon (11 x 28
 // spheres, 577 bonds) and the whole formula-B ribbon (29 x 56 spheres, 3,193 bonds) over a
 // fixed number of steps from the start of the test, with the kernel bonds and the constraint
 // bonds side by side; Bullet's own ceiling (the A ribbon's spheres on a floor, no bonds); and
@@ -24,11 +24,13 @@ rm::BendTestSpec wholeRibbon(rm::Formula f, rm::BondBackend backend) {
   return spec;
 }
 
-// Args: formula (0 A, 1 B), backend (0 kernel, 1 constraint), steps.
+// Args: formula (0 A, 1 B), backend (0 kernel, 1 constraint), steps, threads (the world's).
+// Rates are per wall second (UseRealTime), so that runs on 1 and 2 threads compare.
 void BM_BendTestRibbon_Steps(benchmark::State& state) {
   const rm::Formula f = state.range(0) == 0 ? rm::Formula::A : rm::Formula::B;
   const auto backend = state.range(1) == 0 ? rm::BondBackend::Kernel : rm::BondBackend::Constraint;
-  const rm::BendTestSpec spec = wholeRibbon(f, backend);
+  rm::BendTestSpec spec = wholeRibbon(f, backend);
+  spec.solver.threads = static_cast<int>(state.range(3));
   const int steps = static_cast<int>(state.range(2));
   long long sphereSteps = 0;
   for (auto _ : state) {
@@ -47,13 +49,16 @@ void BM_BendTestRibbon_Steps(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(sphereSteps), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_BendTestRibbon_Steps)
-    ->ArgNames({"B", "constraint", "steps"})
-    ->Args({0, 0, 4000})
-    ->Args({0, 1, 4000})
-    ->Args({1, 0, 1000})
-    ->Args({1, 1, 1000})
+    ->ArgNames({"B", "constraint", "steps", "threads"})
+    ->Args({0, 0, 4000, 1})
+    ->Args({0, 0, 4000, 2})
+    ->Args({0, 1, 4000, 1})
+    ->Args({1, 0, 1000, 1})
+    ->Args({1, 0, 1000, 2})
+    ->Args({1, 1, 1000, 1})
     ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
+    ->Iterations(1)
+    ->UseRealTime();
 
 // Bullet's ceiling for this scene: the A ribbon's 308 spheres as separate bodies resting on a
 // floor, no bonds, neighbours filtered as bonded pairs are, at the A bond step (2.4 us), with
