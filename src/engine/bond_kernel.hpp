@@ -112,7 +112,8 @@ class BondKernel {
   // an OpenMP team is not free. Measured on one thread (formula-A bend-test ribbon: 577 bonds,
   // 308 spheres): the pass 56-66 us, ~0.1 us a bond; gather 5.5 us and apply 4.3 us, under
   // 20 ns a body (B ribbon, 1,624 spheres: gather 52 us, 32 us on two threads). A team costs
-  // ~1 us on idle cores, and 30-70 us when other jobs share them (a waiting thread has to be
+  // of the order of 1 us on idle cores (libgomp's usual figure, not measured here), and
+  // 30-70 us measured when other jobs share them (a waiting thread has to be
   // scheduled again: the A ribbon's pass then took 79 us on two threads against 56 on one, and
   // milliseconds with libgomp's default spin-waiting; OMP_WAIT_POLICY=passive avoids the
   // latter). So a loop only goes parallel with at least ~20 us of serial work: 256 bonds,
