@@ -100,3 +100,5 @@ set_tests_properties(config_roundtrip PROPERTIES LABELS unit TIMEOUT 120)
 # Hertz's closed forms, restitution, oblique impacts, rolling friction, kinematic strikes and
 # thread-count determinism.
 ribbonmill_test(test_hertz_world validation test_hertz_world.cpp)
+# The kernel bonds on one and two threads: the same bits (bond_kernel.hpp).
+ribbonmill_test(test_bond_threads unit test_bond_threads.cpp)
