@@ -76,6 +76,9 @@ SolverSpec hertzSolver(double dt, int threads = 1) {
   s.contact_model = ContactModel::Hertz;
   s.time_step = dt;
   s.threads = threads;
+  // Exact-box sweep and prune over a 20 cm cube (the default tree pairs every two spheres
+  // within 5 cm: all of a pile's pairs).
+  s.broadphase_half_extent = 0.1;
   return s;
 }
 
@@ -543,8 +546,11 @@ TEST(HertzWorld, ASphereStruckByAKinematicBodyLeavesAtOnePlusETimesItsSpeed) {
 // deep, so contacts exist from the first step. dt 2 us: about 40 steps per ribbon-ribbon impact
 // at 1 m/s. Returns every sphere's state after `steps` steps, and checks the world's health
 // every 50 steps (inside the box, 1 cm of slack).
-constexpr double kPileHalf = 3.7e-3;  // m, inner half width of the box
-std::vector<double> runPile(int threads, int steps, int* contactSteps) {
+// `perRow` spheres a row and `layers` layers (4 x 4 x 3 unless given); the box's inner half width
+// is side (r + 25 um), 3.7 mm for 4.
+std::vector<double> runPile(int threads, int steps, int* contactSteps, int perRow = 4,
+                            int layers = 3) {
+  const double kPileHalf = perRow * (kRadiusA + 2.5e-5);  // m, inner half width of the box
   Rig rig(InteractionSpec{}, 2e-6, btVector3(0, 0, -9.81), threads);
   const double t = 1e-3;  // m, slab thickness
   const BodyInfo steel{nullptr, Material::Steel, kWallTag, 0};
@@ -559,13 +565,14 @@ std::vector<double> runPile(int threads, int steps, int* contactSteps) {
     rig.world.addStatic(rig.world.boxShape(half, 1e-4), placed(at), steel);
   }
   std::vector<btRigidBody*> spheres;
-  for (int layer = 0; layer < 3; ++layer) {
+  for (int layer = 0; layer < layers; ++layer) {
     const double pitch = layer == 0 ? 2 * kRadiusA - 1e-6 : 2 * kRadiusA + 5e-5;
     const double z = layer == 0 ? kRadiusA - 1e-6 : kRadiusA + layer * (2 * kRadiusA + 1e-4);
-    for (int i = 0; i < 4; ++i) {
-      for (int j = 0; j < 4; ++j) {
+    for (int i = 0; i < perRow; ++i) {
+      for (int j = 0; j < perRow; ++j) {
         const int id = static_cast<int>(spheres.size());
-        const Vector3d at((i - 1.5) * pitch, (j - 1.5) * pitch, z);
+        const double c = 0.5 * (perRow - 1);
+        const Vector3d at((i - c) * pitch, (j - c) * pitch, z);
         const Vector3d v =
             0.5 * Vector3d(std::sin(1.3 * id + 0.7), std::cos(2.1 * id), std::sin(0.9 * id + 0.2));
         const Vector3d w = 300.0 * Vector3d(std::cos(0.7 * id), std::sin(1.7 * id), 0.3);
@@ -622,6 +629,11 @@ TEST(HertzWorld, APileIsBitwiseTheSameForAnyThreadCountAndRun) {
   EXPECT_EQ(firstDifference(two, again), -1) << "two runs at 2 threads";
   EXPECT_EQ(c1, c2);
   EXPECT_EQ(c2, c3);
+  // 12 x 12 x 4 = 576 spheres: past the engine's thresholds for parallel loops (512 bodies, 256
+  // contact points), so the two-thread run does run the contact and integration loops on two.
+  const std::vector<double> big1 = runPile(1, 150, &c1, 12, 4);
+  const std::vector<double> big2 = runPile(2, 150, &c2, 12, 4);
+  EXPECT_EQ(firstDifference(big1, big2), -1) << "576 spheres, 1 vs 2 threads";
 }
 
 TEST(HertzWorld, APileSettlingInItsBoxStaysFiniteAndInside) {
@@ -631,6 +643,40 @@ TEST(HertzWorld, APileSettlingInItsBoxStaysFiniteAndInside) {
   const std::vector<double> state = runPile(0, 3000, &contacts);
   for (double x : state) ASSERT_TRUE(std::isfinite(x));
   EXPECT_GT(contacts, 1500);
+}
+
+// The AABB skin (SolverSpec::aabb_skin) changes when Bullet's broadphase boxes are set, never
+// which contacts exist: a sphere falling through 2 mm onto the floor, bouncing and falling
+// again crosses its 0.18 mm skin several times, and its path is the same bits as without it.
+TEST(HertzWorld, AnAabbSkinChangesNoContact) {
+  auto bounce = [](double skin) {
+    SolverSpec s = hertzSolver(1e-6);
+    s.aabb_skin = skin;
+    PhysicsWorld world(InteractionSpec{}, s, btVector3(0, 0, -9.81));
+    world.addStatic(world.boxShape(Vector3d(0.05, 0.05, 0.005), 1e-4),
+                    placed(Vector3d(0, 0, -0.005)),
+                    BodyInfo{nullptr, Material::Steel, kWallTag, 0});
+    const double m = sphereMass(kRadiusA, kRhoA);
+    btRigidBody* b = world.addDynamic(
+        world.sphereShape(kRadiusA), m, Vector3d::Constant(0.4 * m * kRadiusA * kRadiusA),
+        placed(Vector3d(0, 0, kRadiusA + 2e-3)),
+        BodyInfo{nullptr, Material::Ribbon, kSphereTag, 0, kRadiusA}, Vector3d(0.05, 0, -0.3));
+    std::vector<double> path;
+    int contactSteps = 0;
+    for (int k = 0; k < 20000; ++k) {
+      world.step();
+      if (world.contactEnergy() > 0) ++contactSteps;
+      if (k % 100 == 0) {
+        path.push_back(b->getWorldTransform().getOrigin().z());
+        path.push_back(b->getLinearVelocity().x());
+      }
+    }
+    path.push_back(contactSteps);
+    return path;
+  };
+  const std::vector<double> plain = bounce(0), skinned = bounce(0.2 * kRadiusA);
+  EXPECT_GT(plain.back(), 0);  // it did touch the floor
+  EXPECT_EQ(firstDifference(plain, skinned), -1);
 }
 
 }  // namespace
