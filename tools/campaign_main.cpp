@@ -225,6 +225,7 @@ int main(int argc, char** argv) {
   // again (the runs exit at once); either way every child is reaped and the tables cover the
   // finished runs.
   rm::Progress progress("campaign", static_cast<double>(toRun), !quiet, 5.0, "runs");
+  rm::shareCoresAmongChildren(std::min(jobs, toRun));
   std::map<pid_t, std::size_t> running;
   std::size_t next = 0;
   int finished = 0, forwarded = 0, failedToStart = 0;

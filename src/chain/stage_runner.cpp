@@ -115,6 +115,7 @@ void checkChainStages(const std::vector<ChainStage>& stages) {
 std::vector<StageOutcome> runChainStages(const std::vector<ChainStage>& stages,
                                          const StageRunOptions& options) {
   const std::size_t n = stages.size();
+  shareCoresAmongChildren(std::min(options.jobs, static_cast<int>(n)));
   std::vector<StageOutcome> out(n);
   std::map<std::string, std::size_t> index;
   for (std::size_t i = 0; i < n; ++i) {

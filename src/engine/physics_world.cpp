@@ -167,7 +167,9 @@ PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec
     : interactions_(interactions), solver_(solver) {
   if (!(solver.time_step > 0)) throw std::invalid_argument("time step must be positive");
   if (solver.threads < 0) throw std::invalid_argument("threads must be >= 0 (0: every core)");
-  threads_ = solver.threads > 0 ? solver.threads : std::max(1, omp_get_num_procs());
+  // 0: OpenMP's default team, every core unless OMP_NUM_THREADS says otherwise (the campaign
+  // and the chain share the cores among the runs they start at once that way).
+  threads_ = solver.threads > 0 ? solver.threads : std::max(1, omp_get_max_threads());
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
   registerTroughAlgorithms(*dispatcher_);

@@ -75,7 +75,8 @@ struct SolverSpec {
   // from Bullet's path by rounding only. false: Bullet's integrateTransforms.
   bool series_integration = false;
   ContactModel contact_model = ContactModel::Rigid;
-  // Worker threads for the loops over bonds, contacts and bodies (OpenMP); 0: every core.
+  // Worker threads for the loops over bonds, contacts and bodies (OpenMP); 0: OpenMP's
+  // default, every core unless OMP_NUM_THREADS is set.
   // Forces are summed per body in a fixed order, so results do not depend on it.
   int threads = 0;
   // m, Hertz only. > 0: each body's broadphase box is its exact one grown by this skin, and is

@@ -5,8 +5,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
+#include <cstdlib>
+#include <thread>
 #include <fstream>
 #include <iterator>
 
@@ -18,6 +21,13 @@ namespace rm {
 
 std::filesystem::path executableDir() {
   return std::filesystem::read_symlink("/proc/self/exe").parent_path();
+}
+
+void shareCoresAmongChildren(int jobs) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int each = std::max(1, cores / std::max(1, jobs));
+  ::setenv("OMP_NUM_THREADS", std::to_string(each).c_str(), 0);  // 0: keep the user's
+  if (jobs > 1) ::setenv("OMP_WAIT_POLICY", "passive", 0);
 }
 
 pid_t spawnChild(const std::vector<std::string>& args, const std::string& stdoutPath,

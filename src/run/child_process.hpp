@@ -14,6 +14,13 @@ namespace rm {
 // The folder of the running executable (the scene executables are next to it in build/bin).
 std::filesystem::path executableDir();
 
+// Shares the cores among `jobs` children run at once: unless the user set them, the children's
+// OpenMP runtime gets OMP_NUM_THREADS = max(1, cores / jobs) (a scene's solver.threads 0 means
+// that many) and, when jobs > 1, OMP_WAIT_POLICY = passive (a thread waiting for work sleeps
+// instead of spinning: spinning workers of two children on two cores took the cores from
+// each other, a bend test ran 10-20x slower). Results do not depend on the thread count.
+void shareCoresAmongChildren(int jobs);
+
 // Starts args[0] with args[1..]. stdout goes to stdoutPath (created or truncated); stderr goes
 // there too when stderrToo, else it stays the parent's (a long run's progress lines then show).
 // Returns the pid, or -1 if it could not be started.
