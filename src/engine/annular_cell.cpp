@@ -164,7 +164,7 @@ std::vector<double> AnnularCellRig::ridgeAngles() const {
 }
 
 void retireBody(PhysicsWorld& world, btRigidBody* body) {
-  world.bullet().removeRigidBody(body);
+  world.freeze(body);
 }
 
 }  // namespace rm

@@ -378,6 +378,12 @@ void PhysicsWorld::refreshBodyLists() {
 }
 
 void PhysicsWorld::stepHertz(double dt) {
+  // Bullet's constraints need its solver, which this model does not run.
+  if (world_->getNumConstraints() > 0) {
+    throw std::logic_error(
+        "the Hertz contact model does not solve Bullet constraints: constraint bonds "
+        "(bond.backend: constraint) need contact.model: rigid");
+  }
   if (bodyListsStale_) refreshBodyLists();
   const int nk = static_cast<int>(kinematic_.size());
   const int nd = static_cast<int>(dynamic_.size());

@@ -9,9 +9,9 @@
 #include <cerrno>
 #include <csignal>
 #include <cstdlib>
-#include <thread>
 #include <fstream>
 #include <iterator>
+#include <thread>
 
 #include "run/run_io.hpp"
 
