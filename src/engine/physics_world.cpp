@@ -167,7 +167,9 @@ PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec
     : interactions_(interactions), solver_(solver) {
   if (!(solver.time_step > 0)) throw std::invalid_argument("time step must be positive");
   if (solver.threads < 0) throw std::invalid_argument("threads must be >= 0 (0: every core)");
-  threads_ = solver.threads > 0 ? solver.threads : std::max(1, omp_get_num_procs());
+  // 0: OpenMP's default team, every core unless OMP_NUM_THREADS says otherwise (the campaign
+  // and the chain share the cores among the runs they start at once that way).
+  threads_ = solver.threads > 0 ? solver.threads : std::max(1, omp_get_max_threads());
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
   registerTroughAlgorithms(*dispatcher_);
@@ -376,6 +378,12 @@ void PhysicsWorld::refreshBodyLists() {
 }
 
 void PhysicsWorld::stepHertz(double dt) {
+  // Bullet's constraints need its solver, which this model does not run.
+  if (world_->getNumConstraints() > 0) {
+    throw std::logic_error(
+        "the Hertz contact model does not solve Bullet constraints: constraint bonds "
+        "(bond.backend: constraint) need contact.model: rigid");
+  }
   if (bodyListsStale_) refreshBodyLists();
   const int nk = static_cast<int>(kinematic_.size());
   const int nd = static_cast<int>(dynamic_.size());
@@ -395,7 +403,14 @@ void PhysicsWorld::stepHertz(double dt) {
   // 2. Bullet's collision detection (AABBs, broadphase, narrowphase) at the start-of-step
   //    poses, and 3. the Hertz-Mindlin forces of its contacts, with whatever the pre-step
   //    hooks applied (bonds, bar contacts) already on the bodies.
-  world_->performDiscreteCollisionDetection();
+  if (solver_.aabb_skin > 0) {
+    updateAabbsWithSkin();
+  } else {
+    world_->updateAabbs();
+  }
+  world_->computeOverlappingPairs();
+  dispatcher_->dispatchAllCollisionPairs(broadphase_->getOverlappingPairCache(),
+                                         world_->getDispatchInfo(), dispatcher_.get());
   hertz_->apply(*dispatcher_, dt, threads_);
   contactEnergy_ = hertz_->storedEnergy();
 
@@ -433,6 +448,33 @@ void PhysicsWorld::stepHertz(double dt) {
     body->setInterpolationWorldTransform(end[i]);
     body->setInterpolationLinearVelocity(body->getLinearVelocity());
     body->setInterpolationAngularVelocity(body->getAngularVelocity());
+  }
+}
+
+void PhysicsWorld::updateAabbsWithSkin() {
+  // A body's exact box, padded by the contact threshold as Bullet pads it; the broadphase keeps
+  // the box it was last given (the proxy's m_aabbMin/Max), so a body whose exact box is still
+  // inside it needs nothing. Every pair whose exact boxes overlap then overlaps in the
+  // broadphase, so no contact is missed.
+  const btVector3 pad(gContactBreakingThreshold, gContactBreakingThreshold,
+                      gContactBreakingThreshold);
+  const btScalar s = solver_.aabb_skin;
+  const btVector3 skin(s, s, s);
+  const btCollisionObjectArray& objects = world_->getCollisionObjectArray();
+  for (int i = 0; i < objects.size(); ++i) {
+    btCollisionObject* o = objects[i];
+    btBroadphaseProxy* proxy = o->getBroadphaseHandle();
+    btVector3 lo, hi;
+    o->getCollisionShape()->getAabb(o->getWorldTransform(), lo, hi);
+    lo -= pad;
+    hi += pad;
+    const btVector3& plo = proxy->m_aabbMin;
+    const btVector3& phi = proxy->m_aabbMax;
+    if (lo.x() >= plo.x() && lo.y() >= plo.y() && lo.z() >= plo.z() && hi.x() <= phi.x() &&
+        hi.y() <= phi.y() && hi.z() <= phi.z()) {
+      continue;
+    }
+    broadphase_->setAabb(proxy, lo - skin, hi + skin, dispatcher_.get());
   }
 }
 
