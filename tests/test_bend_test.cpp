@@ -72,22 +72,53 @@ TEST(BendTest, ElasticSlopeMatchesEulerBernoulli) {
               r.elastic_slope, eb, 1e3 * r.effective_span, eulerBernoulliSlope(s, 25e-3));
 }
 
-// With the paper's calibrated bond for A (E 60 MPa, 2.9 MPa) and supports with friction 0.5,
-// the breakage force is the paper's simulated 2.98 N within 15 % (Table 6). The strip's
-// rows share the load equally (to 2 %: the rows differ only by the edge spheres' contacts).
+// Supports and blade without friction (sliding and rolling): what the beam relation and the
+// paper's simulated peaks describe (see below).
+BendTestSpec frictionless(BendTestSpec s) {
+  s.contact.pair(Material::Ribbon, Material::Steel).sliding_friction = 0;
+  s.contact.pair(Material::Ribbon, Material::Steel).rolling_friction = 0;
+  return s;
+}
+
+// An independent engine's figures for the same test: Yade 2023.02a running the same beam bond,
+// breakage rule, geometry and blade speed (its script and command are in
+// notes/bonds-and-bend-test.md), whole A ribbon (11 x 28 spheres), supports' friction 0.5 and 0.
+constexpr double kYadePeakA = 3.395;              // N, friction 0.5
+constexpr double kYadePeakAFrictionless = 2.911;  // N
+
+// With the paper's calibrated bond for A (E 60 MPa, 2.9 MPa) and supports with friction 0.5
+// (Table 3), the supports hold the ribbon's ends, which cannot slide in as it bends: the peak
+// rises 17 % over frictionless supports, in Yade as in ours (Hertz-Mindlin contacts; Bullet's
+// rigid friction gave +1.5 %). So the whole ribbon's peak is Yade's within 5 % (2 % for the
+// strip's rows sharing the load, checked here, and the two engines' support contacts: a
+// linear law on faceted cylinders against Hertz on exact ones), and it lies above the paper's
+// simulated 2.98 N (Table 6) by more than 10 %: the paper's value is that of frictionless
+// supports (FrictionlessPeakFormulaAIsThePapers). The deviation is asserted, not hidden.
 TEST(BendTest, PeakForceFormulaA) {
   const BendTestResult one = run(strip(Formula::A, 1));
   const BendTestResult three = run(strip(Formula::A, 3));
   EXPECT_NEAR(three.peak_force / 3, one.peak_force, 0.02 * one.peak_force);
   const double whole = three.peak_force / 3 * fullRows(Formula::A);
-  EXPECT_NEAR(whole, paperSimulatedPeak(Formula::A), 0.15 * paperSimulatedPeak(Formula::A));
+  EXPECT_NEAR(whole, kYadePeakA, 0.05 * kYadePeakA);
+  EXPECT_GT(whole / paperSimulatedPeak(Formula::A) - 1, 0.10);
   EXPECT_GT(three.broken.size(), 0u);
   EXPECT_GE(three.fragments, 2);
   EXPECT_TRUE(three.quasi_static);
   std::printf(
       "A: peak %.3f N per row (1 row), %.3f N per row (3 rows) -> %.3f N for %d rows; "
-      "paper 2.98 N\n",
-      one.peak_force, three.peak_force / 3, whole, fullRows(Formula::A));
+      "Yade %.3f N, paper 2.98 N\n",
+      one.peak_force, three.peak_force / 3, whole, fullRows(Formula::A), kYadePeakA);
+}
+
+// Without friction at the supports and blade the A peak is the paper's simulated 2.98 N within
+// 15 % (Table 6), and Yade's frictionless 2.91 N within 5 % (as above).
+TEST(BendTest, FrictionlessPeakFormulaAIsThePapers) {
+  const BendTestResult r = run(frictionless(strip(Formula::A, 1)));
+  const double whole = r.peak_force * fullRows(Formula::A);
+  EXPECT_NEAR(whole, paperSimulatedPeak(Formula::A), 0.15 * paperSimulatedPeak(Formula::A));
+  EXPECT_NEAR(whole, kYadePeakAFrictionless, 0.05 * kYadePeakAFrictionless);
+  std::printf("A frictionless: %.3f N for %d rows; Yade %.3f N, paper 2.98 N\n", whole,
+              fullRows(Formula::A), kYadePeakAFrictionless);
 }
 
 // Halving the blade speed or the time step changes the peak by less than 5 % (a quasi-static
@@ -153,8 +184,10 @@ TEST(BendTest, PeakForceFormulaBFollowsBeamEstimate) {
 // between the reactions' (24.2 mm, 1.55 N, +46 %), with the large-deflection softening and
 // rate effects measured on A (within 3 % either way) around it: +37 % to +50 %. The deviation
 // is asserted, not hidden: if the model moved towards the paper's 1.06 N, this would fail.
+// Frictionless supports, as the beam relation assumes (with friction 0.5 the supports add
+// their own 17 %, PeakForceFormulaA).
 TEST(BendTest, PeakForceFormulaBDeviatesFromPaperAsTheBeamRelationPredicts) {
-  const BendTestSpec s = strip(Formula::B, 1);
+  const BendTestSpec s = frictionless(strip(Formula::B, 1));
   const BendTestResult r = run(s);
   const double whole = r.peak_force * fullRows(Formula::B);
   const double paper = paperSimulatedPeak(Formula::B);

@@ -379,7 +379,18 @@ TEST(BondedMill, ContactModelKeysAndStepLimits) {
     const TimeStepLimits l = s.stepLimits();
     EXPECT_NEAR(l.bond, 12.0e-6, 0.01e-6);
     EXPECT_NEAR(l.rayleigh, 19.49e-6, 0.01e-6);
-    EXPECT_DOUBLE_EQ(s.timeStep(), s.time_step_factor * l.bond);  // 4.8 us
+    if (m == ContactModel::Hertz) {
+      // An A sphere (1.8 mm) squeezed through the 1 mm gap by two Hertz contacts: its stiffest
+      // mode is the bonds' and the contacts' together, between 0.5 and 0.9 of the bonds' alone
+      // for contacts between half and twice as stiff as the bonds (contact_solver.hpp).
+      EXPECT_GT(l.pinch, 0.5 * l.bond);
+      EXPECT_LT(l.pinch, 0.9 * l.bond);
+      EXPECT_STREQ(l.governingName(), "pinch");
+      EXPECT_DOUBLE_EQ(s.timeStep(), s.time_step_factor * l.pinch);
+    } else {
+      EXPECT_EQ(l.pinch, 0);
+      EXPECT_DOUBLE_EQ(s.timeStep(), s.time_step_factor * l.bond);  // 4.8 us
+    }
     const BondedMillResult r = run(s);
     EXPECT_EQ(r.threads, 1);
     const nlohmann::json j = bondedMillSummaryJson(s, r);

@@ -28,13 +28,24 @@ TimeStepLimits BondedMillSpec::stepLimits() const {
   const RibbonSpec r = resolvedRibbon();
   const BondSection s = bondSection(resolvedBond(), r.sphere_radius, 2 * r.sphere_radius);
   // The world step is the bond step here (kernel bonds sub-cycle within it).
-  return timeStepLimits(solver.contact_model, r.sphereMass(), s.k_normal, r.sphere_radius,
-                        r.density);
+  TimeStepLimits l =
+      timeStepLimits(solver.contact_model, r.sphereMass(), s.k_normal, r.sphere_radius, r.density);
+  if (solver.contact_model == ContactModel::Hertz) {
+    // A sphere wider than the bar-trough gap is squeezed through it between two Hertz
+    // contacts, stiffer together than its bonds (contact_solver.hpp).
+    const BondStepLimit grid = gridBondStepLimit(resolvedBond(), r.sphere_radius, r.sphereMass(),
+                                                 r.spheresLong(), r.spheresWide());
+    l.pinch = pinchTimeScale(l.bond, grid.omega, r.sphere_radius, r.sphereMass(), mill.bar_radius,
+                             mill.bar_trough_gap,
+                             HertzMindlinLaw::between(Material::Ribbon, Material::Steel, contact));
+  }
+  return l;
 }
 
 double BondedMillSpec::autoTimeStep() const {
-  // Hertz contacts: the smaller of the bond's and the Rayleigh limit; the bond's governs for
-  // both formulas (A 12.0 us against 19.5 us, B 3.55 us against 12.9 us).
+  // Hertz contacts: the smallest of the bond's, the Rayleigh and the pinch limit; the pinch
+  // governs for A (8.65 us against the bond's 12.0 and Rayleigh's 19.5), the bond's for B
+  // (3.55 us against 12.9; a B sphere passes the 1 mm gap untouched).
   return time_step_factor * stepLimits().governing();
 }
 
@@ -434,6 +445,10 @@ void BondedMillScene::auditEnergy() {
   // bars' springs are not in it (SoftCapsuleContacts does not report theirs): during a bar
   // contact the audit sees less energy than there is, never more.
   const auto excess = audit_.afterStep(*world_, bonds.energy + world_->contactEnergy());
+  if (std::getenv("RM_DEBUG_AUDIT"))
+    std::fprintf(stderr, "AUDIT %.6f %.6g %.6g %.6g %.6g\n", time_,
+                 audit_.excess() / std::max(1e-30, audit_.scale()), audit_.energy(), audit_.work(),
+                 world_->contactEnergy());
   if (!excess) return;
   char buf[800];
   std::snprintf(buf, sizeof buf,

@@ -42,11 +42,28 @@ void checkBondBackend(ContactModel model, BondBackend backend) {
 }
 
 double TimeStepLimits::governing() const {
-  return model == ContactModel::Hertz ? std::min(bond, rayleigh / substeps) : bond;
+  if (model != ContactModel::Hertz) return bond;
+  const double contact = std::min(bond, rayleigh / substeps);
+  return pinch > 0 ? std::min(contact, pinch) : contact;
 }
 
 const char* TimeStepLimits::governingName() const {
-  return model == ContactModel::Hertz && rayleigh / substeps < bond ? "rayleigh" : "bond";
+  if (model != ContactModel::Hertz) return "bond";
+  if (pinch > 0 && pinch < std::min(bond, rayleigh / substeps)) return "pinch";
+  return rayleigh / substeps < bond ? "rayleigh" : "bond";
+}
+
+double pinchTimeScale(double bondScale, double bondOmega, double sphereRadius, double sphereMass,
+                      double barRadius, double gap, const HertzMindlinLaw& law) {
+  const double overlap = 2 * sphereRadius - gap;
+  if (!(overlap > 0)) return 0;
+  const double rBar = 1.0 / (1.0 / sphereRadius + 1.0 / barRadius);
+  const double rWall = sphereRadius;             // a flat wall (the trough's curvature is left out)
+  const double ratio = std::cbrt(rWall / rBar);  // d_bar / d_wall
+  const double dWall = overlap / (1 + ratio), dBar = overlap - dWall;
+  const double s = 2 * law.e_star * (std::sqrt(rBar * dBar) + std::sqrt(rWall * dWall));
+  const double omega = std::sqrt(bondOmega * bondOmega + s / sphereMass);
+  return bondScale * bondOmega / omega;
 }
 
 TimeStepLimits timeStepLimits(ContactModel model, double mass, double kNormal, double radius,
@@ -69,16 +86,19 @@ void writeSolverSummary(nlohmann::json& j, ContactModel model, int threads,
   j["threads"] = threads;
   j["bond_time_step_limit_s"] = limits.bond;
   j["rayleigh_time_step_s"] = limits.rayleigh;
+  if (limits.pinch > 0) j["pinch_time_step_s"] = limits.pinch;
   j["time_step_limit"] = limits.governingName();
 }
 
 std::string solverReport(ContactModel model, int threads, const TimeStepLimits& limits) {
-  char buf[200];
+  char pinchText[60] = "";
+  if (limits.pinch > 0) std::snprintf(pinchText, sizeof pinchText, ", pinch %.3g s", limits.pinch);
+  char buf[260];
   std::snprintf(buf, sizeof buf,
-                "contacts %s, %d thread%s; step limits: bond sqrt(m/k_n) %.3g s, Rayleigh %.3g s "
-                "(%s governs)",
+                "contacts %s, %d thread%s; step limits: bond sqrt(m/k_n) %.3g s, Rayleigh %.3g s"
+                "%s (%s governs)",
                 contactModelName(model), threads, threads == 1 ? "" : "s", limits.bond,
-                limits.rayleigh, limits.governingName());
+                limits.rayleigh, pinchText, limits.governingName());
   return buf;
 }
 

@@ -22,6 +22,7 @@
 #include <nlohmann/json_fwd.hpp>
 
 #include "engine/bond.hpp"
+#include "engine/contact_law.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -45,11 +46,28 @@ struct TimeStepLimits {
   double rayleigh = 0;  // s, Rayleigh time step of a ribbon sphere (computed for both laws)
   int substeps = 1;     // -, bond steps per world step (bond.substeps): the Rayleigh limit
                         // bounds the world (contact) step, so the bond step's is rayleigh / it
+  // s, 0: none. Hertz only: the bond's scale shrunk so that a bonded sphere squeezed between
+  // two walls (the mill's bar and trough, pinchTimeScale) keeps the bonds' stability margin.
+  double pinch = 0;
   // s, of the bond step: what solver.time_step_factor multiplies. With Hertz contacts the
   // smaller of bond and rayleigh / substeps, with rigid ones the bond's.
   double governing() const;
-  const char* governingName() const;  // "bond" or "rayleigh"
+  const char* governingName() const;  // "bond", "rayleigh" or "pinch"
 };
+
+// s: the pinch limit of TimeStepLimits. A sphere of radius r and mass m (kg) bonded with time
+// scale `bondScale` (sqrt(m / k_n)) and stiffest bond mode `bondOmega` (rad/s,
+// bondStableTimeStep), pressed by a capsule of radius `barRadius` against a flat wall `gap`
+// away (all m), overlaps the two by 2r - gap in all, shared so that the two Hertz forces are
+// equal (d_bar / d_wall = (R*_wall / R*_bar)^(1/3)). Each contact then adds a stiffness
+// S = 2 E* sqrt(R* d) (`law`'s E*) and the sphere's stiffest mode rises to
+// sqrt(bondOmega^2 + (S_bar + S_wall) / m): the bond's scale times bondOmega over that.
+// 0 when the sphere passes the gap untouched (2r <= gap). For formula A in the bonded mill's
+// 1 mm gap the overlaps are 0.41 and 0.39 mm and the limit is 0.72 of the bond's scale; a run
+// at the bond's default factor (0.40) of the bond scale gained 12 % of its energy scale in one
+// pinch, at 0.30 it stayed within 1e-5.
+double pinchTimeScale(double bondScale, double bondOmega, double sphereRadius, double sphereMass,
+                      double barRadius, double gap, const HertzMindlinLaw& law);
 
 // `mass` kg and `kNormal` N/m of the bond; `radius` m and `density` kg/m^3 of a ribbon sphere
 // in the simulation (mass-scaled where the scene scales masses); G and nu are the ribbon's.
