@@ -120,7 +120,7 @@ void HertzContacts::compute(const Point& p, double dt, Result& out) const {
                                        : Eigen::Vector3d::Zero();
   const double root = std::sqrt(c.r_star * c.overlap);
   out.energy = 8.0 / 15.0 * law.e_star * root * c.overlap * c.overlap +
-               0.0 * 8.0 * law.g_star * root * xi.squaredNorm();
+               0.5 * 8.0 * law.g_star * root * xi.squaredNorm();
 }
 
 void HertzContacts::apply(btDispatcher& dispatcher, double dt, int threads) {
