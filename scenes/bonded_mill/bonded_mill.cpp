@@ -445,9 +445,6 @@ void BondedMillScene::auditEnergy() {
   // bars' springs are not in it (SoftCapsuleContacts does not report theirs): during a bar
   // contact the audit sees less energy than there is, never more.
   const auto excess = audit_.afterStep(*world_, bonds.energy + world_->contactEnergy());
-    std::fprintf(stderr, "AUDIT %.6f %.6g %.6g %.6g %.6g\n", time_,
-                 audit_.excess() / std::max(1e-30, audit_.scale()), audit_.energy(), audit_.work(),
-                 world_->contactEnergy());
   if (!excess) return;
   char buf[800];
   std::snprintf(buf, sizeof buf,
