@@ -25,11 +25,7 @@ Eigen::Isometry3d at(double x, double y, double z) {
 }  // namespace
 
 TimeStepLimits BendTestSpec::stepLimits() const {
-  const RibbonSpec rb = resolvedRibbon();
-  const BondSpec bd = resolvedBond();
-  const BondSection s = bondSection(bd, rb.sphere_radius, 2 * rb.sphere_radius);
-  return timeStepLimits(solver.contact_model, rb.sphereMass(), s.k_normal, rb.sphere_radius,
-                        rb.density, bd.substeps);
+  return ribbonStepLimits(solver.contact_model, resolvedRibbon(), resolvedBond());
 }
 
 double BendTestSpec::autoTimeStep() const {
@@ -82,13 +78,11 @@ void BendTestSpec::registerParams(ParamSet& p) {
   p.real("solver.time_step", &solver.time_step, "s",
          "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,
          1e-3);
-  p.real("solver.time_step_factor", &time_step_factor, "-",
-         "automatic time step as a fraction of sqrt(sphere mass / bond k_n), with contact.model "
-         "hertz of the smaller of that and the ribbon sphere's Rayleigh time step (the bond's "
-         "governs for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us); the bonds are "
-         "stable below 0.60 (a whole A or B ribbon; 0.89 for a one-row strip), so at most 0.40 "
-         "is allowed (margin 1.5), as in the other bonded scenes",
-         0.01, 0.4);
+  registerTimeStepFactor(p, &time_step_factor,
+                         "sqrt(sphere mass / bond k_n), with contact.model hertz of the smaller "
+                         "of that and the ribbon sphere's Rayleigh time step (the bond's governs "
+                         "for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us; a "
+                         "one-row strip's bonds are stable up to 0.89)");
   p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
   p.real("run.max_displacement", &max_displacement, "m",
          "blade travel after touching at which the run ends", 1e-5, 0.05);

@@ -66,6 +66,23 @@ double pinchTimeScale(double bondScale, double bondOmega, double sphereRadius, d
   return bondScale * bondOmega / omega;
 }
 
+void registerTimeStepFactor(ParamSet& params, double* factor, const std::string& limits) {
+  params.real("solver.time_step_factor", factor, "-",
+              "automatic time step as a fraction of " + limits +
+                  "; the bonds are stable below 0.60 (formula A and B bonds; unstable from "
+                  "there: bonds break and energy grows), so at most 0.40 is allowed (margin 1.5; "
+                  "a bond of other poisson_ratio, damping_ratio or radius_multiplier is checked "
+                  "against its own limit)",
+              0.01, 0.4);
+}
+
+TimeStepLimits ribbonStepLimits(ContactModel model, const RibbonSpec& ribbon,
+                                const BondSpec& bond) {
+  const BondSection s = bondSection(bond, ribbon.sphere_radius, 2 * ribbon.sphere_radius);
+  return timeStepLimits(model, ribbon.sphereMass(), s.k_normal, ribbon.sphere_radius,
+                        ribbon.density, bond.substeps);
+}
+
 TimeStepLimits timeStepLimits(ContactModel model, double mass, double kNormal, double radius,
                               double density, int substeps) {
   // Table 2's ribbon: its shear modulus and Poisson ratio; the density is the formula's (the

@@ -24,6 +24,7 @@
 #include "engine/bond.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/physics_world.hpp"
+#include "engine/ribbon.hpp"
 
 namespace rm {
 
@@ -68,6 +69,14 @@ struct TimeStepLimits {
 // pinch, at 0.30 it stayed within 1e-5.
 double pinchTimeScale(double bondScale, double bondOmega, double sphereRadius, double sphereMass,
                       double barRadius, double gap, const HertzMindlinLaw& law);
+
+// solver.time_step_factor into *factor, range [0.01, 0.40]. `limits` says what it is a
+// fraction of in the scene; the bonds' stability and margin are said the same way everywhere.
+void registerTimeStepFactor(ParamSet& params, double* factor, const std::string& limits);
+
+// The limits of a scene of unscaled bonded ribbons: its sphere's mass and bond, Table 2's
+// ribbon, the bond's sub-steps.
+TimeStepLimits ribbonStepLimits(ContactModel model, const RibbonSpec& ribbon, const BondSpec& bond);
 
 // `mass` kg and `kNormal` N/m of the bond; `radius` m and `density` kg/m^3 of a ribbon sphere
 // in the simulation (mass-scaled where the scene scales masses); G and nu are the ribbon's.

@@ -57,11 +57,7 @@ DropTestSpec::DropTestSpec() {
 }
 
 TimeStepLimits DropTestSpec::stepLimits() const {
-  const RibbonSpec r = resolvedRibbon();
-  const BondSpec b = resolvedBond();
-  const BondSection s = bondSection(b, r.sphere_radius, 2 * r.sphere_radius);
-  return timeStepLimits(solver.contact_model, r.sphereMass(), s.k_normal, r.sphere_radius,
-                        r.density, b.substeps);
+  return ribbonStepLimits(solver.contact_model, resolvedRibbon(), resolvedBond());
 }
 
 double DropTestSpec::autoTimeStep() const {
@@ -149,14 +145,10 @@ void DropTestSpec::registerParams(ParamSet& p) {
   p.real("solver.time_step", &solver.time_step, "s",
          "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,
          1e-3);
-  p.real("solver.time_step_factor", &time_step_factor, "-",
-         "automatic time step as a fraction of sqrt(sphere mass / bond k_n), with contact.model "
-         "hertz of the smaller of that and the ribbon sphere's Rayleigh time step (the bond's "
-         "governs for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us); the bonds are "
-         "stable below 0.60 (formula A and B bonds; unstable from there: bonds break and energy "
-         "grows), so at most 0.40 is allowed (margin 1.5; a bond of other poisson_ratio, "
-         "damping_ratio or radius_multiplier is checked against its own limit)",
-         0.01, 0.4);
+  registerTimeStepFactor(p, &time_step_factor,
+                         "sqrt(sphere mass / bond k_n), with contact.model hertz of the smaller "
+                         "of that and the ribbon sphere's Rayleigh time step (the bond's governs "
+                         "for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us)");
   p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
   p.real("solver.broadphase_half_extent", &solver.broadphase_half_extent, "m",
          "half side of the sweep-and-prune broadphase cube (0: Bullet's Dbvt)", 0.0, 100.0);

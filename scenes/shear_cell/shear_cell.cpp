@@ -123,15 +123,11 @@ void ShearCellSpec::registerParams(ParamSet& p) {
   p.real("solver.time_step", &solver.time_step, "s",
          "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,
          1e-2);
-  p.real("solver.time_step_factor", &time_step_factor, "-",
-         "automatic time step as a fraction of sqrt(scaled sphere mass / bond k_n), with "
-         "contact.model hertz of the smaller of that and the scaled sphere's Rayleigh time step "
-         "(the bond's governs for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us, "
-         "both times sqrt(run.mass_scale)); the bonds are stable below 0.60 (formula A and B "
-         "bonds; unstable from there: bonds break and energy grows), so at most 0.40 is allowed "
-         "(margin 1.5; a bond of other poisson_ratio, damping_ratio or radius_multiplier is "
-         "checked against its own limit)",
-         0.01, 0.4);
+  registerTimeStepFactor(p, &time_step_factor,
+                         "sqrt(scaled sphere mass / bond k_n), with contact.model hertz of the "
+                         "smaller of that and the scaled sphere's Rayleigh time step (the bond's "
+                         "governs for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us, "
+                         "both times sqrt(run.mass_scale))");
   p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
   p.seed("run.seed", &seed, "seed of the bond strength draws");
 }
