@@ -17,6 +17,8 @@
 
 #include <gtest/gtest.h>
 
+#include "hertz_closed_form.hpp"
+
 #include "engine/contact_law.hpp"
 #include "engine/materials.hpp"
 #include "engine/sphere_integrator.hpp"
@@ -113,17 +115,8 @@ void sample(Record& rec, double fn, double overlap, double dt) {
   }
 }
 
-// Hertz's elastic impact at relative normal speed v (Johnson, Contact Mechanics, 11.1).
-struct Hertz {
-  double overlap, force, duration;
-};
-Hertz hertz(double eStar, double rStar, double mStar, double v) {
-  Hertz h;
-  h.overlap = std::pow(15.0 * mStar * v * v / (16.0 * eStar * std::sqrt(rStar)), 0.4);
-  h.force = 4.0 / 3.0 * eStar * std::sqrt(rStar) * std::pow(h.overlap, 1.5);
-  h.duration = 2.9432 * h.overlap / v;
-  return h;
-}
+using testing::Hertz;
+using testing::hertz;
 
 constexpr int kStepsPerContact[] = {50, 100, 200};
 

@@ -28,6 +28,8 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
+#include "hertz_closed_form.hpp"
+
 #include "engine/contact_law.hpp"
 #include "engine/contact_probe.hpp"
 #include "engine/materials.hpp"
@@ -119,19 +121,8 @@ Vector3d centre(const btRigidBody* b) {
   return Vector3d(p.x(), p.y(), p.z());
 }
 
-// Hertz's elastic impact at relative normal speed v (Johnson, Contact Mechanics, 11.1): the
-// largest overlap d = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5), the peak force 4/3 E* sqrt(R*) d^1.5
-// and the duration 2.9432 d / v (the exact integral of the elastic impact).
-struct Hertz {
-  double overlap, force, duration;
-};
-Hertz hertz(double eStar, double rStar, double mStar, double v) {
-  Hertz h;
-  h.overlap = std::pow(15.0 * mStar * v * v / (16.0 * eStar * std::sqrt(rStar)), 0.4);
-  h.force = 4.0 / 3.0 * eStar * std::sqrt(rStar) * std::pow(h.overlap, 1.5);
-  h.duration = 2.9432 * h.overlap / v;
-  return h;
-}
+using testing::Hertz;
+using testing::hertz;
 
 // What one contact did in the world, one sample per step.
 struct Record {
