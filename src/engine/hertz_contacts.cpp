@@ -109,6 +109,7 @@ void HertzContacts::compute(const Point& p, double dt, Result& out) const {
   }
   const ContactForce f = hertzMindlin(law, c, xi, dt);
   out.force = f.force;
+  out.tangential = f.tangential;
   out.at = at;
   out.normal = f.normal;
   out.xi = xi;
@@ -178,11 +179,10 @@ void HertzContacts::apply(btDispatcher& dispatcher, double dt, int threads) {
     const Point& p = points_[i];
     const Result& r = results_[i];
     btManifoldPoint& pt = p.manifold->getContactPoint(p.index);
-    const Eigen::Vector3d tangential = r.force - r.normal * toEigen(pt.m_normalWorldOnB);
-    const double ft = tangential.norm();
+    const double ft = r.tangential.norm();
     pt.m_appliedImpulse = r.normal * dt;
     if (ft > 0) {
-      pt.m_lateralFrictionDir1 = toBullet(tangential / ft);
+      pt.m_lateralFrictionDir1 = toBullet(r.tangential / ft);
       pt.m_appliedImpulseLateral1 = ft * dt;
     }
     auto* oa = const_cast<btCollisionObject*>(p.manifold->getBody0());

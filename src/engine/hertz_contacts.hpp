@@ -73,6 +73,7 @@ class HertzContacts {
   };
   struct Result {
     Eigen::Vector3d force;               // N, on A at `at`
+    Eigen::Vector3d tangential;          // N, its part in the tangent plane
     Eigen::Vector3d at;                  // m, the contact point
     Eigen::Vector3d torque_a, torque_b;  // N m, rolling torques
     Eigen::Vector3d xi;                  // m, the spring after the step (A's view)

@@ -390,7 +390,8 @@ void PhysicsWorld::stepHertz(double dt) {
 
   // 1. Each kinematic body's velocity over the step, from its pose now to the one set for the
   //    step's end (setKinematicPose): the surface velocity its contacts see this step.
-  std::vector<btTransform> end(nk);
+  std::vector<btTransform>& end = kinematicEnd_;
+  end.resize(nk);
   for (int i = 0; i < nk; ++i) {
     btRigidBody* body = kinematic_[i];
     body->getMotionState()->getWorldTransform(end[i]);

@@ -219,6 +219,7 @@ class PhysicsWorld {
   // Hertz: the bodies the world integrates and those it moves on their paths, in the world's
   // order, rebuilt when a body is added, removed or frozen.
   std::vector<btRigidBody*> dynamic_, kinematic_;
+  std::vector<btTransform> kinematicEnd_;  // this step's end pose of each kinematic body
   bool bodyListsStale_ = true;
   std::deque<BodyInfo> infos_;  // stable addresses: bodies point at them
 };
