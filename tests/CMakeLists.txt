@@ -102,3 +102,8 @@ set_tests_properties(config_roundtrip PROPERTIES LABELS unit TIMEOUT 120)
 ribbonmill_test(test_hertz_world validation test_hertz_world.cpp)
 # The kernel bonds on one and two threads: the same bits (bond_kernel.hpp).
 ribbonmill_test(test_bond_threads unit test_bond_threads.cpp)
+# Golden determinism: every scene's main outputs for a fixed seed against tests/golden/digests.txt
+# (a refactor proves it changed no number; an intended physics change updates them with --update).
+add_test(NAME golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_golden.sh
+  $<TARGET_FILE_DIR:predict> ${CMAKE_SOURCE_DIR})
+set_tests_properties(golden PROPERTIES LABELS unit TIMEOUT 300)
