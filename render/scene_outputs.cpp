@@ -8,8 +8,8 @@
 #ifndef RIBBONMILL_PYTHON
 #define RIBBONMILL_PYTHON "python3"
 #endif
-#ifndef RIBBONMILL_RENDER_DIR
-#define RIBBONMILL_RENDER_DIR "render"
+#ifndef RIBBONMILL_SOURCE_DIR
+#define RIBBONMILL_SOURCE_DIR "."
 #endif
 
 namespace rm {
@@ -74,7 +74,7 @@ std::string quoted(const std::string& s) {
 
 int runPlotScript(const std::string& script, const std::vector<std::string>& args) {
   std::string cmd =
-      quoted(RIBBONMILL_PYTHON) + " " + quoted(std::string(RIBBONMILL_RENDER_DIR) + "/" + script);
+      quoted(RIBBONMILL_PYTHON) + " " + quoted(std::string(RIBBONMILL_SOURCE_DIR) + "/" + script);
   for (const auto& a : args) cmd += " " + quoted(a);
   const int status = std::system(cmd.c_str());
   return status;

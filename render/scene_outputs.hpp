@@ -38,8 +38,9 @@ class SceneOutputs {
   std::unique_ptr<VtkRecorder> vtk_;
 };
 
-// Runs render/<script> with Debian's python3 (the one with matplotlib; set at configure time
-// by RIBBONMILL_PYTHON). Returns the script's exit status.
+// Runs <script>, a path from the source tree's root (a scene's own plot script:
+// "scenes/<scene>/plot_<scene>.py"), with Debian's python3 (the one with matplotlib; set at
+// configure time by RIBBONMILL_PYTHON). Returns the script's exit status.
 int runPlotScript(const std::string& script, const std::vector<std::string>& args);
 
 }  // namespace rm

@@ -1,46 +1,48 @@
-# The scenes as library code (tests, benchmarks and executables all run the same scene), one
-# folder per scene with its thin executable(s) and its cases' configs.
-# Every executable lands in build/bin/: campaign finds the scene executables next to itself.
+# The scenes as library code: tests, benchmarks and executables all run the same scene. One
+# folder per scene (scenes/<scene>/), holding its spec, its world and run, its report, its
+# snapshot adapter for the renderer, its thin executable(s), its cases' configs, its plot
+# script and its benchmark. Each folder makes two libraries:
+#   scene_<scene>           the physics and its outputs (links the library, never the renderer)
+#   scene_<scene>_snapshot  the adapter that turns the scene's state into the renderer's snapshot
+# Every executable lands in build/bin/ (campaign and predict find the scenes next to
+# themselves); the benchmarks in build/bench/.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-add_library(ribbonmill_scenes STATIC
-  clumped_mill/clumped_mill.cpp
-  clumped_mill/clumped_mill_run.cpp
-  clumped_mill/first_impact.cpp
-  clumped_mill/kinematic_first_impact.cpp
-  bend_test/bend_test.cpp
-  bend_test/calibration.cpp
-  bonded_mill/shear_events.cpp
-  bonded_mill/bonded_mill.cpp
-  drop_test/drop_test.cpp
-  common/ribbon_fragments.cpp
-  common/formula_bond.cpp
+
+# ribbonmill_scene_benchmark(<name> <source>): a Google Benchmark program of a scene.
+function(ribbonmill_scene_benchmark name source)
+  if(NOT RIBBONMILL_BENCHMARKS)
+    return()
+  endif()
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ribbonmill_scenes benchmark::benchmark)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bench)
+  ribbonmill_warnings(${name})
+endfunction()
+if(RIBBONMILL_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
+
+# What the bonded scenes share: the contact and solver keys, the formula's calibrated bond, and
+# a broken ribbon's fragments.
+add_library(scene_common STATIC
   common/contact_solver.cpp
-  shear_cell/shear_cell.cpp
+  common/formula_bond.cpp
+  common/ribbon_fragments.cpp
 )
-target_include_directories(ribbonmill_scenes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ribbonmill_scenes PUBLIC ribbonmill)
-ribbonmill_warnings(ribbonmill_scenes)
+target_include_directories(scene_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(scene_common PUBLIC ribbonmill)
+ribbonmill_warnings(scene_common)
 
-add_executable(clumped_mill clumped_mill/clumped_mill_main.cpp)
-target_link_libraries(clumped_mill PRIVATE ribbonmill_scenes ribbonmill_render)
-ribbonmill_warnings(clumped_mill)
+add_subdirectory(clumped_mill)
+add_subdirectory(bend)
+add_subdirectory(drop)
+add_subdirectory(shear_cell)
+add_subdirectory(bonded_mill)
 
-add_executable(bend_test bend_test/bend_test_main.cpp)
-target_link_libraries(bend_test PRIVATE ribbonmill_scenes ribbonmill_render opencv_imgcodecs)
-ribbonmill_warnings(bend_test)
-add_executable(calibrate bend_test/calibrate_main.cpp ${PROJECT_SOURCE_DIR}/render/calibration_plot.cpp)
-target_include_directories(calibrate PRIVATE ${PROJECT_SOURCE_DIR}/render)
-target_link_libraries(calibrate PRIVATE ribbonmill_scenes opencv_core opencv_imgproc opencv_imgcodecs)
-ribbonmill_warnings(calibrate)
-
-add_executable(bonded_mill bonded_mill/bonded_mill_main.cpp)
-target_link_libraries(bonded_mill PRIVATE ribbonmill_scenes ribbonmill_render)
-ribbonmill_warnings(bonded_mill)
-
-add_executable(drop_test drop_test/drop_test_main.cpp)
-target_link_libraries(drop_test PRIVATE ribbonmill_scenes ribbonmill_render)
-ribbonmill_warnings(drop_test)
-
-add_executable(shear_cell shear_cell/shear_cell_main.cpp)
-target_link_libraries(shear_cell PRIVATE ribbonmill_scenes ribbonmill_render)
-ribbonmill_warnings(shear_cell)
+# Every scene, for the tests and benchmarks that run several.
+add_library(ribbonmill_scenes INTERFACE)
+target_link_libraries(ribbonmill_scenes INTERFACE scene_clumped_mill scene_bend scene_drop
+  scene_shear_cell scene_bonded_mill)
+add_library(ribbonmill_scene_snapshots INTERFACE)
+target_link_libraries(ribbonmill_scene_snapshots INTERFACE scene_clumped_mill_snapshot
+  scene_bend_snapshot scene_drop_snapshot scene_shear_cell_snapshot scene_bonded_mill_snapshot)

@@ -29,7 +29,7 @@ target_compile_definitions(test_fines_model PRIVATE RIBBONMILL_DATA_DIR="${PROJE
 ribbonmill_test(test_shear_sequence unit test_shear_sequence.cpp)
 target_compile_definitions(test_shear_sequence PRIVATE RIBBONMILL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 ribbonmill_test(test_render unit test_render.cpp)
-target_link_libraries(test_render PRIVATE ribbonmill_render)
+target_link_libraries(test_render PRIVATE ribbonmill_scene_snapshots)
 # VTK files read back with VTK's own reader (Debian python3-vtk9).
 add_executable(vtk_fixture vtk_fixture.cpp)
 target_link_libraries(vtk_fixture PRIVATE ribbonmill_render)

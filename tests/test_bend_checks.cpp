@@ -7,8 +7,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "bend_test/bend_test.hpp"
-#include "bend_test/calibration.hpp"
+#include "bend/bend.hpp"
+#include "bend/calibration.hpp"
 #include "clumped_mill/clumped_mill.hpp"
 #include "clumped_mill/clumped_mill_run.hpp"
 #include "engine/ribbon.hpp"

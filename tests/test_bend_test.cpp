@@ -14,7 +14,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bend_test/bend_test.hpp"
+#include "bend/bend.hpp"
 #include "contact_solver_keys.hpp"
 
 namespace rm {
@@ -199,7 +199,7 @@ TEST(BendTest, PeakForceFormulaBDeviatesFromPaperAsTheBeamRelationPredicts) {
 }
 
 // The kernel bonds against the constraint bonds they replace, on one-row strips of A and B
-// (the whole ribbons are in bench/bench_bend_test.cpp): the same law, integrated alike, so
+// (the whole ribbons are in scenes/bend/bench_bend.cpp): the same law, integrated alike, so
 // the peaks and elastic slopes agree within 2 % (the agreement asked of the two backends) and
 // the same bonds break, in the same modes. The kernel computes the linear deformation and
 // relative rotation slightly differently (a rotation vector rather than Bullet's Euler

@@ -42,9 +42,9 @@ ls "$tmp/good" | grep -q '\.tmp\.' && { echo "FAIL good run: temporary file left
 # Fig. 11 from a one-row bend test (a few seconds).
 "$scenes/bend_test" --set ribbon.width=1.8e-3 --set blade.speed=0.05 --set render.enabled=false \
   --out "$tmp/bend" --quiet >/dev/null || { echo "FAIL bend run"; fail=1; }
-"$py" "$src/render/plot_bend_test.py" "$tmp/bend" >/dev/null || { echo "FAIL plot_bend_test"; fail=1; }
+"$py" "$src/scenes/bend/plot_bend.py" "$tmp/bend" >/dev/null || { echo "FAIL plot_bend"; fail=1; }
 [ "$(stat -c %s "$tmp/bend/fig11_force_displacement.png" 2>/dev/null || echo 0)" -gt 10000 ] \
-  || { echo "FAIL plot_bend_test: no PNG"; fail=1; }
+  || { echo "FAIL plot_bend: no PNG"; fail=1; }
 # A run's config.yaml read back with another formula gives that formula's ribbon and bond (the
 # formula's values are written as comments), and keeps what the first run set.
 json() { "$py" -c "import json,sys; print(json.load(open(sys.argv[1]))$2)" "$1"; }

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "bend_test/bend_test.hpp"
+#include "bend/bend.hpp"
 #include "clumped_mill/clumped_mill.hpp"
 #include "core/config.hpp"
 #include "scratch_dir.hpp"

@@ -29,7 +29,7 @@ for scene in clumped_mill bend_test calibrate bonded_mill drop_test shear_cell; 
 done
 roundtrip clumped_B clumped_mill --config "$src/scenes/clumped_mill/configs/clumped_B_100mm_65rpm.yaml"
 roundtrip bonded_B bonded_mill --config "$src/scenes/bonded_mill/configs/bonded_B_100mm_65rpm.yaml"
-roundtrip drop_B drop_test --config "$src/scenes/drop_test/configs/drop_B_4ms.yaml"
+roundtrip drop_B drop_test --config "$src/scenes/drop/configs/drop_B_4ms.yaml"
 # Text values: written quoted and escaped, read back unchanged (feed files of these names, in
 # the current folder).
 cd "$tmp" || exit 1

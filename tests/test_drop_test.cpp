@@ -15,7 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "contact_solver_keys.hpp"
-#include "drop_test/drop_test.hpp"
+#include "drop/drop.hpp"
 #include "engine/world_health.hpp"
 #include "pipeline/stage_data.hpp"
 

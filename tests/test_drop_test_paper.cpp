@@ -14,7 +14,7 @@
 
 #include <gtest/gtest.h>
 
-#include "drop_test/drop_test.hpp"
+#include "drop/drop.hpp"
 
 namespace rm {
 namespace {

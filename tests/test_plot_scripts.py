@@ -33,7 +33,7 @@ def count_zones(run):
 
 
 def main(src, work):
-    script = os.path.join(src, "render", "plot_clumped_mill.py")
+    script = os.path.join(src, "scenes", "clumped_mill", "plot_clumped_mill.py")
     runs = [os.path.join(src, "tests", "data", d) for d in ("clumped_mill_A50", "clumped_mill_B100_65")]
     out = os.path.join(work, "plots")
     shutil.rmtree(out, ignore_errors=True)
@@ -83,10 +83,10 @@ def main(src, work):
         json.dump({"formula": "A", "peak_force_N": None, "displacement_at_peak_m": None,
                    "largest_force_N": 0.95}, f)
     png = os.path.join(work, "bend_no_break.png")
-    p = subprocess.run([sys.executable, os.path.join(src, "render", "plot_bend_test.py"), bend,
+    p = subprocess.run([sys.executable, os.path.join(src, "scenes", "bend", "plot_bend.py"), bend,
                         "--out", png], capture_output=True, text=True)
     check(p.returncode == 0 and os.path.isfile(png),
-          f"plot_bend_test.py on a run without a break: {p.returncode} {p.stderr}")
+          f"plot_bend.py on a run without a break: {p.returncode} {p.stderr}")
 
     if failures:
         print("\n".join(failures), file=sys.stderr)

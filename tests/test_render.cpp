@@ -9,7 +9,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "clumped_mill/clumped_mill_run.hpp"
-#include "clumped_mill_snapshot.hpp"
+#include "clumped_mill/clumped_mill_snapshot.hpp"
 #include "renderer.hpp"
 #include "scene_outputs.hpp"
 

@@ -114,7 +114,7 @@ struct BondedMillSpec {
                                   // one, the mill's walls) has escaped
   std::uint64_t seed = 1;         // bond strength draws (ribbon k uses seed + k)
 
-  // Stable explicit step for the bonds (bend_test.hpp explains the limit: a three-row strip
+  // Stable explicit step for the bonds (scenes/bend/bend.hpp explains the limit: a three-row strip
   // is stable up to factor 0.6 and fails at 0.7). 0.4 keeps a margin of 1.5 for the many
   // contacts of a ribbon in the mill. test_bonded_mill_paper checks that one impact on a bar
   // converges as it is halved twice; the README gives case 1's statistics at half the step

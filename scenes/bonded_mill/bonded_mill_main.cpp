@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bonded_mill/bonded_mill.hpp"
-#include "bonded_mill_snapshot.hpp"
+#include "bonded_mill/bonded_mill_snapshot.hpp"
 #include "core/config.hpp"
 #include "run/exit_codes.hpp"
 #include "run/run_io.hpp"
@@ -107,7 +107,8 @@ int main(int argc, char** argv) {
     for (const auto& note : observers.finish()) std::printf("  %s\n", note.c_str());
     if (outputs.plots) {
       const std::string plots = (out / "plots").string();
-      if (rm::runPlotScript("plot_bonded_mill.py", {context.outDir, "--out-dir", plots}) == 0) {
+      if (rm::runPlotScript("scenes/bonded_mill/plot_bonded_mill.py",
+                            {context.outDir, "--out-dir", plots}) == 0) {
         std::printf("  plots in %s\n", plots.c_str());
       } else {
         std::cerr << "bonded_mill: the plot script failed (results are written)\n";

@@ -6,7 +6,7 @@
 #include <iostream>
 
 #include "clumped_mill/clumped_mill_run.hpp"
-#include "clumped_mill_snapshot.hpp"
+#include "clumped_mill/clumped_mill_snapshot.hpp"
 #include "core/config.hpp"
 #include "core/paper_reference.hpp"
 #include "core/stats.hpp"
@@ -88,7 +88,8 @@ int main(int argc, char** argv) {
     for (const auto& note : observers.finish()) std::printf("  %s\n", note.c_str());
     if (outputs.plots) {
       const std::string plots = (out / "plots").string();
-      if (rm::runPlotScript("plot_clumped_mill.py", {outDir, "--out-dir", plots}) == 0) {
+      if (rm::runPlotScript("scenes/clumped_mill/plot_clumped_mill.py",
+                            {outDir, "--out-dir", plots}) == 0) {
         std::printf("  plots in %s\n", plots.c_str());
       } else {
         std::cerr << "clumped_mill: the plot script failed (results are written)\n";

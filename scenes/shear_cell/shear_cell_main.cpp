@@ -12,7 +12,7 @@
 #include "run/scene_cli.hpp"
 #include "scene_outputs.hpp"
 #include "shear_cell/shear_cell.hpp"
-#include "shear_cell_snapshot.hpp"
+#include "shear_cell/shear_cell_snapshot.hpp"
 
 int main(int argc, char** argv) {
   rm::ShearCellSpec spec;

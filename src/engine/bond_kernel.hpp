@@ -14,7 +14,7 @@
 // Time integration, one sub-step (substeps = 1): Bullet's own (symplectic Euler: v += F/m dt,
 // then x += v dt). The forces computed from the start-of-step state are applied to the bodies
 // and Bullet integrates them with the contacts in the same step. So the explicit limit is
-// that of the constraint bonds with exact springs: dt < 2/omega_max (bend_test.hpp).
+// that of the constraint bonds with exact springs: dt < 2/omega_max (scenes/bend/bend.hpp).
 //
 // Several sub-steps (multiple time stepping, as LAMMPS's rRESPA sub-cycles stiff forces):
 // the world's step Dt is the contact step, and inside it the bonded bodies are advanced

@@ -121,7 +121,7 @@ struct DropTestSpec {
                                    // there (its record says so)
   std::uint64_t seed = 1;          // ribbon k's bonds draw from a seed derived from (seed, k)
 
-  // The bonds' stable explicit step (bend_test.hpp explains the factor 0.2). With Hertz
+  // The bonds' stable explicit step (scenes/bend/bend.hpp explains the factor 0.2). With Hertz
   // contacts the factor multiplies the smaller of sqrt(m / k_n) and the ribbon sphere's
   // Rayleigh time step (over bond.substeps); for the formulas the bond's governs (A: 12.0 us
   // against 19.5 us, B: 3.55 us against 12.9 us; common/contact_solver.hpp).

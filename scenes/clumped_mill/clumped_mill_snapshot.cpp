@@ -1,4 +1,4 @@
-#include "clumped_mill_snapshot.hpp"
+#include "clumped_mill/clumped_mill_snapshot.hpp"
 
 #include "engine/body_state.hpp"
 

@@ -1,4 +1,4 @@
-#include "bend_test/calibration.hpp"
+#include "bend/calibration.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bend_test/calibration.hpp"
-#include "calibration_plot.hpp"
+#include "bend/calibration.hpp"
+#include "bend/calibration_plot.hpp"
 #include "core/config.hpp"
 #include "run/exit_codes.hpp"
 #include "run/run_io.hpp"

@@ -1,9 +1,9 @@
-#include "drop_test_snapshot.hpp"
+#include "drop/drop_snapshot.hpp"
 
 #include <algorithm>
 #include <vector>
 
-#include "drop_test/drop_test.hpp"
+#include "drop/drop.hpp"
 #include "engine/body_state.hpp"
 #include "engine/bond.hpp"
 

@@ -1,4 +1,4 @@
-#include "bend_test/bend_test.hpp"
+#include "bend/bend.hpp"
 
 #include <algorithm>
 #include <cmath>

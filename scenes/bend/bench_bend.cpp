@@ -3,15 +3,15 @@
 // fixed number of steps from the start of the test, with the kernel bonds and the constraint
 // bonds side by side; Bullet's own ceiling (the A ribbon's spheres on a floor, no bonds); and
 // a whole one-row A test.
-//   build/bench/bench_bend_test --benchmark_counters_tabular=true
-//   build/bench/bench_bend_test --benchmark_filter=RibbonA   # the A pair only
+//   build/bench/bench_bend --benchmark_counters_tabular=true
+//   build/bench/bench_bend --benchmark_filter=RibbonA   # the A pair only
 #include <memory>
 #include <vector>
 
 #include <benchmark/benchmark.h>
 #include <btBulletDynamicsCommon.h>
 
-#include "bend_test/bend_test.hpp"
+#include "bend/bend.hpp"
 #include "engine/bonded_ribbon.hpp"
 #include "engine/physics_world.hpp"
 

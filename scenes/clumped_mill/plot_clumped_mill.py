@@ -6,7 +6,7 @@ Each argument is a run folder written by `clumped_mill --out DIR` (config.yaml, 
 impacts.csv). Runs of the same case (formula, ribbon length, rotor speed) are pooled, e.g.
 several seeds. Run with Debian's python3 (it has matplotlib):
 
-    /usr/bin/python3 render/plot_clumped_mill.py out/A50_50 out/B100_65 --out-dir plots
+    /usr/bin/python3 scenes/clumped_mill/plot_clumped_mill.py out/A50_50 out/B100_65 --out-dir plots
 
 Writes fig09_impact_split.png, fig10_impact_speeds.png and fig09_10_cases.csv (the numbers
 plotted) into --out-dir (default: <first run>/plots).

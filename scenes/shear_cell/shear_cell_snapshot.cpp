@@ -1,4 +1,4 @@
-#include "shear_cell_snapshot.hpp"
+#include "shear_cell/shear_cell_snapshot.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -14,7 +14,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
-#include "bend_test/bend_test.hpp"
+#include "bend/bend.hpp"
 
 namespace rm {
 

@@ -1,4 +1,4 @@
-#include "drop_test/drop_test.hpp"
+#include "drop/drop.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -6,8 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/config.hpp"
-#include "drop_test/drop_test.hpp"
-#include "drop_test_snapshot.hpp"
+#include "drop/drop.hpp"
+#include "drop/drop_snapshot.hpp"
 #include "run/exit_codes.hpp"
 #include "run/run_io.hpp"
 #include "run/scene_cli.hpp"

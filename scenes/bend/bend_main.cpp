@@ -6,8 +6,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "bend_test/bend_test.hpp"
-#include "bend_test_snapshot.hpp"
+#include "bend/bend.hpp"
+#include "bend/bend_snapshot.hpp"
 #include "core/config.hpp"
 #include "run/exit_codes.hpp"
 #include "run/run_io.hpp"
@@ -89,7 +89,7 @@ int main(int argc, char** argv) {
     if (outputs.plots) {
       const std::string fig =
           (std::filesystem::path(outDir) / "fig11_force_displacement.png").string();
-      if (rm::runPlotScript("plot_bend_test.py", {outDir, "--out", fig}) == 0) {
+      if (rm::runPlotScript("scenes/bend/plot_bend.py", {outDir, "--out", fig}) == 0) {
         std::printf("  plot %s\n", fig.c_str());
       } else {
         std::cerr << "bend_test: the plot script failed (results are written)\n";

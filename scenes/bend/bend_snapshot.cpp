@@ -1,6 +1,6 @@
-#include "bend_test_snapshot.hpp"
+#include "bend/bend_snapshot.hpp"
 
-#include "bend_test/bend_test.hpp"
+#include "bend/bend.hpp"
 #include "engine/body_state.hpp"
 #include "engine/bond.hpp"
 

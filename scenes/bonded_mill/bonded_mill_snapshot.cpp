@@ -1,8 +1,8 @@
-#include "bonded_mill_snapshot.hpp"
+#include "bonded_mill/bonded_mill_snapshot.hpp"
 
 #include <cmath>
 
-#include "clumped_mill_snapshot.hpp"
+#include "clumped_mill/clumped_mill_snapshot.hpp"
 #include "engine/body_state.hpp"
 
 namespace rm {

@@ -1,4 +1,4 @@
-#include "calibration_plot.hpp"
+#include "bend/calibration_plot.hpp"
 
 #include <algorithm>
 #include <cstdio>

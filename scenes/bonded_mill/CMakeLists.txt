@@ -1,0 +1,19 @@
+# Scene 5: bonded ribbons in the mill; the bars' shearing events (Table 8) and the fragments.
+add_library(scene_bonded_mill STATIC
+  bonded_mill.cpp
+  shear_events.cpp
+)
+target_link_libraries(scene_bonded_mill PUBLIC scene_common)
+ribbonmill_warnings(scene_bonded_mill)
+
+# The bonded mill is drawn with the clumped mill's drawing of the mill.
+add_library(scene_bonded_mill_snapshot STATIC bonded_mill_snapshot.cpp)
+target_link_libraries(scene_bonded_mill_snapshot PUBLIC scene_bonded_mill
+  scene_clumped_mill_snapshot ribbonmill_render)
+ribbonmill_warnings(scene_bonded_mill_snapshot)
+
+add_executable(bonded_mill bonded_mill_main.cpp)
+target_link_libraries(bonded_mill PRIVATE scene_bonded_mill_snapshot)
+ribbonmill_warnings(bonded_mill)
+
+ribbonmill_scene_benchmark(bench_bonded_mill bench_bonded_mill.cpp)
