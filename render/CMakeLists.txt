@@ -7,7 +7,7 @@ add_library(ribbonmill_render STATIC
   vtk_writer.cpp
 )
 target_include_directories(ribbonmill_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ribbonmill_render PUBLIC ribbonmill opencv_core opencv_imgproc
+target_link_libraries(ribbonmill_render PUBLIC ribbonmill_run opencv_core opencv_imgproc
   PRIVATE opencv_imgcodecs opencv_videoio)
 # Plot scripts run with Debian's python3, which has matplotlib (the first python3 on PATH may
 # not); they are read from the source tree (scenes/<scene>/plot_<scene>.py, render/plot_predict.py).

@@ -30,7 +30,7 @@ add_library(scene_common STATIC
   common/ribbon_fragments.cpp
 )
 target_include_directories(scene_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(scene_common PUBLIC ribbonmill)
+target_link_libraries(scene_common PUBLIC ribbonmill_engine ribbonmill_pipeline)
 ribbonmill_warnings(scene_common)
 
 add_subdirectory(clumped_mill)

@@ -1,30 +1,46 @@
-# The library, by layer (each may include only its own layer and those listed before it):
-#   core/      parameters and config, random numbers, statistics, CSV tables
-#   run/       run plumbing: atomic output, progress and interrupts, the scene CLI, campaigns
-#   engine/    everything behind the Bullet boundary: the world, materials, bodies, contacts,
-#              bonds, the mill's geometry and the feeder
-#   pipeline/  the paper's prediction pipeline (sieving, shear sequences, residence time)
-#   chain/     the prediction simulated end to end: scene runs as child processes, then the
-#              pipeline on their outputs (no Bullet: it runs the scene executables)
-# Scenes (scenes/<scene>/) build on these; the renderer (render/) observes the scenes.
-add_library(ribbonmill STATIC
+# The library, one target per layer, each linking only the layers it builds on:
+#
+#   core       parameters and config, random numbers, statistics, CSV tables, the paper's data
+#   run        run plumbing: atomic output, progress and interrupts, the scene CLI, campaigns,
+#              child processes                                                  (core)
+#   engine     everything behind the Bullet boundary: the world, materials, bodies, contacts,
+#              bonds, the mill's geometry and the feeder                         (core)
+#   pipeline   the paper's prediction pipeline (sieving, shear sequences, residence time)
+#                                                                                (core, run)
+#   chain      the prediction simulated end to end: scene runs as child processes, then the
+#              pipeline on their outputs (no engine: it runs the scene executables)
+#                                                                     (core, run, pipeline)
+#
+# Scenes (scenes/<scene>/) build on these; the renderer (render/) observes the scenes. The
+# direction is checked at include level by tests/test_layers.sh (label unit).
+add_library(ribbonmill_core STATIC
   core/config.cpp
   core/csv_table.cpp
   core/paper_reference.cpp
   core/stats.cpp
+)
+target_link_libraries(ribbonmill_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp)
+# The paper's reference values are read from the source tree's data/paper by default
+# (core/paper_reference.hpp); RIBBONMILL_DATA_DIR in the environment overrides it.
+set_source_files_properties(core/paper_reference.cpp PROPERTIES
+  COMPILE_DEFINITIONS RIBBONMILL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+
+add_library(ribbonmill_run STATIC
   run/campaign.cpp
   run/child_process.cpp
   run/run_io.cpp
   run/run_record.cpp
   run/scene_cli.cpp
+)
+target_link_libraries(ribbonmill_run PUBLIC ribbonmill_core PRIVATE yaml-cpp CLI11::CLI11)
+
+add_library(ribbonmill_engine STATIC
   engine/annular_cell.cpp
   engine/body_state.cpp
   engine/bond.cpp
   engine/bond_kernel.cpp
   engine/bonded_ribbon.cpp
-  engine/ribbon.cpp
-  engine/soft_contacts.cpp
-  engine/sphere_integrator.cpp
   engine/clump.cpp
   engine/clump_collision.cpp
   engine/contact_law.cpp
@@ -36,8 +52,17 @@ add_library(ribbonmill STATIC
   engine/mill.cpp
   engine/physics_world.cpp
   engine/prescribed_motion.cpp
+  engine/ribbon.cpp
+  engine/soft_contacts.cpp
+  engine/sphere_integrator.cpp
   engine/trough_shape.cpp
   engine/world_health.cpp
+)
+# Bullet is still PUBLIC: the engine's headers declare Bullet's types as body and shape handles.
+target_link_libraries(ribbonmill_engine PUBLIC ribbonmill_core Bullet::Bullet
+  PRIVATE OpenMP::OpenMP_CXX)
+
+add_library(ribbonmill_pipeline STATIC
   pipeline/fines_fit.cpp
   pipeline/fines_model.cpp
   pipeline/fragment_shape.cpp
@@ -48,14 +73,21 @@ add_library(ribbonmill STATIC
   pipeline/shearable.cpp
   pipeline/sieve.cpp
   pipeline/stage_data.cpp
+)
+target_link_libraries(ribbonmill_pipeline PUBLIC ribbonmill_run PRIVATE yaml-cpp)
+
+add_library(ribbonmill_chain STATIC
   chain/simulated_chain.cpp
   chain/stage_runner.cpp
 )
-target_include_directories(ribbonmill PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(ribbonmill PUBLIC Bullet::Bullet Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp CLI11::CLI11 OpenMP::OpenMP_CXX)
-# The paper's reference values are read from the source tree's data/paper by default
-# (core/paper_reference.hpp); RIBBONMILL_DATA_DIR in the environment overrides it.
-set_source_files_properties(core/paper_reference.cpp PROPERTIES
-  COMPILE_DEFINITIONS RIBBONMILL_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-ribbonmill_warnings(ribbonmill)
+target_link_libraries(ribbonmill_chain PUBLIC ribbonmill_pipeline)
+
+foreach(layer core run engine pipeline chain)
+  target_include_directories(ribbonmill_${layer} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  ribbonmill_warnings(ribbonmill_${layer})
+endforeach()
+
+# Every layer, for the tests and tools that use several.
+add_library(ribbonmill INTERFACE)
+target_link_libraries(ribbonmill INTERFACE ribbonmill_core ribbonmill_run ribbonmill_engine
+  ribbonmill_pipeline ribbonmill_chain)

@@ -107,3 +107,6 @@ ribbonmill_test(test_bond_threads unit test_bond_threads.cpp)
 add_test(NAME golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_golden.sh
   $<TARGET_FILE_DIR:predict> ${CMAKE_SOURCE_DIR})
 set_tests_properties(golden PROPERTIES LABELS unit TIMEOUT 300)
+# The layers at include level, and Bullet only behind the engine (with its listed debts).
+add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(layers PROPERTIES LABELS unit TIMEOUT 60)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fig. 11 from bend_test runs: force against blade displacement, with the paper's values.
 
-Usage: plot_bend_test.py RUN_DIR [RUN_DIR ...] [--out FILE.png]
+Usage: plot_bend.py RUN_DIR [RUN_DIR ...] [--out FILE.png]
 
 Each RUN_DIR holds force_displacement.csv and summary.json written by bend_test. The plot marks
 each run's peak (the breakage force), the paper's simulated breakage force for its calibrated
@@ -28,7 +28,7 @@ def load(run):
     fd = os.path.join(run, "force_displacement.csv")
     sm = os.path.join(run, "summary.json")
     if not (os.path.isfile(fd) and os.path.isfile(sm)):
-        sys.exit(f"plot_bend_test.py: {run}: not a bend_test run folder "
+        sys.exit(f"plot_bend.py: {run}: not a bend_test run folder "
                  "(needs force_displacement.csv and summary.json)")
     with open(fd) as f:
         rows = list(csv.DictReader(f))
@@ -89,7 +89,7 @@ def main():
     out = a.out or os.path.join(a.runs[0], "fig11_force_displacement.png")
     fig.tight_layout()
     fig.savefig(out, dpi=110)
-    print(f"plot_bend_test.py: wrote {out}")
+    print(f"plot_bend.py: wrote {out}")
 
 
 if __name__ == "__main__":

@@ -1,4 +1,4 @@
-# Scene 5: bonded ribbons in the mill; the bars' shearing events (Table 8) and the fragments.
+# Scene 3: bonded ribbons in the mill; the bars' shearing events (Table 8) and the fragments.
 add_library(scene_bonded_mill STATIC
   bonded_mill.cpp
   shear_events.cpp

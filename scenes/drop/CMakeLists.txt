@@ -1,4 +1,4 @@
-# Scene 3: the drop test, bonded ribbons dropped onto a steel plate; their fragments.
+# Scene 4: the drop test, bonded ribbons dropped onto a steel plate; their fragments.
 add_library(scene_drop STATIC drop.cpp)
 target_link_libraries(scene_drop PUBLIC scene_common)
 ribbonmill_warnings(scene_drop)

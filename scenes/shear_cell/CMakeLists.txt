@@ -1,4 +1,4 @@
-# Scene 4: the annular shear cell, fragments sheared at the mill's stress and strain and sieved
+# Scene 5: the annular shear cell, fragments sheared at the mill's stress and strain and sieved
 # between events.
 add_library(scene_shear_cell STATIC shear_cell.cpp)
 target_link_libraries(scene_shear_cell PUBLIC scene_common)

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The layers at include level: each folder includes only the layers it builds on (the drawing in
+# src/CMakeLists.txt), and Bullet only inside src/engine/.
+#   core -> run -> pipeline -> chain; core -> engine; scenes on engine, run and pipeline;
+#   render and the tools never on the engine or a scene; physics never on the renderer.
+# Files that still include Bullet from outside the engine are listed below, each a debt: a new
+# file including Bullet fails, and so does a listed file that no longer does (shorten the list).
+# Usage: test_layers.sh SOURCE_DIR
+src=$1
+source "$src/tests/shell_test_lib.sh"
+cd "$src" || exit 1
+
+# layer_check FOLDER_GLOB "ALLOWED PREFIXES" [EXCLUDE_REGEX]: every #include "x/..." of the
+# folder's files names an allowed top folder.
+layer_check() {
+  local files allowed=$2 exclude=${3:-^$}
+  files=$(git ls-files $1 | grep -E '\.(cpp|hpp)$' | grep -Ev "$exclude")
+  for f in $files; do
+    grep -o '#include "[a-z_]*/' "$f" | sed 's|#include "||; s|/||' | sort -u | while read -r top; do
+      case " $allowed " in *" $top "*) ;; *) echo "FAIL $f includes $top/ (allowed: $allowed)" ;; esac
+    done
+  done
+}
+scenes="clumped_mill bend drop shear_cell bonded_mill common"
+out=$(
+  layer_check 'src/core/*' "core"
+  layer_check 'src/run/*' "core run"
+  layer_check 'src/engine/*' "core engine"
+  layer_check 'src/pipeline/*' "core run pipeline"
+  layer_check 'src/chain/*' "core run pipeline chain"
+  # A scene's physics and report: the library and the scenes, never the renderer (its snapshot
+  # adapter and its main are the observers' side and may include render/ headers, which are
+  # included without a folder).
+  layer_check 'scenes/*' "core run engine pipeline $scenes"
+  layer_check 'render/*' "core run"
+  layer_check 'tools/*' "core run pipeline chain"
+)
+[ -z "$out" ] || { echo "$out"; fail=1; }
+
+# Physics never includes a render header (they are included by bare name: scene_outputs.hpp...).
+for h in $(git ls-files 'render/*.hpp' | xargs -n1 basename); do
+  git grep -l "#include \"$h\"" -- 'src/*' 'scenes/*' | grep -Ev '_snapshot\.(cpp|hpp)$|_main\.cpp$' |
+    while read -r f; do echo "FAIL $f includes the renderer's $h"; done
+done | grep . && fail=1
+
+# Bullet only behind the engine's boundary.
+debt="scenes/bend/bench_bend.cpp scenes/drop/drop.cpp tests/test_bar_sweep.cpp tests/test_bond.cpp
+tests/test_bond_threads.cpp tests/test_bonded_mill.cpp tests/test_clump.cpp tests/test_contact_laws.cpp
+tests/test_contact_probe.cpp tests/test_hertz_world.cpp tests/test_integration.cpp
+tests/test_soft_contacts.cpp tests/test_world_health.cpp tests/world_health.hpp"
+bullet=$(git grep -l '#include <\(bt\|Bullet\|LinearMath\)' | grep -v '^src/engine/')
+for f in $bullet; do
+  case " $(echo $debt) " in *" $f "*) ;; *) no "$f includes Bullet outside src/engine/" ;; esac
+done
+for f in $debt; do
+  echo "$bullet" | grep -qx "$f" || no "$f no longer includes Bullet: take it off the list in test_layers.sh"
+done
+[ $fail -eq 0 ] && echo "layers: every include in its direction; Bullet outside the engine in $(echo $debt | wc -w) listed files"
+exit $fail
