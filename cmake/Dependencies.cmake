@@ -1,7 +1,7 @@
 # Every dependency is a Debian package (scripts/install_deps.sh installs them).
 
 # Bullet: the double-precision build. In single precision 50 ribbons in the mill ended with
-# sphere centres inside the bars (README, "Numerics"); double had none. The
+# sphere centres inside the bars (docs/numerics.md, "Other choices"); double had none. The
 # pkg-config file carries -DBT_USE_DOUBLE_PRECISION, so every target that links Bullet::Bullet
 # sees the same ABI.
 find_package(PkgConfig REQUIRED)

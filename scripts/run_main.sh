@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The main job, end to end on its default case (formula A, 50 mm ribbons, 50 rpm): installs
 # what is missing, builds, then `predict --simulate`, which makes every stage of the paper's
-# Fig. 3 with the scenes, on the chain's reduced defaults (README, "The main job"):
+# Fig. 3 with the scenes, on the chain's reduced defaults (README.md, "The main job"):
 #   1. clumped_mill: where and how fast 50 ribbons first hit (split and mean speeds);
 #   2. drop_test at those two speeds: the impact fragments;
 #   3. bonded_mill: the stress, strain and t_shear of a shearing event;

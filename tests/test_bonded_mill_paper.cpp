@@ -89,12 +89,12 @@ TEST(BondedMillPaper, RigidBarForceGrowsAsTheStepShrinks) {
   EXPECT_GT(c.max_force, 2.0 * a.max_force);
 }
 
-// Where we differ from Table 8, asserted (README, Scene 3): the validation band is a factor of
+// Where we differ from Table 8, asserted (docs/validation/bonded_mill.md): the validation band is a factor of
 // two about the paper's means; with Hertz bar contacts our events are mostly impacts of a ribbon on
 // a passing bar, harder and far shorter than the paper's sustained shear, so case 1 lies
 // outside that band on the far side in all three columns. Reduced case 1 (two ribbons, 0.6 s
 // after the second). Should this test fail, the model has moved towards the paper, and the
-// README's comparison must be redone.
+// comparison in docs/validation/bonded_mill.md must be redone.
 TEST(BondedMillPaper, CaseOneDeviatesFromTableEightAsDocumented) {
   BondedMillSpec s;  // A, 50 mm, 50 rpm
   s.release.ribbon_count = 2;

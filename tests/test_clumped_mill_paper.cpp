@@ -6,7 +6,7 @@
 // The bottom speed is held against free fall, not against the paper: a ribbon that meets
 // nothing on the way down reaches the trough at sqrt(v0^2 + 2 g dh). From a release just above
 // the bars (the one that gives the paper's top speed) that is 3.68 m/s, so the paper's 4 m/s is
-// an asserted deviation (README, "Comparison with the paper").
+// an asserted deviation (docs/validation/clumped_mill.md).
 // The paper's own scatter sets these bands: each of its cases had 50 ribbons, a binomial
 // standard error of 6-7 points on a 30 % split, and its text gives the average only.
 //
@@ -15,7 +15,7 @@
 // where or how the ribbons were released, so every release mode is also run, with more
 // ribbons, through the kinematic first-impact computation (which test_clumped_mill.cpp shows
 // gives the DEM's first impacts ribbon by ribbon). A mode whose honest split is outside the
-// paper's band asserts what the kinematics give and is reported as a deviation (README).
+// paper's band asserts what the kinematics give and is reported as a deviation (docs/validation/clumped_mill.md).
 #include <cmath>
 #include <cstdio>
 
@@ -151,7 +151,7 @@ struct Mode {
   const char* name;
   ReleasePosition position;
   ReleaseOrientation orientation;
-  bool inPaperBand;  // what the kinematics give (README "Comparison with the paper")
+  bool inPaperBand;  // what the kinematics give (docs/validation/clumped_mill.md)
 };
 
 class ReleaseModesAgainstPaper : public ::testing::TestWithParam<Mode> {};

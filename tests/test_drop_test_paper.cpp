@@ -8,7 +8,7 @@
 // spheres, 5 ribbons per speed) and B 4 rows (3.6 mm, 224 spheres, 2 ribbons per speed). The
 // ribbon meets the base along a whole row across its width (its width is horizontal), so
 // each row is loaded alike and the two fractions are those of the whole ribbon (measured on
-// whole ribbons: README, Scene 4). A whole B ribbon has 1,624 spheres and a 0.71 us step,
+// whole ribbons: docs/validation/drop.md). A whole B ribbon has 1,624 spheres and a 0.71 us step,
 // about 45 s of CPU per ribbon; the B strip costs 2-5 s.
 #include <cstdio>
 
@@ -62,7 +62,7 @@ TEST(DropTestPaper, FormulaABreaksMoreAtFourMetresPerSecond) {
 // And where we differ from the paper: B is already broken up at 2.75 m/s. The fraction of its
 // bonds broken is close to saturation at both speeds, so going to 4 m/s raises it little,
 // where the paper saw the extent of breakage rise significantly. (On whole B ribbons the
-// fragments still get smaller with speed, 77 against 186 per ribbon, README, Scene 4; the
+// fragments still get smaller with speed, 77 against 186 per ribbon, docs/validation/drop.md; the
 // strip cannot show that, its fragments being bounded by its 3.6 mm width.) The wave estimate
 // says why B saturates: with the calibrated bond, B's bonds reach their strength in the wave
 // of a stopped row at an impact speed between 2.7 and 3.8 m/s (A's: 5.2 and 7.2 m/s), so both

@@ -43,7 +43,7 @@ btScalar noSpinningFriction(const btCollisionObject*, const btCollisionObject*) 
 }
 
 // Bullet's absolute thresholds, set for bodies of 0.45-0.9 mm in metre units. Each default is
-// meant for bodies of 0.1-10 m; the effects measured at our scale are listed in the README
+// meant for bodies of 0.1-10 m; the effects measured at our scale are listed in docs/numerics.md
 // ("Numerics: Bullet at millimetre scale") and re-measured by tests/test_contact_laws.cpp.
 void tuneForMillimetreBodies(btDiscreteDynamicsWorld& world) {
   // Contact breaking/processing distance, and the AABB padding of every body. The default

@@ -1,4 +1,4 @@
-// The exit codes every executable uses (README, "Exit codes").
+// The exit codes every executable uses (docs/command-line.md, "Exit codes").
 #pragma once
 
 #include <iostream>
