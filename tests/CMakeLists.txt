@@ -110,3 +110,6 @@ set_tests_properties(golden PROPERTIES LABELS unit TIMEOUT 300)
 # The layers at include level, and Bullet only behind the engine (with its listed debts).
 add_test(NAME layers COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_layers.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(layers PROPERTIES LABELS unit TIMEOUT 60)
+# A loose sphere in the bar-floor nip: gripped and pressed through the gap, or pushed ahead, as
+# the roll crusher's gripping condition tan(alpha/2) < mu says.
+ribbonmill_test(test_nip_grip validation test_nip_grip.cpp)

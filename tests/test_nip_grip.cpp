@@ -1,0 +1,208 @@
+// A loose sphere in the nip between a bar and the floor under it: is it drawn in and pressed
+// through the gap, or pushed ahead? The mill's 1 mm bar-trough gap meets single spheres chipped
+// off the ribbons; which of the two happens sets the force such a sphere puts on a bar.
+//
+// Set-up: one formula A sphere (r = 0.9 mm) resting on a flat steel floor; a 20 mm bar (a
+// capsule along y) whose underside passes 1 mm above the floor comes along x at the bar speed of
+// 50 rpm (0.916 m/s). The bar meets the sphere where the bar's contact normal is at the nip angle
+// alpha from the floor's: cos(alpha) = (R + g - r) / (R + r), alpha = 22.1 deg.
+//
+// Closed form (the gripping condition of roll crushers; e.g. Gupta & Yan, Mineral Processing
+// Design and Operations, ch. 7): a sphere free to rotate carries equal tangential forces at its
+// two contacts (moment balance), and the force balance then gives equal normal forces N and a
+// tangential force N tan(alpha / 2) at each. It is gripped, i.e. held at the floor and drawn
+// under the bar, when tan(alpha / 2) < mu (0.195 < 0.5 with Table 3's ribbon-steel friction),
+// and pushed ahead when tan(alpha / 2) > mu. A gripped 1.8 mm sphere cannot pass a 1 mm gap
+// unless the contacts give: at the narrowest point its two Hertz contacts share the 0.8 mm of
+// interference, each carrying the same normal force N*, 4/3 E* sqrt(R_i*) d_i^1.5 with
+// d_bar + d_floor = 2 r - g.
+//
+// Tolerances, fixed from the physics before running: the squeeze is quasi-static (it lasts
+// ~10 ms, the contacts' period is ~50 us), the damping adds < 1 N (beta sqrt(S_n m*) v_n with
+// v_n < 0.5 m/s) and the rolling friction (mu_r = 0.01) shifts the tangential forces by 1 % of
+// N; the peak normal force on the bar is held to 10 % of N*. "Drawn in" is the sphere behind
+// the bar's axis once it has passed it; "pushed ahead" is the sphere still ahead of it after
+// 40 mm of bar travel (over four contact chords) and never loaded by more than a tenth of N*.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <numbers>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "engine/body_state.hpp"
+#include "engine/contact_law.hpp"
+#include "engine/materials.hpp"
+#include "engine/physics_world.hpp"
+#include "engine/soft_contacts.hpp"
+
+namespace rm {
+namespace {
+
+using Eigen::Vector3d;
+
+constexpr double kPi = std::numbers::pi;
+constexpr double kBarRadius = 0.01;  // m
+constexpr double kGap = 1e-3;        // m, bar underside above the floor
+constexpr double kBarSpeed = 0.916;  // m/s, 50 rpm at the bar-centre radius 0.175 m
+constexpr double kR = 0.9e-3;        // m, formula A sphere
+constexpr double kRho = 4000.0;      // kg/m^3, formula A (Table 2)
+
+Eigen::Isometry3d placed(const Vector3d& at) {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = at;
+  return pose;
+}
+
+double nipAngle() {
+  return std::acos((kBarRadius + kGap - kR) / (kBarRadius + kR));
+}
+
+// N, the normal force at the narrowest point: two Hertz contacts in series sharing 2 r - g.
+double squeezeForce(double eStar) {
+  const double rBar = 1.0 / (1.0 / kR + 1.0 / kBarRadius), rFloor = kR;
+  const double kBar = 4.0 / 3.0 * eStar * std::sqrt(rBar);
+  const double kFloor = 4.0 / 3.0 * eStar * std::sqrt(rFloor);
+  // kBar dBar^1.5 = kFloor dFloor^1.5  =>  dFloor = dBar (kBar / kFloor)^(2/3).
+  const double ratio = std::pow(kBar / kFloor, 2.0 / 3.0);
+  const double dBar = (2 * kR - kGap) / (1 + ratio);
+  return kBar * std::pow(dBar, 1.5);
+}
+
+struct Nip {
+  double peak_force = 0;  // N, largest normal force of the bar on the sphere
+  double end_x = 0;       // m, the sphere's x minus the bar axis's x at the end
+  bool finite = true;
+};
+
+// The bar passes the sphere; `friction` is the ribbon-steel sliding friction (floor and bar).
+// contact.model hertz: the floor is the Hertz world's, the bar the mill's soft capsule law (as
+// in the bonded mill); rigid: both are Bullet's rigid contacts (the bar a kinematic capsule).
+Nip pass(ContactModel model, double friction, double dt = 3.46e-6) {
+  InteractionSpec table;  // Table 3, with the friction under test
+  table.pair(Material::Ribbon, Material::Steel).sliding_friction = friction;
+  SolverSpec solver;
+  solver.contact_model = model;
+  // By default the bonded mill's step for A (its pinch limit, 3.46 us), well under the contacts'
+  // Rayleigh step (19.5 us) and resolving the squeeze's ~50 us contact period by ~15 steps.
+  solver.time_step = dt;
+  solver.threads = 1;
+  solver.broadphase_half_extent = 0.1;
+  PhysicsWorld world(table, solver, btVector3(0, 0, -9.81));
+
+  BodyInfo steel;
+  steel.material = Material::Steel;
+  steel.interactions = &table;
+  world.addStatic(world.boxShape(Vector3d(0.08, 0.03, 0.005), 1e-4), placed(Vector3d(0, 0, -0.005)),
+                  steel);
+  const double m = kRho * 4.0 / 3.0 * kPi * kR * kR * kR;
+  btRigidBody* sphere =
+      world.addDynamic(world.sphereShape(kR), m, Vector3d::Constant(0.4 * m * kR * kR),
+                       placed(Vector3d(0, 0, kR)), BodyInfo{&table, Material::Ribbon, 1, 0, kR});
+
+  // The bar: its axis 1 mm + R above the floor, starting 2 mm short of touching the sphere.
+  const double zc = kGap + kBarRadius;
+  const double reach = std::sqrt(std::pow(kBarRadius + kR, 2) - std::pow(zc - kR, 2));
+  const double x0 = -reach - 2e-3;
+  const double settle = 2e-3;  // s, the sphere settles on the floor first
+  auto barX = [=](double t) { return x0 + kBarSpeed * std::max(0.0, t - settle); };
+  auto barV = [=](double t) { return t < settle ? 0.0 : kBarSpeed; };
+  Eigen::Isometry3d barPose = Eigen::Isometry3d::Identity();
+  // capsuleShape's axis is the body's y: the bar lies across x, as in the mill.
+  barPose.translation() = Vector3d(barX(0), 0, zc);
+  btRigidBody* bar = world.addKinematic(world.capsuleShape(kBarRadius, 0.04), barPose, steel);
+
+  std::unique_ptr<SoftCapsuleContacts> soft;
+  if (model == ContactModel::Hertz) {
+    soft = std::make_unique<SoftCapsuleContacts>(world, std::vector<btRigidBody*>{bar},
+                                                 Material::Steel, [&](int, double t) {
+                                                   CapsuleState c;
+                                                   c.a = Vector3d(barX(t), -0.02, zc);
+                                                   c.b = Vector3d(barX(t), 0.02, zc);
+                                                   c.radius = kBarRadius;
+                                                   c.velocity = Vector3d(barV(t), 0, 0);
+                                                   return c;
+                                                 });
+    soft->addSphere(sphere, kR, Material::Ribbon);
+  }
+
+  // Until the sphere is out behind the bar (its centre a reach behind the axis) or the bar has
+  // travelled 40 mm. A gripped sphere rolls through the gap at about half the bar's speed
+  // (rolling on the still floor under the moving bar), so it needs about twice the bar travel
+  // of the contact's chord (2 reach, 9 mm) to come out.
+  const double end = settle + 0.04 / kBarSpeed;
+  Nip nip;
+  while (world.time() < end &&
+         bodyState(sphere).pose.translation().x() - barX(world.time()) > -reach - kR) {
+    const double t = world.time() + world.timeStep();
+    barPose.translation() = Vector3d(barX(t), 0, zc);
+    PhysicsWorld::setKinematicPose(bar, barPose);
+    world.step();
+    const BodyState s = bodyState(sphere);
+    if (!s.pose.translation().allFinite()) {
+      nip.finite = false;
+      break;
+    }
+    // The bar's normal force on the sphere, as the soft capsule law reports it.
+    if (soft) nip.peak_force = std::max(nip.peak_force, soft->readings()[0].normal_force);
+  }
+  nip.end_x = bodyState(sphere).pose.translation().x() - barX(world.time());
+  return nip;
+}
+
+HertzMindlinLaw ribbonSteel() {
+  return HertzMindlinLaw::between(Material::Ribbon, Material::Steel, InteractionSpec{});
+}
+
+TEST(NipGrip, TheGeometryIsTheMills) {
+  EXPECT_NEAR(nipAngle() * 180 / kPi, 22.1, 0.05);
+  EXPECT_NEAR(std::tan(0.5 * nipAngle()), 0.195, 0.001);
+  EXPECT_LT(std::tan(0.5 * nipAngle()), InteractionSpec{}
+                                            .pair(Material::Ribbon, Material::Steel)
+                                            .sliding_friction);  // Table 3: gripped
+}
+
+// Table 3's friction (0.5 > 0.195): the sphere is gripped, drawn under the bar and pressed
+// through the gap at the two contacts' series squeeze force.
+TEST(NipGrip, HertzGripsAtTableThreeFrictionAndPressesThroughTheGap) {
+  const double expected = squeezeForce(ribbonSteel().e_star);
+  for (const double dt : {3.46e-6, 1.73e-6}) {  // the mill's step and half of it
+    const Nip nip = pass(ContactModel::Hertz, 0.5, dt);
+    std::printf(
+        "Hertz, mu 0.5, dt %.3g s: peak bar force %.1f N (closed-form squeeze %.1f N), "
+        "sphere ends %.2f mm from the bar axis\n",
+        dt, nip.peak_force, expected, 1e3 * nip.end_x);
+    ASSERT_TRUE(nip.finite);
+    EXPECT_LT(nip.end_x, 0.0) << "the sphere was pushed ahead, not drawn in (dt " << dt << ")";
+    EXPECT_NEAR(nip.peak_force, expected, 0.10 * expected) << "dt " << dt;
+  }
+}
+
+// Below the gripping friction (0.1 < 0.195) the same sphere is pushed ahead of the bar.
+TEST(NipGrip, HertzPushesAheadBelowTheGrippingFriction) {
+  const double squeeze = squeezeForce(ribbonSteel().e_star);
+  const Nip nip = pass(ContactModel::Hertz, 0.1);
+  std::printf("Hertz, mu 0.1: peak bar force %.2f N, sphere ends %.2f mm from the bar axis\n",
+              nip.peak_force, 1e3 * nip.end_x);
+  ASSERT_TRUE(nip.finite);
+  EXPECT_GT(nip.end_x, 0.0) << "the sphere was drawn in below the gripping friction";
+  EXPECT_LT(nip.peak_force, 0.1 * squeeze);
+}
+
+// Rigid contacts (Bullet's solver, the bar a kinematic capsule): the gripping condition is the
+// same statics, so at Table 3's friction the sphere should be drawn in too. Bullet's solver
+// instead pushes it ahead of the bar (measured: 4.1 mm ahead after 40 mm of travel): the
+// reference law misses the nip, which is one reason the rigid and Hertz mills differ. Asserted
+// as the deviation it is.
+TEST(NipGrip, RigidPushesAheadWhatTheStaticsGrip) {
+  const Nip nip = pass(ContactModel::Rigid, 0.5);
+  std::printf("rigid, mu 0.5: sphere ends %.2f mm from the bar axis\n", 1e3 * nip.end_x);
+  ASSERT_TRUE(nip.finite);
+  EXPECT_GT(nip.end_x, 0.0) << "Bullet's rigid contacts now grip the sphere: update the comment, "
+                               "notes/bar-sweeps.md and this test";
+}
+
+}  // namespace
+}  // namespace rm
