@@ -7,7 +7,8 @@ out first (run ids, CPU and wall times, rates, the thread count, the output fold
 Images, videos, VTK and logs are not digested: they are drawn from the same numbers, and the
 logs carry timings.
 
-Usage: golden_digest.py FOLDER
+Usage: golden_digest.py FOLDER SOURCE_DIR
+(paths into the source tree, such as the paper's data folder, are written as <src>)
 """
 import csv
 import hashlib
@@ -23,13 +24,21 @@ VOLATILE = {"run_id", "cpu_s", "wall_s", "sphere_steps_per_cpu_s", "sphere_steps
             "threads", "cost_per_ribbon"}
 
 
+SOURCE = ""  # the source tree's root, set in main()
+
+
+def unpath(text, root):
+    """The run's own folder and the source tree, which differ from machine to machine."""
+    return text.replace(root, "<out>").replace(SOURCE, "<src>")
+
+
 def scrub(value, root):
     if isinstance(value, dict):
         return {k: scrub(v, root) for k, v in value.items() if k not in VOLATILE}
     if isinstance(value, list):
         return [scrub(v, root) for v in value]
     if isinstance(value, str):
-        return value.replace(root, "<out>")
+        return unpath(value, root)
     return value
 
 
@@ -41,20 +50,22 @@ def digest_csv(text, root):
     writer = csv.writer(out, lineterminator="\n")
     for row in rows:
         if row and row[0].startswith("#"):
-            writer.writerow([c.replace(root, "<out>") for c in row])
+            writer.writerow([unpath(c, root) for c in row])
         else:
-            writer.writerow([row[i].replace(root, "<out>") for i in keep if i < len(row)])
+            writer.writerow([unpath(row[i], root) for i in keep if i < len(row)])
     return out.getvalue()
 
 
 def digest_yaml(text, root):
     # The keys and their values; the comments (units, ranges, help) are documentation.
     lines = [re.sub(r"\s+#.*$", "", l) for l in text.splitlines() if not l.lstrip().startswith("#")]
-    return "\n".join(lines).replace(root, "<out>")
+    return unpath("\n".join(lines), root)
 
 
 def main():
+    global SOURCE
     root = os.path.abspath(sys.argv[1])
+    SOURCE = os.path.realpath(sys.argv[2])
     for folder, dirs, files in sorted(os.walk(root)):
         dirs.sort()
         for name in sorted(files):

@@ -24,7 +24,7 @@ run paper "$bin/predict" --from-paper --quiet
 [ $fail -eq 0 ] || exit 1
 
 for name in chain bend paper; do
-  /usr/bin/python3 "$src/tests/golden_digest.py" "$tmp/$name" | sed "s|^|$name/|"
+  /usr/bin/python3 "$src/tests/golden_digest.py" "$tmp/$name" "$src" | sed "s|^|$name/|"
 done >"$tmp/digests.txt"
 
 if [ "$mode" = --update ]; then
