@@ -14,8 +14,10 @@ add_library(ribbonmill STATIC
   core/stats.cpp
   run/campaign.cpp
   run/child_process.cpp
+  run/process_pool.cpp
   run/run_io.cpp
   run/run_record.cpp
+  run/run_state.cpp
   run/scene_cli.cpp
   engine/annular_cell.cpp
   engine/body_state.cpp

@@ -107,3 +107,5 @@ ribbonmill_test(test_bond_threads unit test_bond_threads.cpp)
 add_test(NAME golden COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_golden.sh
   $<TARGET_FILE_DIR:predict> ${CMAKE_SOURCE_DIR})
 set_tests_properties(golden PROPERTIES LABELS unit TIMEOUT 300)
+# The one scheduler of child processes (campaign, chain) and the one status vocabulary.
+ribbonmill_test(test_process_pool unit test_process_pool.cpp)

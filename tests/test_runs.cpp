@@ -191,12 +191,12 @@ TEST(Campaign, TablePoolsSharedRunsOnceAndOnlyFinishedRuns) {
   runs[2].same_as = 0;
   runs[3].same_as = 1;
   std::vector<CollectedRun> c(6);
-  c[0] = {"finished", finishedSummary(10, 40)};
-  c[1] = {"finished", finishedSummary(20, 30)};
+  c[0] = {RunState::Finished, finishedSummary(10, 40)};
+  c[1] = {RunState::Finished, finishedSummary(20, 30)};
   c[2] = c[0];
   c[3] = c[1];
-  c[4] = {"finished", finishedSummary(25, 25)};
-  c[5] = {"missing", nlohmann::json::object()};
+  c[4] = {RunState::Finished, finishedSummary(25, 25)};
+  c[5] = {RunState::Missing, nlohmann::json::object()};
   const auto t = clumpedMillCampaignTable(runs, c);
   EXPECT_HAS(t.csv, "\"\",B,2,2,100,0.3000");
   EXPECT_HAS(t.csv, "3.7000,A,,,\n");  // B's row names the case it repeats
@@ -225,29 +225,29 @@ TEST(Campaign, CollectTellsFinishedFromMissingStaleAndUnfinished) {
     std::ofstream(p) << text;
   };
   const CampaignRun missing = run("missing");
-  EXPECT_EQ(collectRun(missing).status, "missing");
+  EXPECT_EQ(collectRun(missing).status, RunState::Missing);
   const CampaignRun started = run("started");
   write(started.out / "config.yaml", "# run_id: r1\nresolved\n");
-  EXPECT_EQ(collectRun(started).status, "not_finished");
+  EXPECT_EQ(collectRun(started).status, RunState::NotFinished);
   const CampaignRun done = run("done");
   write(done.out / "config.yaml", "# run_id: r1\nresolved\n");
   write(done.out / "summary.json", R"({"status": "finished", "run_id": "r1", "n_hit": 1})");
   const CollectedRun ok = collectRun(done);
-  EXPECT_EQ(ok.status, "finished");
+  EXPECT_EQ(ok.status, RunState::Finished);
   EXPECT_EQ(ok.summary["n_hit"], 1);
   const CampaignRun mixed = run("mixed");  // a killed rerun: old summary, new config
   write(mixed.out / "config.yaml", "# run_id: r2\nresolved\n");
   write(mixed.out / "summary.json", R"({"status": "finished", "run_id": "r1"})");
-  EXPECT_EQ(collectRun(mixed).status, "stale");
+  EXPECT_EQ(collectRun(mixed).status, RunState::Stale);
   const CampaignRun other = run("other");  // a run of another configuration
   write(other.out / "config.yaml", "# run_id: r1\nsomething else\n");
   write(other.out / "summary.json", R"({"status": "finished", "run_id": "r1"})");
-  EXPECT_EQ(collectRun(other).status, "stale");
+  EXPECT_EQ(collectRun(other).status, RunState::Stale);
   const CampaignRun cut = run("cut");
   write(cut.out / "config.yaml", "# run_id: r1\nresolved\n");
   write(cut.out / "summary.json", R"({"status": "interrupted", "run_id": "r1"})");
   const CollectedRun interrupted = collectRun(cut);
-  EXPECT_EQ(interrupted.status, "interrupted");
+  EXPECT_EQ(interrupted.status, RunState::Interrupted);
   EXPECT_TRUE(interrupted.summary.empty());  // not pooled
 }
 
@@ -330,9 +330,11 @@ TEST(Campaign, SummaryTableHasEveryFieldPerCase) {
     runs[i].seed = 1 + i;
   }
   std::vector<CollectedRun> c(3);
-  c[0] = {"finished", {{"status", "finished"}, {"events", 2}, {"stats", {{"max_kPa", 1.0}}}}};
-  c[1] = {"finished", {{"status", "finished"}, {"events", 4}, {"stats", {{"max_kPa", 3.0}}}}};
-  c[2] = {"missing", nlohmann::json::object()};
+  c[0] = {RunState::Finished,
+          {{"status", "finished"}, {"events", 2}, {"stats", {{"max_kPa", 1.0}}}}};
+  c[1] = {RunState::Finished,
+          {{"status", "finished"}, {"events", 4}, {"stats", {{"max_kPa", 3.0}}}}};
+  c[2] = {RunState::Missing, nlohmann::json::object()};
   const auto t = campaignSummaryTable(runs, c);
   EXPECT_HAS(t.csv, "variant,case,runs_finished,runs_planned,events,stats.max_kPa\n");
   EXPECT_HAS(t.csv, "\"\",A,2,2,3,2\n");

@@ -8,15 +8,12 @@
 // The plan (DIR/campaign.json, DIR/jobs.txt with one command per run, DIR/slurm_array.sh) is
 // always written first; --plan stops there, so the runs can go to GNU parallel or Slurm, and
 // --collect builds the tables from whatever run folders have finished.
-#include <sys/wait.h>
-
-#include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -26,6 +23,7 @@
 #include "run/campaign.hpp"
 #include "run/child_process.hpp"
 #include "run/exit_codes.hpp"
+#include "run/process_pool.hpp"
 #include "run/run_io.hpp"
 
 namespace {
@@ -48,10 +46,11 @@ int writeTables(const fs::path& dir, const std::string& scene,
   std::map<std::string, int> byStatus;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     if (runs[i].same_as >= 0) continue;
-    ++byStatus[collected[i].status];
-    if (collected[i].status != "finished") {
+    ++byStatus[rm::runStateName(collected[i].status)];
+    if (collected[i].status != rm::RunState::Finished) {
       ++notFinished;
-      std::cerr << "campaign: " << runs[i].name << ": " << collected[i].status << "\n";
+      std::cerr << "campaign: " << runs[i].name << ": " << rm::runStateName(collected[i].status)
+                << "\n";
     }
   }
   int distinct = 0;
@@ -225,42 +224,32 @@ int main(int argc, char** argv) {
   // again (the runs exit at once); either way every child is reaped and the tables cover the
   // finished runs.
   rm::Progress progress("campaign", static_cast<double>(toRun), !quiet, 5.0, "runs");
-  rm::shareCoresAmongChildren(std::min(jobs, toRun));
-  std::map<pid_t, std::size_t> running;
-  std::size_t next = 0;
-  int finished = 0, forwarded = 0, failedToStart = 0;
-  for (;;) {
-    while (!rm::interruptRequested() && next < runs.size() &&
-           static_cast<int>(running.size()) < jobs) {
-      const auto& r = runs[next++];
-      if (r.same_as >= 0) continue;
-      std::vector<std::string> args = {exe.string()};
-      for (const auto& a : rm::sceneArguments(r)) args.push_back(a);
-      args.insert(args.end(), {"--out", r.out.string(), "--force", "--quiet"});
-      const pid_t pid = rm::spawnChild(args, (r.out / "log.txt").string());
-      if (pid < 0) {
-        ++failedToStart;
-        std::cerr << "campaign: cannot start " << exe.string() << " for " << r.name << "\n";
-      } else {
-        running[pid] = next - 1;
-      }
-    }
-    if (running.empty() && (rm::interruptRequested() || next >= runs.size())) break;
-    while (forwarded < std::min(rm::interruptCount(), 2)) {
-      for (const auto& [pid, i] : running) kill(pid, forwarded == 0 ? SIGINT : SIGTERM);
-      ++forwarded;
-    }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
-    if (pid > 0) {
-      if (running.erase(pid)) ++finished;
-      progress.update(static_cast<double>(finished));
-    } else if (pid == 0) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    } else if (errno != EINTR) {
-      break;  // no children left
-    }
+  std::vector<std::size_t> toStart;  // the runs that run (the others share their results)
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (runs[i].same_as < 0) toStart.push_back(i);
   }
+  int finished = 0, failedToStart = 0;
+  rm::ProcessPoolJobs pool;
+  pool.after.assign(toStart.size(), {});  // the runs are independent
+  pool.jobs = jobs;
+  pool.launch = [&](std::size_t k) {
+    const auto& r = runs[toStart[k]];
+    std::vector<std::string> args = {exe.string()};
+    for (const auto& a : rm::sceneArguments(r)) args.push_back(a);
+    args.insert(args.end(), {"--out", r.out.string(), "--force", "--quiet"});
+    return std::optional<rm::ChildCommand>(rm::ChildCommand{args, r.out / "log.txt"});
+  };
+  pool.ended = [&](std::size_t k, const rm::ChildEnd& e) {
+    if (e.started) {
+      ++finished;
+      progress.update(static_cast<double>(finished));
+    } else if (e.state == rm::RunState::Failed) {
+      ++failedToStart;
+      std::cerr << "campaign: cannot start " << exe.string() << " for " << runs[toStart[k]].name
+                << "\n";
+    }
+  };
+  rm::runProcessPool(pool);
   progress.finish(static_cast<double>(finished));
   int notFinished = 0;
   try {

@@ -81,7 +81,7 @@ void printChainStage(const rm::ChainStage& st, const rm::StageOutcome& o) {
   const nlohmann::json& s = o.summary;
   std::string result;
   char buf[400] = "";
-  if (o.status == "reused" || o.status == "simulated") {
+  if (rm::isWholeResult(o.status)) {
     if (st.scene == "clumped_mill") {
       std::snprintf(buf, sizeof buf, "%d ribbons hit: top %.0f %% at %.2f m/s, bottom at %.2f m/s",
                     countIn(s, "n_hit"), 100 * numberIn(s, "top_fraction"),
@@ -116,9 +116,9 @@ void printChainStage(const rm::ChainStage& st, const rm::StageOutcome& o) {
   } else {
     result = o.message;
   }
-  const std::string source = o.status == "simulated" ? "SIMULATED now"
-                             : o.status == "reused"  ? "SIMULATED (reused)"
-                                                     : o.status;
+  const std::string source = o.status == rm::RunState::Simulated ? "SIMULATED now"
+                             : o.status == rm::RunState::Reused  ? "SIMULATED (reused)"
+                                                                 : rm::runStateName(o.status);
   std::printf("  %-12s %-18s %6.0f s  %s\n", st.name.c_str(), source.c_str(), o.wall_s,
               result.c_str());
 }
@@ -206,7 +206,7 @@ int runSimulate(const rm::ChainSpec& spec, const std::string& out, const std::st
       const auto& o = r.outcomes[i];
       stages.push_back({{"stage", r.stages[i].name},
                         {"scene", r.stages[i].scene},
-                        {"status", o.status},
+                        {"status", rm::runStateName(o.status)},
                         {"wall_s", o.wall_s},
                         {"what", r.stages[i].what},
                         {"folder", o.dir.string()},

@@ -372,7 +372,7 @@ ChainResult runSimulatedChain(const ChainSpec& spec, const fs::path& dir,
   r.outcomes = runChainStages(r.stages, o);
   r.complete = true;
   for (const auto& oc : r.outcomes) {
-    r.complete = r.complete && (oc.status == "reused" || oc.status == "simulated");
+    r.complete = r.complete && isWholeResult(oc.status);
   }
   if (r.complete) {
     const fs::path s = o.stagesDir;
@@ -402,8 +402,9 @@ std::string chainStagesCsv(const ChainResult& r) {
   for (std::size_t i = 0; i < r.stages.size(); ++i) {
     const auto& s = r.stages[i];
     const auto& o = r.outcomes[i];
-    out += s.name + "," + s.scene + "," + o.status + "," + std::to_string(o.exit_code) + "," +
-           fmt(o.wall_s) + "," + clean(s.what) + "," + clean(o.message) + "\n";
+    out += s.name + "," + s.scene + "," + runStateName(o.status) + "," +
+           std::to_string(o.exit_code) + "," + fmt(o.wall_s) + "," + clean(s.what) + "," +
+           clean(o.message) + "\n";
   }
   return out;
 }

@@ -1,19 +1,15 @@
 #include "chain/stage_runner.hpp"
 
-#include <sys/wait.h>
-
-#include <cerrno>
 #include <chrono>
-#include <csignal>
 #include <fstream>
 #include <iostream>
 #include <iterator>
 #include <map>
 #include <stdexcept>
-#include <thread>
 
 #include "run/campaign.hpp"
 #include "run/child_process.hpp"
+#include "run/process_pool.hpp"
 #include "run/run_io.hpp"
 
 namespace rm {
@@ -115,94 +111,88 @@ void checkChainStages(const std::vector<ChainStage>& stages) {
 std::vector<StageOutcome> runChainStages(const std::vector<ChainStage>& stages,
                                          const StageRunOptions& options) {
   const std::size_t n = stages.size();
-  shareCoresAmongChildren(std::min(options.jobs, static_cast<int>(n)));
   std::vector<StageOutcome> out(n);
   std::map<std::string, std::size_t> index;
+  ProcessPoolJobs pool;
+  pool.after.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     for (const auto& dep : stages[i].after) {
       if (!index.count(dep)) {
         throw std::invalid_argument("chain stage " + stages[i].name + " reads " + dep +
                                     ", which is not an earlier stage");
       }
+      pool.after[i].push_back(index[dep]);
     }
     index[stages[i].name] = i;
     out[i].dir = options.stagesDir / stages[i].name;
   }
 
-  enum class State { Pending, Running, Done };
-  std::vector<State> state(n, State::Pending);
-  std::map<pid_t, std::size_t> running;
-  std::map<std::size_t, Clock::time_point> started;
   std::size_t done = 0;
-  int forwarded = 0;
+  std::vector<bool> running(n, false);
   const auto t0 = Clock::now();
   auto lastProgress = t0;
-
   // Every stage's start and end is a line on stderr, so a chain shows progress at once.
   auto say = [&](const std::string& line) {
     if (options.progress) std::cerr << "[chain] " << line << "\n";
   };
-  auto finish = [&](std::size_t i) {
-    state[i] = State::Done;
+  auto settle = [&](std::size_t i, RunState state, const std::string& message) {
+    StageOutcome& o = out[i];
+    o.status = state;
+    o.message = message;
     ++done;
-    const StageOutcome& o = out[i];
-    if (o.status == "reused") {
+    if (state == RunState::Reused) {
       say(stages[i].name + ": reused (" + o.dir.string() +
           " holds a finished run of the same configuration)");
-    } else if (o.status == "simulated") {
+    } else if (state == RunState::Simulated) {
       say(stages[i].name + ": simulated in " + formatDuration(o.wall_s));
     } else {
-      say(stages[i].name + ": " + o.status + ": " + o.message);
+      say(stages[i].name + ": " + runStateName(state) + ": " + message);
     }
   };
-  // Starts stage i, or settles it at once (reused, failed to configure, not run).
-  auto start = [&](std::size_t i) {
+
+  pool.jobs = options.jobs;
+  pool.poll_ms = 50;
+  // Stage i's turn: run it, or settle it at once (reused, failed to configure, not run).
+  pool.launch = [&](std::size_t i) -> std::optional<ChildCommand> {
     const ChainStage& s = stages[i];
     StageOutcome& o = out[i];
     bool inputsReused = true;
     for (const auto& dep : s.after) {
       const StageOutcome& d = out[index[dep]];
-      if (d.status != "reused" && d.status != "simulated") {
-        o.status = "not_run";
-        o.message = "its input " + dep + " did not finish";
-        finish(i);
-        return;
+      if (!isWholeResult(d.status)) {
+        settle(i, RunState::NotRun, "its input " + dep + " did not finish");
+        return std::nullopt;
       }
-      inputsReused = inputsReused && d.status == "reused";
+      inputsReused = inputsReused && d.status == RunState::Reused;
     }
     std::vector<std::string> args;
     try {
       args = sceneArgs(executableDir() / s.scene, s.sets ? s.sets() : std::vector<std::string>{},
                        s.seed);
     } catch (const std::exception& e) {
-      o.status = "failed";
-      o.message = e.what();
-      finish(i);
-      return;
+      settle(i, RunState::Failed, e.what());
+      return std::nullopt;
     }
     // The resolved configuration decides whether the folder's run is this stage's run.
     std::vector<std::string> print = args;
     print.push_back("--print-config");
     std::string resolved;
     if (runCapture(print, resolved) != 0) {
-      o.status = "failed";
-      o.message = s.scene + " refused its configuration: " + resolved;
-      finish(i);
-      return;
+      settle(i, RunState::Failed, s.scene + " refused its configuration: " + resolved);
+      return std::nullopt;
     }
     CampaignRun run;
     run.out = o.dir;
     run.config_hash = textHash(resolved);
     if (!options.rerun && inputsReused) {
       const CollectedRun c = collectRun(run);
-      if (c.status == "finished") {
+      if (c.status == RunState::Finished) {
         const std::string mismatch = recordMismatch(s, o.dir, c.summary.value("run_id", ""));
         if (mismatch.empty()) {
-          o.status = "reused";
           o.exit_code = 0;
           o.summary = c.summary;
-          finish(i);
-          return;
+          settle(i, RunState::Reused, "");
+          return std::nullopt;
         }
         say(s.name + ": not reused: " + mismatch);
       }
@@ -211,89 +201,61 @@ std::vector<StageOutcome> runChainStages(const std::vector<ChainStage>& stages,
     fs::create_directories(o.dir, ec);
     fs::remove(o.dir / kChainRecord, ec);  // the record is of the run about to be replaced
     args.insert(args.end(), {"--out", o.dir.string(), "--force"});
-    const pid_t pid = spawnChild(args, (o.dir / "log.txt").string());
-    if (pid < 0) {
-      o.status = "failed";
-      o.message = "cannot start " + args[0];
-      finish(i);
+    return ChildCommand{args, o.dir / "log.txt"};
+  };
+  pool.started = [&](std::size_t i) {
+    running[i] = true;
+    say(stages[i].name + ": running " + stages[i].scene +
+        " (log: " + (out[i].dir / "log.txt").string() + ")");
+  };
+  pool.ended = [&](std::size_t i, const ChildEnd& e) {
+    running[i] = false;
+    StageOutcome& o = out[i];
+    if (!e.started) {
+      settle(i, e.state,
+             e.state == RunState::Failed
+                 ? "cannot start " + (executableDir() / stages[i].scene).string()
+                 : std::string("interrupted before it started"));
       return;
     }
-    state[i] = State::Running;
-    running[pid] = i;
-    started[i] = Clock::now();
-    say(s.name + ": running " + s.scene + " (log: " + (o.dir / "log.txt").string() + ")");
+    o.exit_code = e.exit_code;
+    o.wall_s = e.wall_s;
+    CampaignRun run;
+    run.out = o.dir;
+    const CollectedRun c = collectRun(run);
+    if (e.state != RunState::Finished || c.status != RunState::Finished) {
+      settle(i, RunState::Failed,
+             stages[i].scene + " ended with exit code " + std::to_string(o.exit_code) + " (" +
+                 runStateName(c.status) + "): " + lastLogLine(o.dir / "log.txt"));
+      return;
+    }
+    try {
+      writeStageRecord(stages[i], o.dir, c.summary.value("run_id", ""));
+    } catch (const std::exception& ex) {
+      settle(i, RunState::Failed, std::string("cannot record its outputs: ") + ex.what());
+      return;
+    }
+    o.summary = c.summary;
+    settle(i, RunState::Simulated, "");
   };
-
-  while (done < n) {
-    // Start what can start, in order; a stage whose inputs failed settles as not run.
-    for (std::size_t i = 0; i < n; ++i) {
-      if (state[i] != State::Pending) continue;
-      bool ready = true;
-      for (const auto& dep : stages[i].after) ready = ready && state[index[dep]] == State::Done;
-      if (!ready) continue;
-      if (interruptRequested()) {
-        out[i].status = "not_run";
-        out[i].message = "interrupted before it started";
-        finish(i);
-        continue;
-      }
-      if (static_cast<int>(running.size()) >= options.jobs) break;
-      start(i);
-    }
-    if (done >= n) break;
-    while (forwarded < std::min(interruptCount(), 2)) {
-      for (const auto& [pid, i] : running) kill(pid, forwarded == 0 ? SIGINT : SIGTERM);
-      ++forwarded;
-    }
-    int status = 0;
-    const pid_t pid = running.empty() ? 0 : waitpid(-1, &status, WNOHANG);
-    if (pid > 0 && running.count(pid)) {
-      const std::size_t i = running[pid];
-      running.erase(pid);
-      StageOutcome& o = out[i];
-      o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-      o.wall_s = std::chrono::duration<double>(Clock::now() - started[i]).count();
-      CampaignRun run;
-      run.out = o.dir;
-      const CollectedRun c = collectRun(run);
-      std::string recordError;
-      if (o.exit_code == 0 && c.status == "finished") {
-        try {
-          writeStageRecord(stages[i], o.dir, c.summary.value("run_id", ""));
-        } catch (const std::exception& e) {
-          recordError = e.what();
-        }
-      }
-      if (o.exit_code == 0 && c.status == "finished" && recordError.empty()) {
-        o.status = "simulated";
-        o.summary = c.summary;
-      } else if (!recordError.empty()) {
-        o.status = "failed";
-        o.message = "cannot record its outputs: " + recordError;
-      } else {
-        o.status = "failed";
-        o.message = stages[i].scene + " ended with exit code " + std::to_string(o.exit_code) +
-                    " (" + c.status + "): " + lastLogLine(o.dir / "log.txt");
-      }
-      finish(i);
-      continue;
-    }
-    if (pid < 0 && errno != EINTR) break;  // no children left (should not happen)
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  // A progress line every 10 s quoting each running stage's latest progress.
+  pool.tick = [&] {
     const auto now = Clock::now();
-    if (options.progress && !running.empty() &&
-        std::chrono::duration<double>(now - lastProgress).count() >= 10.0) {
-      lastProgress = now;
-      std::string line = "[chain] elapsed " +
-                         formatDuration(std::chrono::duration<double>(now - t0).count()) + ", " +
-                         std::to_string(done) + "/" + std::to_string(n) + " stages done";
-      for (const auto& [p, i] : running) {
-        const std::string last = lastLogLine(out[i].dir / "log.txt");
-        line += "; " + stages[i].name + ": " + (last.empty() ? "starting" : last);
-      }
-      std::cerr << line << "\n";
+    if (!options.progress || std::chrono::duration<double>(now - lastProgress).count() < 10.0) {
+      return;
     }
-  }
+    lastProgress = now;
+    std::string line = "[chain] elapsed " +
+                       formatDuration(std::chrono::duration<double>(now - t0).count()) + ", " +
+                       std::to_string(done) + "/" + std::to_string(n) + " stages done";
+    for (std::size_t i = 0; i < n; ++i) {
+      if (!running[i]) continue;
+      const std::string last = lastLogLine(out[i].dir / "log.txt");
+      line += "; " + stages[i].name + ": " + (last.empty() ? "starting" : last);
+    }
+    std::cerr << line << "\n";
+  };
+  runProcessPool(pool);
   return out;
 }
 

@@ -16,6 +16,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "run/run_state.hpp"
+
 namespace rm {
 
 struct ChainStage {
@@ -41,12 +43,14 @@ struct ChainStage {
 inline constexpr const char* kChainRecord = "chain_record.json";
 
 struct StageOutcome {
-  std::string status = "not_run";  // reused | simulated | failed | not_run (an input failed)
-  int exit_code = -1;              // the scene's (reused: 0)
-  double wall_s = 0;               // of this invocation's run (0 when reused)
-  std::string message;             // why it failed or was not run
-  std::filesystem::path dir;       // its run folder
-  nlohmann::json summary;          // its summary.json (finished runs)
+  // simulated (run now), reused, failed, or not_run (an input did not finish, or a signal
+  // came before its turn); run/run_state.hpp.
+  RunState status = RunState::NotRun;
+  int exit_code = -1;         // the scene's (reused: 0)
+  double wall_s = 0;          // of this invocation's run (0 when reused)
+  std::string message;        // why it failed or was not run
+  std::filesystem::path dir;  // its run folder
+  nlohmann::json summary;     // its summary.json (finished runs)
 };
 
 struct StageRunOptions {

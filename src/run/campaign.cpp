@@ -385,7 +385,7 @@ CollectedRun collectRun(const CampaignRun& run) {
   namespace fs = std::filesystem;
   const fs::path config = run.out / "config.yaml", summary = run.out / "summary.json";
   if (!fs::exists(config)) {
-    c.status = "missing";
+    c.status = RunState::Missing;
     return c;
   }
   // config.yaml is "# run_id: <id>\n" and then the resolved configuration.
@@ -393,31 +393,32 @@ CollectedRun collectRun(const CampaignRun& run) {
   const std::string tag = "# run_id: ";
   const auto eol = text.find('\n');
   if (text.rfind(tag, 0) != 0 || eol == std::string::npos) {
-    c.status = "stale";
+    c.status = RunState::Stale;
     return c;
   }
   const std::string runId = text.substr(tag.size(), eol - tag.size());
   if (!run.config_hash.empty() && textHash(text.substr(eol + 1)) != run.config_hash) {
-    c.status = "stale";  // a run of another configuration than the plan's
+    c.status = RunState::Stale;  // a run of another configuration than the plan's
     return c;
   }
   if (!fs::exists(summary)) {
-    c.status = "not_finished";
+    c.status = RunState::NotFinished;
     return c;
   }
   try {
     c.summary = nlohmann::json::parse(readFileText(summary));
   } catch (const std::exception&) {
-    c.status = "not_finished";
+    c.status = RunState::NotFinished;
     c.summary = nlohmann::json::object();
     return c;
   }
   if (c.summary.value("run_id", "") != runId) {
-    c.status = "stale";
+    c.status = RunState::Stale;
   } else {
-    c.status = c.summary.value("status", "not_finished");
+    // A status the table does not name is not a run of these scenes: not finished.
+    c.status = runStateFromName(c.summary.value("status", "")).value_or(RunState::NotFinished);
   }
-  if (c.status != "finished") c.summary = nlohmann::json::object();
+  if (c.status != RunState::Finished) c.summary = nlohmann::json::object();
   return c;
 }
 
@@ -443,7 +444,7 @@ std::string campaignRunsCsv(const std::vector<CampaignRun>& runs,
   out << "\n";
   for (std::size_t i = 0; i < runs.size(); ++i) {
     out << runs[i].name << "," << runs[i].case_name << ",\"" << runs[i].variant << "\","
-        << runs[i].seed << "," << collected[i].status << ","
+        << runs[i].seed << "," << runStateName(collected[i].status) << ","
         << (runs[i].same_as >= 0 ? runs[runs[i].same_as].name : "");
     for (const auto& k : keys) {
       out << ",";
@@ -476,7 +477,7 @@ ClumpedCampaignTable clumpedMillCampaignTable(const std::vector<CampaignRun>& ru
     Pool& p = pools[key];
     ++p.planned;
     const auto& s = collected[i].summary;
-    if (collected[i].status != "finished" || !s.contains("n_hit")) continue;
+    if (collected[i].status != RunState::Finished || !s.contains("n_hit")) continue;
     const int rep = runs[i].same_as >= 0 ? runs[i].same_as : static_cast<int>(i);
     if (!p.independent.insert(rep).second) continue;  // the same run already pooled
     const int nTop = s["n_top"].get<int>(), nBottom = s["n_bottom"].get<int>();
@@ -605,7 +606,7 @@ CampaignTable campaignSummaryTable(const std::vector<CampaignRun>& runs,
     if (!pools.count(key)) order.push_back(key);
     Pool& p = pools[key];
     ++p.planned;
-    if (collected[i].status != "finished") continue;
+    if (collected[i].status != RunState::Finished) continue;
     const int rep = runs[i].same_as >= 0 ? runs[i].same_as : static_cast<int>(i);
     if (!p.independent.insert(rep).second) continue;  // the same run already pooled
     std::map<std::string, double> row;

@@ -11,6 +11,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "run/run_state.hpp"
+
 namespace rm {
 
 // The key every scene's --seed sets; a campaign gives it by --seeds only.
@@ -79,12 +81,12 @@ std::string shellWord(const std::string& s);
 // The scene's arguments for one run (without the executable).
 std::vector<std::string> sceneArguments(const CampaignRun& r);
 
-// The state of one run's folder: "finished" (with its summary), or "missing" (never
-// started), "not_finished" (started: running, killed or crashed), "stale" (its summary or
-// config is from another run or another plan), or the summary's own status (interrupted,
-// unstable, finished_with_misses).
+// The state of one run's folder (run/run_state.hpp): finished (with its summary), or missing
+// (never started), not_finished (started: running, killed or crashed), stale (its summary or
+// config is from another run or another plan), or the state its summary's status names
+// (interrupted, unstable, finished_with_misses, ...).
 struct CollectedRun {
-  std::string status;
+  RunState status = RunState::Missing;
   nlohmann::json summary = nlohmann::json::object();
 };
 CollectedRun collectRun(const CampaignRun& run);
