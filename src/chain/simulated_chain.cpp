@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "chain/stage_contract.hpp"
 #include "core/csv_table.hpp"
 #include "core/random.hpp"
 #include "pipeline/fines_model.hpp"
@@ -30,12 +31,23 @@ std::string fmt(double v) {
   return buf;
 }
 
+namespace cc = chain_contract;
+namespace clumpedKeys = chain_contract::clumped_mill;
+namespace millKeys = chain_contract::bonded_mill;
+namespace dropKeys = chain_contract::drop_test;
+namespace cellKeys = chain_contract::shear_cell;
+
 // The shear cell's annulus is 20 mm wide: longer impact fragments are set aside (paper 3.5).
-constexpr double kCellAnnulus = 0.02;  // m
+constexpr double kCellAnnulus = cellKeys::kAnnulusWidth;  // m
 // The Ajax cell's median radius (60 and 80 mm radii) and the base speed the chain turns it
 // at: the shear cell scene's default, slow enough to stay quasi-static (its README section).
-constexpr double kCellMedianRadius = 0.07;  // m
-constexpr double kCellBaseSpeed = 0.05;     // m/s at the median radius
+constexpr double kCellMedianRadius = cellKeys::kMedianRadius;  // m
+constexpr double kCellBaseSpeed = cellKeys::kBaseSpeed;        // m/s at the median radius
+
+// "key=value" for --set.
+std::string assign(const char* key, const std::string& value) {
+  return std::string(key) + "=" + value;
+}
 
 // Mean impact speed of a zone from the clumped mill's summary, or the paper's drop speed when
 // no ribbon hit there (the zone then has no weight in the split).
@@ -52,7 +64,7 @@ struct FeedRow {
 // The rows of a drop test's fragments.csv (ribbon,fragment,spheres,mass_kg,...), by line.
 std::vector<FeedRow> dropFragments(const fs::path& csv, std::string* header) {
   const CsvTable t = CsvTable::read(csv.string());
-  const std::size_t cL = t.column("longest_m");
+  const std::size_t cL = t.column(dropKeys::kLongestColumn);
   std::istringstream in(readFileText(csv));
   std::vector<std::string> lines;
   for (std::string l; std::getline(in, l);) {
@@ -114,7 +126,7 @@ std::string joinImpactFragments(const fs::path& top, const fs::path& bottom) {
 }
 
 nlohmann::json readSummary(const fs::path& dir) {
-  return nlohmann::json::parse(readFileText(dir / "summary.json"));
+  return nlohmann::json::parse(readFileText(dir / cc::kSummaryFile));
 }
 
 // A summary's number, or `otherwise` when the key is missing or not a number (null).
@@ -128,33 +140,32 @@ double numberOr(const nlohmann::json& j, const char* key, double otherwise) {
 // (its condition name and stage table) or what it read from an earlier stage. "" when the
 // key is the user's to set.
 std::string chainOwner(const std::string& stage, const std::string& key) {
-  if (key == "run.seed") return "use --seed (every stage's seed)";
-  if (key == "ribbon.formula") return "use --formula";
+  if (key == cc::all::kSeed) return "use --seed (every stage's seed)";
+  if (key == cc::all::kFormula) return "use --formula";
   if (stage == "shear_cell") {
-    if (key == "load.condition") {
+    if (key == cellKeys::kCondition) {
       return "it is the chain's condition, named from --formula, --speed-rpm and "
              "--ribbon-length";
     }
-    if (key == "load.normal_stress" || key == "load.strain") {
-      return "the chain takes it from the bonded mill's mill_conditions.csv";
+    if (key == cellKeys::kNormalStress || key == cellKeys::kStrain) {
+      return std::string("the chain takes it from the bonded mill's ") + millKeys::kConditionsFile;
     }
-    if (key == "feed.fragments_csv") {
+    if (key == cellKeys::kFeedCsv) {
       return "the chain draws the feed from the drop tests (use --cell-pieces)";
     }
-    if (key == "run.max_events") return "use --cell-max-events";
+    if (key == cellKeys::kMaxEvents) return "use --cell-max-events";
     return "";
   }
-  if (key == "ribbon.length") return "use --ribbon-length";
-  if (stage == "clumped_mill" || stage == "bonded_mill") {
-    if (key == "mill.speed_rpm") return "use --speed-rpm";
-  }
-  if (stage == "clumped_mill" && key == "feeder.ribbon_count") return "use --clumped-ribbons";
-  if (stage == "bonded_mill" && key == "release.ribbon_count") return "use --mill-ribbons";
-  if (stage == "bonded_mill" && key == "run.duration") return "use --mill-duration";
+  if (key == cc::all::kRibbonLength) return "use --ribbon-length";
+  if (stage == "clumped_mill" && key == clumpedKeys::kSpeed) return "use --speed-rpm";
+  if (stage == "bonded_mill" && key == millKeys::kSpeed) return "use --speed-rpm";
+  if (stage == "clumped_mill" && key == clumpedKeys::kRibbonCount) return "use --clumped-ribbons";
+  if (stage == "bonded_mill" && key == millKeys::kRibbonCount) return "use --mill-ribbons";
+  if (stage == "bonded_mill" && key == millKeys::kDuration) return "use --mill-duration";
   if (stage == "drop_top" || stage == "drop_bottom") {
-    if (key == "impact.ribbons") return "use --drop-ribbons";
-    if (key == "impact.speed") return "the chain takes it from the clumped mill's mean speed";
-    if (key == "impact.zone") return "it is the stage's zone (" + stage.substr(5) + ")";
+    if (key == dropKeys::kRibbons) return "use --drop-ribbons";
+    if (key == dropKeys::kSpeed) return "the chain takes it from the clumped mill's mean speed";
+    if (key == dropKeys::kZone) return "it is the stage's zone (" + stage.substr(5) + ")";
   }
   return "";
 }
@@ -225,8 +236,9 @@ std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) 
   clumped.outputs = {};  // its summary.json: the split and mean speeds
   clumped.sets = [=] {
     return extra("clumped_mill",
-                 {"ribbon.formula=" + F, "ribbon.length=" + L, "mill.speed_rpm=" + rpm,
-                  "feeder.ribbon_count=" + std::to_string(spec.clumped_ribbons)});
+                 {assign(cc::all::kFormula, F), assign(cc::all::kRibbonLength, L),
+                  assign(clumpedKeys::kSpeed, rpm),
+                  assign(clumpedKeys::kRibbonCount, std::to_string(spec.clumped_ribbons))});
   };
   out.push_back(clumped);
 
@@ -238,12 +250,13 @@ std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) 
   mill.what = std::to_string(spec.mill_ribbons) + " bonded ribbons in the mill for " +
               fmt(spec.mill_duration) + " s after the last release: stress, strain, t_shear";
   mill.seed = spec.seed;
-  mill.outputs = {"mill_conditions.csv"};
+  mill.outputs = {millKeys::kConditionsFile};
   mill.sets = [=] {
-    return extra("bonded_mill",
-                 {"ribbon.formula=" + F, "ribbon.length=" + L, "mill.speed_rpm=" + rpm,
-                  "release.ribbon_count=" + std::to_string(spec.mill_ribbons),
-                  "run.duration=" + fmt(spec.mill_duration), "render.enabled=false"});
+    return extra("bonded_mill", {assign(cc::all::kFormula, F), assign(cc::all::kRibbonLength, L),
+                                 assign(millKeys::kSpeed, rpm),
+                                 assign(millKeys::kRibbonCount, std::to_string(spec.mill_ribbons)),
+                                 assign(millKeys::kDuration, fmt(spec.mill_duration)),
+                                 assign(cc::all::kRenderEnabled, "false")});
   };
   out.push_back(mill);
 
@@ -256,17 +269,18 @@ std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) 
                 zone + " impact speed";
     drop.after = {"clumped_mill"};
     drop.seed = spec.seed;
-    drop.outputs = {"fragments.csv", "impact_fragments.csv"};
+    drop.outputs = {dropKeys::kFragmentsFile, dropKeys::kImpactFragmentsFile};
     auto dropSets = [=](double v) {
       return extra(std::string("drop_") + zone,
-                   {"ribbon.formula=" + F, "ribbon.length=" + L, "impact.speed=" + fmt(v),
-                    std::string("impact.zone=") + zone,
-                    "impact.ribbons=" + std::to_string(spec.drop_ribbons), "render.enabled=false"});
+                   {assign(cc::all::kFormula, F), assign(cc::all::kRibbonLength, L),
+                    assign(dropKeys::kSpeed, fmt(v)), assign(dropKeys::kZone, zone),
+                    assign(dropKeys::kRibbons, std::to_string(spec.drop_ribbons)),
+                    assign(cc::all::kRenderEnabled, "false")});
     };
     drop.sets = [=] {
       const auto s = readSummary(stages / "clumped_mill");
-      return dropSets(top ? zoneSpeed(s, "mean_top_speed_m_s", 2.75)
-                          : zoneSpeed(s, "mean_bottom_speed_m_s", 4.0));
+      return dropSets(top ? zoneSpeed(s, clumpedKeys::kMeanTopSpeed, 2.75)
+                          : zoneSpeed(s, clumpedKeys::kMeanBottomSpeed, 4.0));
     };
     // Before the clumped mill has run: the paper's drop speeds stand in for its mean speeds.
     drop.preview = [=] { return dropSets(top ? 2.75 : 4.0); };
@@ -281,36 +295,40 @@ std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) 
               "3.35 mm between events";
   cell.after = {"clumped_mill", "bonded_mill", "drop_top", "drop_bottom"};
   cell.seed = spec.seed;
-  cell.outputs = {"shear_events.csv"};
+  cell.outputs = {cellKeys::kShearEventsFile};
   auto cellSets = [=](const std::string& condition, double stress, double strain,
                       const std::string& feedFile, double ramp) {
-    std::vector<std::string> sets = {"ribbon.formula=" + F, "load.condition=" + condition,
-                                     "load.normal_stress=" + fmt(stress),
-                                     "load.strain=" + fmt(strain)};
-    if (!feedFile.empty()) sets.push_back("feed.fragments_csv=" + feedFile);
-    sets.insert(sets.end(), {"run.max_events=" + std::to_string(spec.cell_max_events),
-                             "load.speed=" + fmt(kCellBaseSpeed), "load.ramp_time=" + fmt(ramp),
-                             "render.enabled=false"});
+    std::vector<std::string> sets = {
+        assign(cc::all::kFormula, F), assign(cellKeys::kCondition, condition),
+        assign(cellKeys::kNormalStress, fmt(stress)), assign(cellKeys::kStrain, fmt(strain))};
+    if (!feedFile.empty()) sets.push_back(assign(cellKeys::kFeedCsv, feedFile));
+    sets.insert(sets.end(),
+                {assign(cellKeys::kMaxEvents, std::to_string(spec.cell_max_events)),
+                 assign(cellKeys::kSpeed, fmt(kCellBaseSpeed)),
+                 assign(cellKeys::kRampTime, fmt(ramp)), assign(cc::all::kRenderEnabled, "false")});
     return extra("shear_cell", sets);
   };
   // Before the other stages have run: Table 8's A_50rpm_50mm stress and strain stand in for
   // the bonded mill's, the cell's own default pieces for the drawn feed.
-  cell.preview = [=] { return cellSets(spec.conditionName(), 26800, 168, "", 0.02); };
+  cell.preview = [=] {
+    return cellSets(spec.conditionName(), 26800, 168, "", cellKeys::kDefaultRampTime);
+  };
   cell.sets = [=] {
     const auto millSummary = readSummary(stages / "bonded_mill");
-    if (numberOr(millSummary, "events", 0) < 1) {
+    if (numberOr(millSummary, millKeys::kEvents, 0) < 1) {
       throw std::runtime_error(
           "the bonded mill recorded no shearing event, so there is no stress or strain to "
           "shear at; give it more time (--mill-duration) or more ribbons (--mill-ribbons)");
     }
     const auto conditions =
-        readConditionsCsv((stages / "bonded_mill" / "mill_conditions.csv").string());
+        readConditionsCsv((stages / "bonded_mill" / millKeys::kConditionsFile).string());
     const MillCondition& c = conditions.at(0);
-    const double topFraction = numberOr(readSummary(stages / "clumped_mill"), "top_fraction", 0.0);
+    const double topFraction =
+        numberOr(readSummary(stages / "clumped_mill"), clumpedKeys::kTopFraction, 0.0);
     int drawn = 0;
-    const std::string feed = drawCellFeed(stages / "drop_top" / "fragments.csv",
-                                          stages / "drop_bottom" / "fragments.csv", topFraction,
-                                          spec.cell_pieces, spec.seed, &drawn);
+    const std::string feed = drawCellFeed(stages / "drop_top" / dropKeys::kFragmentsFile,
+                                          stages / "drop_bottom" / dropKeys::kFragmentsFile,
+                                          topFraction, spec.cell_pieces, spec.seed, &drawn);
     if (drawn == 0) {
       throw std::runtime_error("no impact fragment fits the shear cell's 20 mm annulus");
     }
@@ -318,9 +336,9 @@ std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) 
     // cell allows only up to the time the rotation takes at full speed. A short simulated
     // event (a bar's impact rather than a sweep) can turn the base through a fraction of a
     // degree, so the ramps shrink to half that time: same rotation, same strain.
-    const double theta = numberOr(millSummary, "theta_deg", 0.0) * std::numbers::pi / 180;
+    const double theta = numberOr(millSummary, millKeys::kThetaDeg, 0.0) * std::numbers::pi / 180;
     const double turnTime = theta * kCellMedianRadius / kCellBaseSpeed;
-    const double ramp = std::min(0.02, 0.5 * turnTime);
+    const double ramp = std::min(cellKeys::kDefaultRampTime, 0.5 * turnTime);
     // The feed's content is in its file name, so a different draw (another --cell-pieces,
     // other drop tests) is another configuration of the cell, never a reused one.
     const std::string feedName = "shear_cell_feed_" + textHash(feed).substr(0, 12) + ".csv";
@@ -377,13 +395,13 @@ ChainResult runSimulatedChain(const ChainSpec& spec, const fs::path& dir,
   if (r.complete) {
     const fs::path s = o.stagesDir;
     writeFileAtomic(s / "impact_fragments.csv",
-                    joinImpactFragments(s / "drop_top" / "impact_fragments.csv",
-                                        s / "drop_bottom" / "impact_fragments.csv"));
+                    joinImpactFragments(s / "drop_top" / dropKeys::kImpactFragmentsFile,
+                                        s / "drop_bottom" / dropKeys::kImpactFragmentsFile));
     PredictInputs& in = r.inputs;
-    in.impact_summary = (s / "clumped_mill" / "summary.json").string();
+    in.impact_summary = (s / "clumped_mill" / cc::kSummaryFile).string();
     in.impact_fragments = (s / "impact_fragments.csv").string();
-    in.conditions = (s / "bonded_mill" / "mill_conditions.csv").string();
-    in.shear_events = (s / "shear_cell" / "shear_events.csv").string();
+    in.conditions = (s / "bonded_mill" / millKeys::kConditionsFile).string();
+    in.shear_events = (s / "shear_cell" / cellKeys::kShearEventsFile).string();
     in.fines_model = spec.fines_model;
     r.prediction = predict(in);
     writePrediction(r.prediction, dir);
