@@ -29,8 +29,10 @@ set_source_files_properties(core/paper_reference.cpp PROPERTIES
 add_library(ribbonmill_run STATIC
   run/campaign.cpp
   run/child_process.cpp
+  run/process_pool.cpp
   run/run_io.cpp
   run/run_record.cpp
+  run/run_state.cpp
   run/scene_cli.cpp
 )
 target_link_libraries(ribbonmill_run PUBLIC ribbonmill_core PRIVATE yaml-cpp CLI11::CLI11)

@@ -113,3 +113,5 @@ set_tests_properties(layers PROPERTIES LABELS unit TIMEOUT 60)
 # A loose sphere in the bar-floor nip: gripped and pressed through the gap, or pushed ahead, as
 # the roll crusher's gripping condition tan(alpha/2) < mu says.
 ribbonmill_test(test_nip_grip validation test_nip_grip.cpp)
+# The one scheduler of child processes (campaign, chain) and the one status vocabulary.
+ribbonmill_test(test_process_pool unit test_process_pool.cpp)
