@@ -56,6 +56,7 @@ add_library(ribbonmill_engine STATIC
   engine/prescribed_motion.cpp
   engine/ribbon.cpp
   engine/soft_contacts.cpp
+  engine/spring_mount.cpp
   engine/sphere_integrator.cpp
   engine/trough_shape.cpp
   engine/world_health.cpp

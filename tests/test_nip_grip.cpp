@@ -1,4 +1,5 @@
-// A loose sphere in the nip between a bar and the floor under it: is it drawn in and pressed
+// A loose sphere in the nip between a bar and the floor under it (and the spring mount that
+// lets the floor give, engine/spring_mount.hpp): is it drawn in and pressed
 // through the gap, or pushed ahead? The mill's 1 mm bar-trough gap meets single spheres chipped
 // off the ribbons; which of the two happens sets the force such a sphere puts on a bar.
 //
@@ -37,6 +38,7 @@
 #include "engine/materials.hpp"
 #include "engine/physics_world.hpp"
 #include "engine/soft_contacts.hpp"
+#include "engine/spring_mount.hpp"
 
 namespace rm {
 namespace {
@@ -71,16 +73,36 @@ double squeezeForce(double eStar) {
   return kBar * std::pow(dBar, 1.5);
 }
 
+// N, the same with the floor on a spring of stiffness k (N/m): the two overlaps and the
+// floor's give share the interference, d_bar(N) + d_floor(N) + N / k = 2 r - g (bisection).
+double squeezeForce(double eStar, double k) {
+  const double rBar = 1.0 / (1.0 / kR + 1.0 / kBarRadius), rFloor = kR;
+  const double kBar = 4.0 / 3.0 * eStar * std::sqrt(rBar);
+  const double kFloor = 4.0 / 3.0 * eStar * std::sqrt(rFloor);
+  auto interference = [&](double n) {
+    return std::pow(n / kBar, 2.0 / 3.0) + std::pow(n / kFloor, 2.0 / 3.0) + n / k;
+  };
+  double lo = 0, hi = squeezeForce(eStar);
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (interference(mid) < 2 * kR - kGap ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 struct Nip {
   double peak_force = 0;  // N, largest normal force of the bar on the sphere
   double end_x = 0;       // m, the sphere's x minus the bar axis's x at the end
+  double floor_give = 0;  // m, the spring-mounted floor's largest displacement (down)
   bool finite = true;
 };
 
 // The bar passes the sphere; `friction` is the ribbon-steel sliding friction (floor and bar).
 // contact.model hertz: the floor is the Hertz world's, the bar the mill's soft capsule law (as
 // in the bonded mill); rigid: both are Bullet's rigid contacts (the bar a kinematic capsule).
-Nip pass(ContactModel model, double friction, double dt = 3.46e-6) {
+// floorStiffness > 0: the floor is a 2 g body on a spring of that stiffness (N/m), critically
+// damped, along z (engine/spring_mount.hpp): a surface that gives, as the mill's mesh does.
+Nip pass(ContactModel model, double friction, double dt = 3.46e-6, double floorStiffness = 0) {
   InteractionSpec table;  // Table 3, with the friction under test
   table.pair(Material::Ribbon, Material::Steel).sliding_friction = friction;
   SolverSpec solver;
@@ -95,8 +117,19 @@ Nip pass(ContactModel model, double friction, double dt = 3.46e-6) {
   BodyInfo steel;
   steel.material = Material::Steel;
   steel.interactions = &table;
-  world.addStatic(world.boxShape(Vector3d(0.08, 0.03, 0.005), 1e-4), placed(Vector3d(0, 0, -0.005)),
-                  steel);
+  std::unique_ptr<SpringMount> mount;
+  if (floorStiffness > 0) {
+    // 2 g: light enough that its period on the spring (2 pi sqrt(m / k), 2 ms at 2e4 N/m) is a
+    // fifth of the squeeze's ~10 ms, so the squeeze stays quasi-static.
+    const double floorMass = 2e-3;
+    btRigidBody* floor =
+        world.addDynamic(world.boxShape(Vector3d(0.08, 0.03, 0.005), 1e-4), floorMass,
+                         Vector3d::Constant(1e-6), placed(Vector3d(0, 0, -0.005)), steel);
+    mount = std::make_unique<SpringMount>(world, floor, SpringMountSpec{2, floorStiffness, 1.0});
+  } else {
+    world.addStatic(world.boxShape(Vector3d(0.08, 0.03, 0.005), 1e-4),
+                    placed(Vector3d(0, 0, -0.005)), steel);
+  }
   const double m = kRho * 4.0 / 3.0 * kPi * kR * kR * kR;
   btRigidBody* sphere =
       world.addDynamic(world.sphereShape(kR), m, Vector3d::Constant(0.4 * m * kR * kR),
@@ -147,6 +180,7 @@ Nip pass(ContactModel model, double friction, double dt = 3.46e-6) {
     }
     // The bar's normal force on the sphere, as the soft capsule law reports it.
     if (soft) nip.peak_force = std::max(nip.peak_force, soft->readings()[0].normal_force);
+    if (mount) nip.floor_give = std::max(nip.floor_give, -mount->displacement());
   }
   nip.end_x = bodyState(sphere).pose.translation().x() - barX(world.time());
   return nip;
@@ -191,6 +225,26 @@ TEST(NipGrip, HertzPushesAheadBelowTheGrippingFriction) {
   EXPECT_LT(nip.peak_force, 0.1 * squeeze);
 }
 
+// A floor that gives (on a spring, as the mill's mesh is pushed away by its load): the gripped
+// sphere is still drawn through, but the force is now shared with the spring's give, and for a
+// soft mount it is about k (2 r - g). The closed form is quasi-static: at the narrowest point
+// the floor is at its lowest (the damper's force is zero there) and the 2 g floor's inertia is
+// 1e-4 of the spring's force at the squeeze's pace, so 10 % again.
+TEST(NipGrip, AFloorThatGivesSetsTheSqueezeForce) {
+  const double eStar = ribbonSteel().e_star;
+  for (const double k : {2e4, 2e5}) {  // N/m
+    const double expected = squeezeForce(eStar, k);
+    const Nip nip = pass(ContactModel::Hertz, 0.5, 3.46e-6, k);
+    std::printf(
+        "Hertz, mu 0.5, floor on %.0e N/m: peak bar force %.1f N (closed form %.1f N; "
+        "rigid floor %.1f N), floor gave %.3f mm, sphere ends %.2f mm from the bar\n",
+        k, nip.peak_force, expected, squeezeForce(eStar), 1e3 * nip.floor_give, 1e3 * nip.end_x);
+    ASSERT_TRUE(nip.finite);
+    EXPECT_LT(nip.end_x, 0.0) << "k " << k << ": the sphere was pushed ahead, not drawn in";
+    EXPECT_NEAR(nip.peak_force, expected, 0.10 * expected) << "k " << k;
+  }
+}
+
 // Rigid contacts (Bullet's solver, the bar a kinematic capsule): the gripping condition is the
 // same statics, so at Table 3's friction the sphere should be drawn in too. Bullet's solver
 // instead pushes it ahead of the bar (measured: 4.1 mm ahead after 40 mm of travel): the
@@ -202,6 +256,43 @@ TEST(NipGrip, RigidPushesAheadWhatTheStaticsGrip) {
   ASSERT_TRUE(nip.finite);
   EXPECT_GT(nip.end_x, 0.0) << "Bullet's rigid contacts now grip the sphere: update the comment, "
                                "notes/bar-sweeps.md and this test";
+}
+
+// The mount itself: a free 2 g body on 2e4 N/m, undamped, released 0.1 mm from rest, is back
+// after one period 2 pi sqrt(m / k) to symplectic Euler's phase error, (w dt)^2 / 24 of a cycle
+// (4e-7 at 1,000 steps per period), and its spring energy is the release's; bad mounts are
+// refused.
+TEST(SpringMount, OscillatesAtItsPeriodAndRefusesBadInput) {
+  const double m = 2e-3, k = 2e4, u0 = 1e-4;
+  const double period = 2 * kPi * std::sqrt(m / k);
+  SolverSpec solver;
+  solver.contact_model = ContactModel::Hertz;
+  solver.time_step = period / 1000;
+  solver.threads = 1;
+  InteractionSpec table;
+  PhysicsWorld world(table, solver, btVector3(0, 0, -9.81));
+  BodyInfo steel;
+  steel.material = Material::Steel;
+  btRigidBody* body = world.addDynamic(world.sphereShape(1e-3), m, Vector3d::Constant(1e-9),
+                                       placed(Vector3d(0, 0, 0)), steel);
+  SpringMount mount(world, body, SpringMountSpec{2, k, 0.0});
+  EXPECT_NEAR(mount.period(), period, 1e-12);
+  // Displaced by u0 in one step (the spring is relaxed during it), then released at rest.
+  setBodyVelocity(body, Vector3d(0, 0, u0 / solver.time_step));
+  world.step();
+  setBodyVelocity(body, Vector3d::Zero());
+  const double start = mount.displacement();
+  const double energy = mount.storedEnergy();
+  ASSERT_GT(start, 0.9 * u0);
+  for (int i = 0; i < 1000; ++i) world.step();
+  EXPECT_NEAR(mount.displacement(), start, 1e-3 * start);
+  EXPECT_NEAR(mount.storedEnergy(), energy, 1e-2 * energy);  // at the same phase: the same
+
+  btRigidBody* fixed = world.addStatic(world.sphereShape(1e-3), placed(Vector3d(1, 0, 0)), steel);
+  EXPECT_THROW(SpringMount(world, fixed, SpringMountSpec{2, k, 0}), std::invalid_argument);
+  EXPECT_THROW(SpringMount(world, body, SpringMountSpec{3, k, 0}), std::invalid_argument);
+  EXPECT_THROW(SpringMount(world, body, SpringMountSpec{2, 0, 0}), std::invalid_argument);
+  EXPECT_THROW(SpringMount(world, body, SpringMountSpec{2, k, 2.5}), std::invalid_argument);
 }
 
 }  // namespace
