@@ -63,9 +63,10 @@ add_test(NAME runs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_runs.sh
   $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
 set_tests_properties(runs PROPERTIES LABELS unit TIMEOUT 120)
 # predict --simulate: the chain of scenes on a tiny case; reuse, determinism, failures, Ctrl-C.
+# About 3 minutes alone; the timeout is a guard against a hang, with room for a loaded machine.
 add_test(NAME chain COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_chain.sh
   $<TARGET_FILE_DIR:predict> ${CMAKE_SOURCE_DIR})
-set_tests_properties(chain PROPERTIES LABELS unit TIMEOUT 300)
+set_tests_properties(chain PROPERTIES LABELS unit TIMEOUT 900)
 # campaign: unique runs, --out errors, signals and reaping, plan -> GNU parallel -> collect.
 add_test(NAME campaign COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_campaign.sh
   $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
