@@ -22,15 +22,31 @@ if(RIBBONMILL_BENCHMARKS)
   find_package(benchmark REQUIRED)
 endif()
 
-# What the bonded scenes share: the contact and solver keys, the formula's calibrated bond, and
-# a broken ribbon's fragments.
-add_library(scene_common STATIC
+# ribbonmill_spec_library(<name> <sources>...): a scene's definition (its <scene>_spec.*), which
+# the chain will build in code. It is compiled without Bullet's include path, so a spec that
+# includes Bullet, or an engine header that does (physics_world.hpp), does not build: its
+# headers are plain data. Its code calls the data-only engine functions (ribbon.cpp,
+# formula.cpp, materials.cpp, contact_law.cpp and bond.cpp's step limits), which live in the
+# one library with the rest of the engine, so it links that library for its symbols only.
+function(ribbonmill_spec_library name)
+  add_library(${name} STATIC ${ARGN})
+  target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/src ${PROJECT_SOURCE_DIR}/scenes)
+  target_link_libraries(${name} PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+    $<LINK_ONLY:ribbonmill>)
+  ribbonmill_warnings(${name})
+endfunction()
+
+# What the bonded scenes' specs share: the contact and solver keys and the formula's calibrated
+# bond.
+ribbonmill_spec_library(scene_common_spec
   common/contact_solver.cpp
   common/formula_bond.cpp
-  common/ribbon_fragments.cpp
 )
+
+# What the bonded scenes share beyond their specs: a broken ribbon's fragments.
+add_library(scene_common STATIC common/ribbon_fragments.cpp)
 target_include_directories(scene_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(scene_common PUBLIC ribbonmill)
+target_link_libraries(scene_common PUBLIC scene_common_spec ribbonmill)
 ribbonmill_warnings(scene_common)
 
 add_subdirectory(clumped_mill)

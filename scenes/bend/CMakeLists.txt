@@ -1,10 +1,13 @@
 # Scene 2: the three-point bend test of one bonded ribbon, and the calibration of the bond
 # against the paper's peak forces (calibrate).
+ribbonmill_spec_library(scene_bend_spec bend_spec.cpp)
+target_link_libraries(scene_bend_spec PUBLIC scene_common_spec)
+
 add_library(scene_bend STATIC
   bend.cpp
   calibration.cpp
 )
-target_link_libraries(scene_bend PUBLIC scene_common)
+target_link_libraries(scene_bend PUBLIC scene_bend_spec scene_common)
 ribbonmill_warnings(scene_bend)
 
 add_library(scene_bend_snapshot STATIC bend_snapshot.cpp)

@@ -1,9 +1,14 @@
 # Scene 5: bonded ribbons in the mill; the bars' shearing events (Table 8) and the fragments.
+# The spec includes shear_events.hpp for the event rules it derives (plain data); the events'
+# code (shear_events.cpp) is the scene's.
+ribbonmill_spec_library(scene_bonded_mill_spec bonded_mill_spec.cpp)
+target_link_libraries(scene_bonded_mill_spec PUBLIC scene_common_spec)
+
 add_library(scene_bonded_mill STATIC
   bonded_mill.cpp
   shear_events.cpp
 )
-target_link_libraries(scene_bonded_mill PUBLIC scene_common)
+target_link_libraries(scene_bonded_mill PUBLIC scene_bonded_mill_spec scene_common)
 ribbonmill_warnings(scene_bonded_mill)
 
 # The bonded mill is drawn with the clumped mill's drawing of the mill.

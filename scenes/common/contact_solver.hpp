@@ -23,8 +23,8 @@
 
 #include "engine/bond.hpp"
 #include "engine/contact_law.hpp"
-#include "engine/physics_world.hpp"
 #include "engine/ribbon.hpp"
+#include "engine/solver_spec.hpp"
 
 namespace rm {
 

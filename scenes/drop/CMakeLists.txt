@@ -1,6 +1,9 @@
 # Scene 3: the drop test, bonded ribbons dropped onto a steel plate; their fragments.
+ribbonmill_spec_library(scene_drop_spec drop_spec.cpp)
+target_link_libraries(scene_drop_spec PUBLIC scene_common_spec)
+
 add_library(scene_drop STATIC drop.cpp)
-target_link_libraries(scene_drop PUBLIC scene_common)
+target_link_libraries(scene_drop PUBLIC scene_drop_spec scene_common)
 ribbonmill_warnings(scene_drop)
 
 add_library(scene_drop_snapshot STATIC drop_snapshot.cpp)

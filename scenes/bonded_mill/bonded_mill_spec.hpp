@@ -1,0 +1,136 @@
+// The bonded mill's definition (Scene 3, bonded_mill.hpp): the ribbons, their bond, the mill
+// with its casing and trough sieve, the releases and the run's length; its keys, its checks, the
+// values derived from it (the step limits with the bar-trough pinch, the shearing-event rules,
+// the release heights, the condition's name), and the names of the files a run writes. Plain
+// data: no Bullet and no world (the chain builds these specs in code).
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Geometry>
+
+#include "bonded_mill/shear_events.hpp"
+#include "common/contact_solver.hpp"
+#include "common/formula_bond.hpp"
+#include "engine/bond.hpp"
+#include "engine/formula.hpp"
+#include "engine/materials.hpp"
+#include "engine/mill.hpp"
+#include "engine/ribbon.hpp"
+#include "engine/solver_spec.hpp"
+
+namespace rm {
+
+class ParamSet;
+
+// The bonded mill's output files and folders, in the run's folder.
+inline constexpr const char* kMillBarSeriesFile = "bar_series.csv";      // per bar and interval
+inline constexpr const char* kMillEventsFile = "events.csv";             // every shearing event
+inline constexpr const char* kMillFragmentsFile = "fragments.csv";       // at the end
+inline constexpr const char* kMillTroughExitsFile = "trough_exits.csv";  // mill.trough_sieve only
+inline constexpr const char* kMillConditionsFile =
+    "mill_conditions.csv";                             // what predict --conditions reads
+inline constexpr const char* kMillPlotsDir = "plots";  // plot_bonded_mill.py's
+
+struct BondedReleaseSpec {
+  int ribbon_count = 8;        // - (paper 2.4: eight per simulation)
+  double tilt_deg = 30.0;      // deg, ribbon length from the vertical (paper 2.4: 30)
+  double clearance = 2e-3;     // m, a new ribbon's lowest point above the top of the mill
+  double initial_speed = 0.0;  // m/s, downward; 0: at rest, as when the paper's box is removed
+  double spacing = 2e-3;       // m: the next ribbon is let go once every sphere of the one
+                               // before is this far below the new ribbon's lowest point
+};
+
+// The trough as a sieve (beyond the paper, whose trough is solid).
+struct TroughSieveSpec {
+  bool enabled = false;    // true: fragments below the aperture leave through the trough
+  double aperture = 3e-3;  // m, square hole side of the trough mesh
+  double touch = 0.05;     // -, a sphere within this fraction of its radius of the trough
+                           // surface is touching it
+};
+
+// The mill's casing (beyond the paper, whose model mill is open above its side walls; the real
+// mill is closed). Static steel boxes, met by ribbon spheres through Bullet's contacts with
+// Table 3's ribbon-steel pair, as the trough and the mill's walls are: the mill's end walls
+// carried up from their top (2 R + thickness) and its side walls from theirs (2 R) to the
+// roof, and a roof over the whole mill. The mill's own bodies (engine/mill.hpp) are unchanged.
+struct CasingSpec {
+  bool enabled = true;        // false: the mill is open above its walls (the earlier model)
+  double roof_height = 0.45;  // m, underside of the roof above the mill axis; must clear the
+                              // mill's end walls (2 R + 20 mm, 0.392 m) and the top of a
+                              // ribbon at its release (A: 0.232 m for 50 mm, 0.276 m for 100 mm)
+  double thickness = 0.02;    // m, of each casing wall and the roof (the mill's walls': 20 mm)
+};
+
+struct BondedMillSpec {
+  Formula formula = Formula::A;  // the ribbon and bond the fields below leave unset
+                                 // (A: r 0.9 mm, 50 x 20 mm, 4000 kg/m^3, E 60 MPa, 2.9 MPa;
+                                 //  B: r 0.45 mm, 50 x 26 mm, 7000 kg/m^3, E 300 MPa, 4.5 MPa)
+  RibbonOverrides ribbon;        // each unset field: the formula's (formulaRibbon)
+  BondSpec bond;                 // its modulus and strengths are not read: bond_overrides
+  BondOverrides bond_overrides;  // unset: the formula's calibrated bond
+  MillSpec mill{.bar_trough_gap = 1e-3};  // 1 mm bar-trough gap (paper 2.4)
+  BondedReleaseSpec release;
+  TroughSieveSpec trough_sieve;
+  CasingSpec casing;
+  InteractionSpec contact;  // Table 3
+  // contact.model, the law of every contact. Hertz (default): explicit Hertz-Mindlin with
+  // Tsuji damping, EDEM's law, physical contact durations and forces independent of dt; the
+  // bars on their own capsule contacts (engine/soft_contacts.hpp), every other contact (trough,
+  // walls, casing, sphere pairs) in the world's. Rigid: Bullet's impulse contacts everywhere,
+  // bars included (F = impulse / dt, an impact lasts a step or two). solver.threads; time_step
+  // 0: automatic (timeStep()).
+  SolverSpec solver{.time_step = 0.0, .iterations = 10, .contact_model = ContactModel::Hertz};
+  double time_step_factor = 0.4;  // -, automatic dt = factor * the governing limit (stepLimits:
+                                  // sqrt(m / k_n), with Hertz contacts also the Rayleigh time
+                                  // step; see timeStep()); the bonds are stable below 0.60
+                                  // (bond.hpp), so at most 0.40 is allowed (margin 1.5)
+  double duration = 2.0;          // s simulated after the last release
+  double merge_gap = 0.0;         // s, contact runs this close on a bar are one event (0: none)
+  double cell_height = 0.9e-3;    // m, h of Eq. 4 (the paper's theta follow from h = 0.9 mm)
+  double series_interval = 1e-3;  // s, per-bar time series: one row per bar per interval
+  double escape_margin = 0.05;    // m: a sphere this far outside the casing (or, without
+                                  // one, the mill's walls) has escaped
+  std::uint64_t seed = 1;         // bond strength draws (ribbon k uses seed + k)
+
+  // Stable explicit step for the bonds (scenes/bend/bend.hpp explains the limit: a three-row strip
+  // is stable up to factor 0.6 and fails at 0.7). 0.4 keeps a margin of 1.5 for the many
+  // contacts of a ribbon in the mill. test_bonded_mill_paper checks that one impact on a bar
+  // converges as it is halved twice; the README gives case 1's statistics at half the step
+  // beside their scatter between runs that differ by rounding only. A: 4.8 us, B: 1.4 us.
+  // With Hertz contacts the factor multiplies the smaller of sqrt(m / k_n) and the ribbon
+  // sphere's Rayleigh time step; for the formulas the bond's governs (A: 12.0 us against
+  // 19.5 us, B: 3.55 us against 12.9 us; common/contact_solver.hpp).
+  double autoTimeStep() const;
+  TimeStepLimits stepLimits() const;
+  double timeStep() const { return solver.time_step > 0 ? solver.time_step : autoTimeStep(); }
+  // Seconds, an estimate of the run's length for the time-left display until the last
+  // release fixes it: the releases (each ribbon falls its own height plus the spacing from
+  // rest) plus the duration. A ribbon that lingers high (on a bar) delays the next release.
+  double plannedEndTime() const;
+  ShearEventRules eventRules() const;
+  // m above the mill axis: a ribbon's lowest point at its release, and its highest.
+  double releaseLowest() const { return mill.troughRadius() + release.clearance; }
+  double releaseHighest() const;
+  // The bend-test cut of the formula (paper 2.4: ribbons made as for the bend test).
+  static RibbonSpec formulaRibbon(Formula which);
+  RibbonSpec resolvedRibbon() const { return ribbon.over(formulaRibbon(formula)); }
+  BondSpec resolvedBond() const { return resolveFormulaBond(bond, bond_overrides, formula); }
+  void registerParams(ParamSet& params);
+  // Throws std::invalid_argument naming the key when the spec cannot run: validateSetup()
+  // and a bond step above the bonds' stable limit over kBondStepMargin (bond.hpp).
+  void validate() const;
+  // The rules the scene itself needs to be built (every one but the step's stability, which
+  // the energy audit watches at run time).
+  void validateSetup() const;
+};
+
+// The case's name, formula, speed and ribbon length: e.g. "A_50rpm_50mm".
+std::string conditionName(const BondedMillSpec& spec);
+// Ribbon k's pose at release: its width along the mill axis, its length tilted
+// release.tilt_deg from the vertical towards +y, centred over the axis with its lowest point
+// `lowest` m above it.
+Eigen::Isometry3d releasePose(const BondedMillSpec& spec, const RibbonSpec& ribbon, double lowest);
+
+}  // namespace rm
