@@ -16,6 +16,7 @@
 
 #include "contact_solver_keys.hpp"
 #include "drop/drop.hpp"
+#include "drop/drop_report.hpp"
 #include "engine/world_health.hpp"
 #include "pipeline/stage_data.hpp"
 

@@ -76,6 +76,18 @@ void registerTimeStepFactor(ParamSet& params, double* factor, const std::string&
               0.01, 0.4);
 }
 
+void registerBondedSolver(ParamSet& p, InteractionSpec& contact, SolverSpec& solver, double* factor,
+                          const std::string& hertzText, const std::string& limits,
+                          double maxTimeStep) {
+  contact.registerParams(p, "contact");
+  registerContactSolver(p, solver, hertzText);
+  p.real("solver.time_step", &solver.time_step, "s",
+         "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,
+         maxTimeStep);
+  registerTimeStepFactor(p, factor, limits);
+  p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
+}
+
 TimeStepLimits ribbonStepLimits(ContactModel model, const RibbonSpec& ribbon,
                                 const BondSpec& bond) {
   const BondSection s = bondSection(bond, ribbon.sphere_radius, 2 * ribbon.sphere_radius);

@@ -74,6 +74,14 @@ double pinchTimeScale(double bondScale, double bondOmega, double sphereRadius, d
 // fraction of in the scene; the bonds' stability and margin are said the same way everywhere.
 void registerTimeStepFactor(ParamSet& params, double* factor, const std::string& limits);
 
+// The bonded scenes' contact and solver keys, in this order: contact.* (Table 3) into
+// `contact`, contact.model and solver.threads (registerContactSolver with `hertzText`),
+// solver.time_step (0: automatic; at most `maxTimeStep` s), solver.time_step_factor into
+// *factor (registerTimeStepFactor with `limits`) and solver.iterations.
+void registerBondedSolver(ParamSet& params, InteractionSpec& contact, SolverSpec& solver,
+                          double* factor, const std::string& hertzText, const std::string& limits,
+                          double maxTimeStep = 1e-3);
+
 // The limits of a scene of unscaled bonded ribbons: its sphere's mass and bond, Table 2's
 // ribbon, the bond's sub-steps.
 TimeStepLimits ribbonStepLimits(ContactModel model, const RibbonSpec& ribbon, const BondSpec& bond);

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
 #include "core/config.hpp"
 
 namespace rm {
@@ -49,6 +51,24 @@ void registerFormulaBond(ParamSet& p, BondSpec& bond, BondOverrides& o,
       "bond.compressive_strength", &o.compressive_strength,
       [resolved] { return resolved().compressive_strength; },
       "bond.tensile_strength (bond.set_strengths_equal) or ribbon.formula");
+}
+
+void registerFormulaRibbon(ParamSet& p, Formula& formula, RibbonOverrides& ribbon, BondSpec& bond,
+                           BondOverrides& overrides) {
+  p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
+           "ribbon formula; the ribbon's size and density and the paper's calibrated bond follow "
+           "it unless set (A: r 0.9 mm, 50 x 20 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, 50 x 26 mm, "
+           "E 300 MPa, 4.5 MPa)");
+  ribbon.registerParams(
+      p, "ribbon", [&formula] { return formulaBondedRibbon(formula); }, "ribbon.formula");
+  registerFormulaBond(p, bond, overrides, [&formula] { return formula; });
+}
+
+void writeRibbonBondSummary(nlohmann::json& j, const RibbonSpec& ribbon, const BondSpec& bond) {
+  j["sphere_radius_m"] = ribbon.sphere_radius;
+  j["ribbon_density_kg_m3"] = ribbon.density;
+  j["bond_youngs_modulus_Pa"] = bond.youngs_modulus;
+  j["bond_tensile_strength_Pa"] = bond.tensile_strength;
 }
 
 }  // namespace rm

@@ -9,6 +9,8 @@
 #include <optional>
 #include <string>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "engine/bond.hpp"
 #include "engine/formula.hpp"
 #include "engine/ribbon.hpp"
@@ -39,5 +41,16 @@ BondSpec resolveFormulaBond(const BondSpec& bond, const BondOverrides& overrides
 // `overrides`; `formula()` gives the formula they follow.
 void registerFormulaBond(ParamSet& params, BondSpec& bond, BondOverrides& overrides,
                          std::function<Formula()> formula);
+
+// A bonded scene's ribbon keys: ribbon.formula into `formula`, the ribbon.* keys (derived
+// keys into `ribbon`: unset, the formula's bonded ribbon, formulaBondedRibbon) and the bond.*
+// keys (registerFormulaBond). The bend test, the drop test and the bonded mill take their
+// ribbon this way.
+void registerFormulaRibbon(ParamSet& params, Formula& formula, RibbonOverrides& ribbon,
+                           BondSpec& bond, BondOverrides& overrides);
+
+// The summary's fields of the ribbon and bond a bonded scene ran: sphere_radius_m,
+// ribbon_density_kg_m3, bond_youngs_modulus_Pa and bond_tensile_strength_Pa.
+void writeRibbonBondSummary(nlohmann::json& j, const RibbonSpec& ribbon, const BondSpec& bond);
 
 }  // namespace rm

@@ -2,7 +2,7 @@
 ribbonmill_spec_library(scene_drop_spec drop_spec.cpp)
 target_link_libraries(scene_drop_spec PUBLIC scene_common_spec)
 
-add_library(scene_drop STATIC drop.cpp)
+add_library(scene_drop STATIC drop.cpp drop_report.cpp)
 target_link_libraries(scene_drop PUBLIC scene_drop_spec scene_common)
 ribbonmill_warnings(scene_drop)
 

@@ -1,38 +1,24 @@
 #include "drop/drop.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 #include <btBulletDynamicsCommon.h>
-#include <nlohmann/json.hpp>
 
-#include "core/config.hpp"
-#include "core/paper_reference.hpp"
 #include "engine/body_state.hpp"
 #include "engine/world_health.hpp"
 #include "pipeline/shearable.hpp"
-#include "pipeline/stage_data.hpp"
-#include "run/run_io.hpp"
 #include "run/run_loop.hpp"
+#include "run/scene_report.hpp"
 
 namespace rm {
 
 namespace {
 
 constexpr double kGravity = 9.81;  // m/s^2, PhysicsWorld's default gravity
-
-double wallNow() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-double cpuNow() {
-  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
-}
 
 }  // namespace
 
@@ -106,8 +92,7 @@ void DropTestScene::startRibbon() {
     above += m * kGravity * (ribbon_->position(i).z() - ribbonSpec_.sphere_radius);
   }
   audit_.enter(rm::mechanicalEnergy(*world_), kineticEnergy() + above);
-  wall0_ = wallNow();
-  cpu0_ = cpuNow();
+  cost_.restart();
 }
 
 double DropTestScene::kineticEnergy() const {
@@ -261,8 +246,8 @@ void DropTestScene::finishRibbon(bool settled) {
   rec_.z_after = centreHeight();
   rec_.bonds_broken = static_cast<int>(ribbon_->bonds().broken().size());
   rec_.fragments = ribbonFragments(*ribbon_, current_);
-  rec_.wall_seconds = wallNow() - wall0_;
-  rec_.cpu_seconds = cpuNow() - cpu0_;
+  rec_.wall_seconds = cost_.wallSeconds();
+  rec_.cpu_seconds = cost_.cpuSeconds();
   records_.push_back(std::move(rec_));
   ++current_;
   if (current_ >= spec_.ribbons) {
@@ -343,137 +328,20 @@ DropTestResult runDropTest(const DropTestSpec& spec, const DropRunOptions& optio
   loop.label = "drop_test";
   // The latest it can end: every ribbon to run.max_time after touching.
   loop.end_time = spec.ribbons * (spec.max_time + spec.impact.start_gap / spec.impact.speed);
-  loop.progress = options.progress;
-  loop.stop_on_interrupt = options.stopOnInterrupt;
+  loop.apply(options);
   loop.progress_every = 1024;
-  if (options.observer) loop.observer = options.observer;
   loop.progress_text = [](const DropTestScene& s) {
-    char buf[160];
     const int broken = s.ribbon() ? static_cast<int>(s.ribbon()->bonds().broken().size()) : 0;
-    std::snprintf(buf, sizeof buf, "ribbon %d/%d, t %.2f ms, %d bonds broken", s.currentIndex() + 1,
-                  s.spec().ribbons, 1e3 * s.ribbonTime(), broken);
-    return std::string(buf);
+    return formatText("ribbon %d/%d, t %.2f ms, %d bonds broken", s.currentIndex() + 1,
+                      s.spec().ribbons, 1e3 * s.ribbonTime(), broken);
   };
-  DropTestResult r;
-  static_cast<RunRecord&>(r) = loop.run(scene);
-  r.seed = spec.seed;
-  r.time_step = scene.dt();
+  DropTestResult r = loop.runInto<DropTestResult>(scene, spec.seed, scene.dt());
   r.bond_time_step = spec.timeStep();
   r.threads = scene.threads();
   r.records = scene.records();
   r.stats = dropStats(r.records);
   r.spheres = spec.resolvedRibbon().sphereCount();
   return r;
-}
-
-std::string dropFragmentsCsv(const std::vector<DropRecord>& records) {
-  std::vector<RibbonFragment> all;
-  for (const DropRecord& d : records) all.insert(all.end(), d.fragments.begin(), d.fragments.end());
-  return ribbonFragmentsCsv(all);
-}
-
-std::string impactFragmentsCsv(const DropTestSpec& spec, const std::vector<DropRecord>& records) {
-  std::string s = "formula,zone,mass_kg,sieve_size_m,longest_m\n";
-  char line[200];
-  for (const DropRecord& d : records) {
-    for (const RibbonFragment& f : d.fragments) {
-      std::snprintf(line, sizeof line, "%s,%s,%.9g,%.6g,%.6g\n", formulaName(spec.formula),
-                    spec.zoneName(), f.mass, f.sieve_size, f.longest);
-      s += line;
-    }
-  }
-  return s;
-}
-
-std::string dropRibbonsCsv(const std::vector<DropRecord>& records) {
-  std::ostringstream out;
-  out << "ribbon,seed,impact_time_s,end_time_s,settled,ke_before_J,ke_after_J,gravity_work_J,"
-         "energy_ratio,bonds_total,bonds_broken,fragments,largest_mass_fraction,steps,wall_s,"
-         "cpu_s\n";
-  char buf[400];
-  for (const DropRecord& d : records) {
-    double largest = 0;
-    for (const RibbonFragment& f : d.fragments) largest = std::max(largest, f.mass);
-    std::snprintf(buf, sizeof buf,
-                  "%d,%llu,%.7f,%.7f,%d,%.6e,%.6e,%.6e,%.5f,%d,%d,%d,%.5f,%lld,%.3f,%.3f\n",
-                  d.ribbon, static_cast<unsigned long long>(d.seed), d.impact_time, d.end_time,
-                  d.settled ? 1 : 0, d.ke_before, d.ke_after, d.gravityWork(), d.energyRatio(),
-                  d.bonds_total, d.bonds_broken, static_cast<int>(d.fragments.size()),
-                  largest / d.mass, d.steps, d.wall_seconds, d.cpu_seconds);
-    out << buf;
-  }
-  return out.str();
-}
-
-nlohmann::json dropTestSummaryJson(const DropTestSpec& spec, const DropTestResult& r) {
-  nlohmann::json j;
-  j["scene"] = "drop_test";
-  writeRunRecord(j, r);
-  j["formula"] = formulaName(spec.formula);
-  j["zone"] = spec.zoneName();
-  j["impact_speed_m_s"] = spec.impact.speed;
-  j["impact_angle_deg"] = spec.impact.angle_deg;
-  j["ribbons"] = spec.ribbons;
-  j["ribbons_done"] = static_cast<int>(r.records.size());
-  j["ribbons_settled"] = static_cast<int>(std::count_if(
-      r.records.begin(), r.records.end(), [](const DropRecord& d) { return d.settled; }));
-  j["spheres_per_ribbon"] = r.spheres;
-  j["spheres_long"] = spec.resolvedRibbon().spheresLong();
-  j["spheres_wide"] = spec.resolvedRibbon().spheresWide();
-  j["ribbon_mass_kg"] = spec.resolvedRibbon().mass();
-  j["sphere_radius_m"] = spec.resolvedRibbon().sphere_radius;
-  j["ribbon_density_kg_m3"] = spec.resolvedRibbon().density;
-  j["bond_youngs_modulus_Pa"] = spec.resolvedBond().youngs_modulus;
-  j["bond_tensile_strength_Pa"] = spec.resolvedBond().tensile_strength;
-  j["bond_time_step_s"] = r.bond_time_step;
-  writeSolverSummary(j, spec.solver.contact_model, r.threads, spec.stepLimits());
-  j["bond_strength_cov"] = spec.bond.strength_cov;
-  const DropStats& s = r.stats;
-  j["stats"] = {{"speed_m_s", spec.impact.speed},
-                {"fragments_per_ribbon_mean", s.fragments_mean},
-                {"fragments_per_ribbon_sd", s.fragments_sd},
-                {"largest_fragment_mass_fraction_mean", s.largest_fraction_mean},
-                {"passing_3350um_mass_fraction", s.passing_3350},
-                {"passing_1000um_mass_fraction", s.passing_1000},
-                {"shearable_mass_fraction", s.shearable},
-                {"energy_ratio_mean", s.energy_ratio_mean},
-                {"energy_ratio_sd", s.energy_ratio_sd},
-                {"bonds_broken_fraction", s.bonds_broken_fraction}};
-  double wall = 0, cpu = 0;
-  long long ss = 0;
-  for (const DropRecord& d : r.records) {
-    wall += d.wall_seconds;
-    cpu += d.cpu_seconds;
-    ss += d.sphere_steps;
-  }
-  const double n = std::max<std::size_t>(1, r.records.size());
-  j["cost_per_ribbon"] = {
-      {"wall_s", wall / n}, {"cpu_s", cpu / n}, {"sphere_steps", static_cast<double>(ss) / n}};
-  nlohmann::json ribbons = nlohmann::json::array();
-  for (const DropRecord& d : r.records) {
-    ribbons.push_back({{"ribbon", d.ribbon},
-                       {"settled", d.settled},
-                       {"impact_time_s", d.impact_time},
-                       {"end_time_s", d.end_time},
-                       {"ke_before_J", d.ke_before},
-                       {"ke_after_J", d.ke_after},
-                       {"gravity_work_J", d.gravityWork()},
-                       {"energy_ratio", d.energyRatio()},
-                       {"bonds_broken", d.bonds_broken},
-                       {"energy_excess_fraction", d.energy_excess},
-                       {"fragments", static_cast<int>(d.fragments.size())}});
-  }
-  j["per_ribbon"] = ribbons;
-  const auto shear = readShearableCsv(paperDataDir() + "/shearable_fraction.csv");
-  const double e = spec.contact.pair(Material::Ribbon, Material::Steel).restitution;
-  j["reference"] = {
-      {"bond_wave_stress_per_speed_Pa_s_per_m", bondWaveStressPerSpeed(spec)},
-      {"wave_critical_speed_m_s", {waveCriticalSpeed(spec, e), waveCriticalSpeed(spec, 0.0)}},
-      {"paper_shearable_fraction", shear.at(formulaName(spec.formula))},
-      {"paper_fig15",
-       "qualitative: formula B breaks more than A, and 4 m/s much more than 2.75 m/s"},
-      {"source", "paper 2.6, 3.5 (data/paper/shearable_fraction.csv)"}};
-  return j;
 }
 
 }  // namespace rm

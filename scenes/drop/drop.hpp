@@ -21,14 +21,13 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "common/ribbon_fragments.hpp"
 #include "drop/drop_spec.hpp"
 #include "engine/bonded_ribbon.hpp"
 #include "engine/contact_probe.hpp"
 #include "engine/physics_world.hpp"
 #include "engine/world_health.hpp"
+#include "run/run_clock.hpp"
 #include "run/run_loop.hpp"
 #include "run/run_record.hpp"
 #include "run/scene_state.hpp"
@@ -122,7 +121,7 @@ class DropTestScene : public SceneState {
   double lastBreak_ = 0;           // s (ribbon time) of the last broken bond, or the impact
   std::deque<std::pair<double, double>> energy_;  // (ribbon time s, mechanical energy J)
   int lastBroken_ = 0;
-  double wall0_ = 0, cpu0_ = 0;
+  CostClock cost_;  // the current ribbon's
   std::vector<DropRecord> records_;
 };
 
@@ -150,13 +149,5 @@ struct DropTestResult : RunRecord {
 using DropRunOptions = SceneRunOptions<DropTestScene>;
 
 DropTestResult runDropTest(const DropTestSpec& spec, const DropRunOptions& options);
-
-// Every fragment of every ribbon (ribbonFragmentsCsv's columns).
-std::string dropFragmentsCsv(const std::vector<DropRecord>& records);
-// formula,zone,mass_kg,sieve_size_m,longest_m: what predict --impact-fragments reads.
-std::string impactFragmentsCsv(const DropTestSpec& spec, const std::vector<DropRecord>& records);
-// ribbon,seed,impact_time_s,end_time_s,settled,ke_before_J,ke_after_J,gravity_work_J,...
-std::string dropRibbonsCsv(const std::vector<DropRecord>& records);
-nlohmann::json dropTestSummaryJson(const DropTestSpec& spec, const DropTestResult& r);
 
 }  // namespace rm

@@ -1,16 +1,15 @@
 // drop_test: Scene 4, bonded ribbons dropped onto a rigid steel base (paper 2.5, 3.5, Fig. 15).
-#include <cstdio>
 #include <filesystem>
-#include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "core/config.hpp"
 #include "drop/drop.hpp"
+#include "drop/drop_report.hpp"
 #include "drop/drop_snapshot.hpp"
 #include "run/exit_codes.hpp"
-#include "run/run_io.hpp"
 #include "run/scene_cli.hpp"
+#include "run/scene_report.hpp"
 #include "scene_outputs.hpp"
 
 int main(int argc, char** argv) {
@@ -37,7 +36,8 @@ int main(int argc, char** argv) {
     spec.registerParams(p);
     outputs.registerParams(p);
   };
-  cmd.outputs = {"fragments.csv", "impact_fragments.csv", "ribbons.csv", "frames", "vtk"};
+  cmd.outputs = {rm::kDropFragmentsFile, rm::kDropImpactFragmentsFile, rm::kDropRibbonsFile,
+                 "frames", "vtk"};
   cmd.sphereCount = [&spec] { return static_cast<double>(spec.resolvedRibbon().sphereCount()); };
   cmd.validate = [&] {
     spec.validate();
@@ -53,31 +53,9 @@ int main(int argc, char** argv) {
       observers.observe(scene.time(), [&scene](double) { return rm::dropTestSnapshot(scene); });
     };
     const rm::DropTestResult r = rm::runDropTest(spec, options);
-    rm::writeFileAtomic(out / "fragments.csv", rm::dropFragmentsCsv(r.records));
-    rm::writeFileAtomic(out / "impact_fragments.csv", rm::impactFragmentsCsv(spec, r.records));
-    rm::writeFileAtomic(out / "ribbons.csv", rm::dropRibbonsCsv(r.records));
-    const nlohmann::json summary = rm::dropTestSummaryJson(spec, r);
-    rm::writeRunSummary(context, summary);
-    const rm::DropStats& s = r.stats;
-    std::printf("drop_test: %s (%s), formula %s at %.2f m/s (%s), %d ribbons of %d spheres\n",
-                rm::runStatusName(r.status), r.message.c_str(), rm::formulaName(spec.formula),
-                spec.impact.speed, spec.zoneName(), s.ribbons, r.spheres);
-    std::printf(
-        "  fragments per ribbon %.2f +- %.2f; largest fragment %.1f %% of the ribbon; "
-        "bonds broken %.2f %%\n",
-        s.fragments_mean, s.fragments_sd, 100 * s.largest_fraction_mean,
-        100 * s.bonds_broken_fraction);
-    std::printf("  passing 3.35 mm %.2f %%, 1 mm %.2f %% by mass; shearable (<= 20 mm) %.1f %%\n",
-                100 * s.passing_3350, 100 * s.passing_1000, 100 * s.shearable);
-    std::printf("  kinetic energy after / before %.3f +- %.3f\n", s.energy_ratio_mean,
-                s.energy_ratio_sd);
-    const auto& cost = summary["cost_per_ribbon"];
-    std::printf("  dt %.3g s; per ribbon wall %.2f s, CPU %.2f s; %.3g sphere-steps/s\n",
-                r.bond_time_step, cost["wall_s"].get<double>(), cost["cpu_s"].get<double>(),
-                summary["sphere_steps_per_s"].get<double>());
-    std::printf("  %s\n",
-                rm::solverReport(spec.solver.contact_model, r.threads, spec.stepLimits()).c_str());
-    for (const auto& note : observers.finish()) std::printf("  %s\n", note.c_str());
+    const nlohmann::json summary = rm::writeDropTestOutputs(context, spec, r);
+    rm::printDropTestReport(spec, r, summary);
+    rm::printReportNotes(observers.finish());
     return rm::runExitCode("drop_test", r);
   };
   return rm::runSceneMain(argc, argv, cmd);

@@ -96,14 +96,7 @@ RibbonSpec DropTestSpec::formulaRibbon(Formula which) {
 }
 
 void DropTestSpec::registerParams(ParamSet& p) {
-  p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
-           "ribbon formula; the ribbon's size and density and the paper's calibrated bond follow "
-           "it unless set "
-           "(A: r 0.9 mm, 50 x 20 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, 50 x 26 mm, E 300 MPa, "
-           "4.5 MPa)");
-  ribbon.registerParams(
-      p, "ribbon", [this] { return formulaRibbon(formula); }, "ribbon.formula");
-  registerFormulaBond(p, bond, bond_overrides, [this] { return formula; });
+  registerFormulaRibbon(p, formula, ribbon, bond, bond_overrides);
   p.real("impact.speed", &impact.speed, "m/s",
          "speed at creation, straight down (paper: 4 bottom, 2.75 top)", 0.01, 50.0);
   p.real("impact.angle_deg", &impact.angle_deg, "deg",
@@ -119,16 +112,10 @@ void DropTestSpec::registerParams(ParamSet& p) {
          10.0);
   p.real("base.thickness", &base.thickness, "m", "thickness of the floor", 1e-4, 1.0);
   p.real("base.margin", &base.margin, "m", "Bullet collision margin of the floor box", 0.0, 1e-3);
-  contact.registerParams(p, "contact");
-  registerContactSolver(p, solver, "the base included");
-  p.real("solver.time_step", &solver.time_step, "s",
-         "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,
-         1e-3);
-  registerTimeStepFactor(p, &time_step_factor,
-                         "sqrt(sphere mass / bond k_n), with contact.model hertz of the smaller "
-                         "of that and the ribbon sphere's Rayleigh time step (the bond's governs "
-                         "for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us)");
-  p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
+  registerBondedSolver(p, contact, solver, &time_step_factor, "the base included",
+                       "sqrt(sphere mass / bond k_n), with contact.model hertz of the smaller "
+                       "of that and the ribbon sphere's Rayleigh time step (the bond's governs "
+                       "for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us)");
   p.real("solver.broadphase_half_extent", &solver.broadphase_half_extent, "m",
          "half side of the sweep-and-prune broadphase cube (0: Bullet's Dbvt)", 0.0, 100.0);
   p.real("run.quiet_time", &quiet_time, "s",

@@ -20,7 +20,7 @@ namespace rm {
 
 class ParamSet;
 
-// The drop test's output files, in the run's folder.
+// The drop test's output files, in the run's folder (drop_report.hpp writes them).
 inline constexpr const char* kDropFragmentsFile = "fragments.csv";  // every fragment
 inline constexpr const char* kDropImpactFragmentsFile =
     "impact_fragments.csv";  // what predict --impact-fragments reads

@@ -7,6 +7,7 @@
 // long long sphereSteps() const (spheres alive summed over the steps).
 #pragma once
 
+#include <cstdint>
 #include <ctime>
 #include <functional>
 #include <string>
@@ -38,6 +39,25 @@ struct RunLoop {
   std::function<std::string(const Scene&)> progress_text;  // what the progress line adds
   // s, the scene's own end once it knows it (< 0: not yet), replacing end_time's estimate.
   std::function<double(const Scene&)> known_end;
+
+  // What the caller of a scene's run function chose: progress lines, whether a signal stops
+  // the run, and the observer (kept if the options have none).
+  void apply(const SceneRunOptions<Scene>& options) {
+    progress = options.progress;
+    stop_on_interrupt = options.stopOnInterrupt;
+    if (options.observer) observer = options.observer;
+  }
+
+  // run(scene) into a scene's result (a struct derived from RunRecord), with the run's seed
+  // and the world's time step (s); the scene's own results are the caller's to fill.
+  template <class Result>
+  Result runInto(Scene& scene, std::uint64_t seed, double timeStep) const {
+    Result r;
+    static_cast<RunRecord&>(r) = run(scene);
+    r.seed = seed;
+    r.time_step = timeStep;
+    return r;
+  }
 
   // Runs `scene` to completion; the record's seed and time step are the caller's to fill.
   RunRecord run(Scene& scene) const {

@@ -1,0 +1,71 @@
+// What every scene's report does the same way: printf-formatted text for its CSV rows and
+// console lines, null for a summary value its run did not measure, the indented lines under
+// its console headline (the observers' notes among them), and what it says after its plot
+// script. Header-only, so the run layer's library sources are unchanged.
+#pragma once
+
+#include <cstdarg>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace rm {
+
+// printf's `format` with its arguments, as a string of any length.
+[[gnu::format(printf, 1, 0)]] inline std::string formatTextV(const char* format,
+                                                             std::va_list args) {
+  std::va_list again;
+  va_copy(again, args);
+  const int n = std::vsnprintf(nullptr, 0, format, again);
+  va_end(again);
+  std::string s(n > 0 ? static_cast<std::size_t>(n) : 0, '\0');
+  if (n > 0) std::vsnprintf(s.data(), s.size() + 1, format, args);
+  return s;
+}
+
+[[gnu::format(printf, 1, 2)]] inline std::string formatText(const char* format, ...) {
+  std::va_list args;
+  va_start(args, format);
+  std::string s = formatTextV(format, args);
+  va_end(args);
+  return s;
+}
+
+// Appends printf's `format` with its arguments to `out`: a CSV row, a line of a message.
+[[gnu::format(printf, 2, 3)]] inline void appendText(std::string& out, const char* format, ...) {
+  std::va_list args;
+  va_start(args, format);
+  out += formatTextV(format, args);
+  va_end(args);
+}
+
+// A summary value: `value` where the run measured it, null where it did not (never a 0 that
+// reads like a measurement).
+inline nlohmann::json valueOrNull(bool measured, double value) {
+  return measured ? nlohmann::json(value) : nlohmann::json(nullptr);
+}
+
+// One indented line of a console report, under its headline: "  <text>".
+inline void printReportLine(const std::string& text) {
+  std::printf("  %s\n", text.c_str());
+}
+
+// The observers' notes (frames, videos, VTK written; SceneOutputs::finish), one line each.
+inline void printReportNotes(const std::vector<std::string>& notes) {
+  for (const std::string& note : notes) printReportLine(note);
+}
+
+// After `scene`'s plot script returned `exitCode`: "  <shown>" on stdout if it succeeded, else
+// on stderr that it failed (its results are written either way).
+inline void reportPlotScript(const std::string& scene, int exitCode, const std::string& shown) {
+  if (exitCode == 0) {
+    printReportLine(shown);
+  } else {
+    std::cerr << scene << ": the plot script failed (results are written)\n";
+  }
+}
+
+}  // namespace rm
