@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bend/bend.hpp"
+#include "bend/bend_report.hpp"
 #include "bend/calibration.hpp"
 #include "clumped_mill/clumped_mill.hpp"
 #include "clumped_mill/clumped_mill_run.hpp"

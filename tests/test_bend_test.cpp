@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "bend/bend.hpp"
+#include "bend/bend_report.hpp"
 #include "contact_solver_keys.hpp"
 
 namespace rm {

@@ -5,6 +5,7 @@ target_link_libraries(scene_bend_spec PUBLIC scene_common_spec)
 
 add_library(scene_bend STATIC
   bend.cpp
+  bend_report.cpp
   calibration.cpp
 )
 target_link_libraries(scene_bend PUBLIC scene_bend_spec scene_common)

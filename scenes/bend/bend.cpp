@@ -3,18 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
 #include "core/config.hpp"
-#include "core/paper_reference.hpp"
 #include "engine/world_health.hpp"
-#include "run/run_io.hpp"
 #include "run/run_loop.hpp"
+#include "run/scene_report.hpp"
 
 namespace rm {
 namespace {
@@ -228,22 +223,14 @@ BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& optio
   RunLoop<BendTestScene> loop;
   loop.label = "bend_test";
   loop.end_time = (spec.max_displacement + spec.blade.start_gap) / spec.blade.speed;  // at most
-  loop.progress = options.progress;
-  loop.stop_on_interrupt = options.stopOnInterrupt;
+  loop.apply(options);
   loop.progress_every = 1024;
-  if (options.observer) loop.observer = options.observer;
   loop.progress_text = [](const BendTestScene& s) {
-    char buf[160];
     const double f = s.samples().empty() ? 0.0 : s.samples().back().force;
-    std::snprintf(buf, sizeof buf, "d %.3f mm, F %.3f N (peak %.3f), %d bonds broken",
-                  1e3 * s.displacement(), f, s.peakForce(),
-                  static_cast<int>(s.ribbon().bonds().broken().size()));
-    return std::string(buf);
+    return formatText("d %.3f mm, F %.3f N (peak %.3f), %d bonds broken", 1e3 * s.displacement(), f,
+                      s.peakForce(), static_cast<int>(s.ribbon().bonds().broken().size()));
   };
-  BendTestResult r;
-  static_cast<RunRecord&>(r) = loop.run(scene);
-  r.seed = spec.seed;
-  r.time_step = scene.dt();
+  BendTestResult r = loop.runInto<BendTestResult>(scene, spec.seed, scene.dt());
   r.bond_time_step = spec.timeStep();
   r.threads = scene.threads();
   r.samples = scene.samples();
@@ -287,93 +274,6 @@ BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& optio
   r.spheres = scene.ribbon().sphereCount();
   r.effective_span = 2 * scene.effectiveHalfSpan();
   return r;
-}
-
-double paperSimulatedPeak(Formula f) {
-  return paperAdoptedBond(formulaName(f)).breakage_force;
-}
-double paperMeasuredMean(Formula f) {
-  return paperBreakageForces(formulaName(f)).mean;
-}
-
-std::string forceCsv(const std::vector<ForceSample>& samples) {
-  std::ostringstream out;
-  out << "time_s,displacement_m,force_N,support_force_N,bonds_broken\n";
-  char buf[200];
-  for (const ForceSample& s : samples) {
-    std::snprintf(buf, sizeof buf, "%.7f,%.9e,%.6e,%.6e,%d\n", s.time, s.displacement, s.force,
-                  s.support_force, s.bonds_broken);
-    out << buf;
-  }
-  return out.str();
-}
-
-std::string brokenBondsCsv(const std::vector<BrokenBond>& broken) {
-  std::ostringstream out;
-  out << "time_s,bond,sphere_a,sphere_b,mode,x_m,y_m,z_m,normal_N,shear_N,bending_Nm,"
-         "torsion_Nm,tensile_stress_Pa,shear_stress_Pa,compressive_stress_Pa\n";
-  char buf[400];
-  for (const BrokenBond& b : broken) {
-    std::snprintf(buf, sizeof buf,
-                  "%.7f,%d,%d,%d,%s,%.6e,%.6e,%.6e,%.5e,%.5e,%.5e,%.5e,%.5e,%.5e,%.5e\n", b.time,
-                  b.bond, b.a, b.b, breakModeName(b.mode), b.position.x(), b.position.y(),
-                  b.position.z(), b.load.normal, b.load.shear, b.load.bending, b.load.torsion,
-                  b.stress.tensile, b.stress.shear, b.stress.compressive);
-    out << buf;
-  }
-  return out.str();
-}
-
-nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResult& r) {
-  nlohmann::json j;
-  j["scene"] = "bend_test";
-  writeRunRecord(j, r);
-  j["formula"] = formulaName(spec.formula);
-  // Without a broken bond the largest force is where the blade stopped, not a breakage force:
-  // the peak and the break are null (status_message says so), never a number that reads like
-  // a measurement.
-  const bool broke = !r.broken.empty();
-  const auto orNull = [](bool defined, double v) { return defined ? nlohmann::json(v) : nullptr; };
-  j["peak_force_N"] = orNull(broke, r.peak_force);
-  j["displacement_at_peak_m"] = orNull(broke, r.displacement_at_peak);
-  j["largest_force_N"] = r.peak_force;
-  j["contact_transient_N"] = r.contact_transient;
-  j["transient_travel_m"] = spec.transientTravel();
-  j["quasi_static"] = r.quasi_static;
-  j["elastic_slope_N_per_m"] = r.elastic_slope;
-  j["first_break_displacement_m"] = orNull(broke, r.first_break_displacement);
-  int modes[3] = {0, 0, 0};
-  for (const BrokenBond& b : r.broken) ++modes[static_cast<int>(b.mode)];
-  j["bonds_total"] = r.bonds_total;
-  j["bonds_broken"] = static_cast<int>(r.broken.size());
-  j["bonds_broken_by_mode"] = {
-      {"tension", modes[0]}, {"shear", modes[1]}, {"compression", modes[2]}};
-  j["fragments"] = r.fragments;
-  j["spheres"] = r.spheres;
-  const RibbonSpec ribbon = spec.resolvedRibbon();
-  const BondSpec bond = spec.resolvedBond();
-  j["spheres_long"] = ribbon.spheresLong();
-  j["spheres_wide"] = ribbon.spheresWide();
-  j["sphere_radius_m"] = ribbon.sphere_radius;
-  j["ribbon_density_kg_m3"] = ribbon.density;
-  j["bond_youngs_modulus_Pa"] = bond.youngs_modulus;
-  j["bond_tensile_strength_Pa"] = bond.tensile_strength;
-  j["bond_time_step_s"] = r.bond_time_step;
-  writeSolverSummary(j, spec.solver.contact_model, r.threads, spec.stepLimits());
-  j["bond_backend"] = bond.backend == BondBackend::Kernel ? "kernel" : "constraint";
-  j["bond_substeps"] = bond.substeps;
-  j["effective_span_m"] = r.effective_span;
-  j["reference"] = {
-      {"euler_bernoulli_slope_nominal_span_N_per_m", eulerBernoulliSlope(spec, spec.support.span)},
-      {"euler_bernoulli_slope_effective_span_N_per_m",
-       r.effective_span > 0 ? eulerBernoulliSlope(spec, r.effective_span) : 0.0},
-      {"beam_estimate_peak_nominal_span_N", beamEstimatePeak(spec, spec.support.span)},
-      {"beam_estimate_peak_effective_span_N",
-       r.effective_span > 0 ? beamEstimatePeak(spec, r.effective_span) : 0.0},
-      {"paper_simulated_peak_N", paperSimulatedPeak(spec.formula)},
-      {"paper_measured_mean_N", paperMeasuredMean(spec.formula)},
-      {"source", "paper Tables 5-7 (data/paper)"}};
-  return j;
 }
 
 }  // namespace rm

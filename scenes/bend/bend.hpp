@@ -17,8 +17,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "bend/bend_spec.hpp"
 #include "engine/bond.hpp"
 #include "engine/bonded_ribbon.hpp"
@@ -125,14 +123,5 @@ BendTestResult runBendTest(const BendTestSpec& spec, const BendRunOptions& optio
 // Least-squares slope of force on displacement over samples with force in
 // [lo, hi] * peak, taken before the first broken bond. 0 if fewer than 3 samples qualify.
 double elasticSlope(const std::vector<ForceSample>& samples, double peak, double lo, double hi);
-
-// The paper's simulated breakage force for its calibrated bonds (Tables 6/7): A 2.98 N,
-// B 1.06 N; and the measured means of Table 5: A 2.85 N, B 1.13 N.
-double paperSimulatedPeak(Formula f);
-double paperMeasuredMean(Formula f);
-
-std::string forceCsv(const std::vector<ForceSample>& samples);
-std::string brokenBondsCsv(const std::vector<BrokenBond>& broken);
-nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResult& r);
 
 }  // namespace rm

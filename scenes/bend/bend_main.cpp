@@ -1,17 +1,15 @@
 // bend_test: Scene 2, the three-point bend test of a bonded ribbon (paper 2.3, 3.2).
-#include <cstdio>
 #include <filesystem>
-#include <iostream>
-#include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "bend/bend.hpp"
+#include "bend/bend_report.hpp"
 #include "bend/bend_snapshot.hpp"
 #include "core/config.hpp"
 #include "run/exit_codes.hpp"
-#include "run/run_io.hpp"
 #include "run/scene_cli.hpp"
+#include "run/scene_report.hpp"
 #include "scene_outputs.hpp"
 
 int main(int argc, char** argv) {
@@ -35,8 +33,7 @@ int main(int argc, char** argv) {
     spec.registerParams(p);
     outputs.registerParams(p);
   };
-  cmd.outputs = {"force_displacement.csv", "broken_bonds.csv", "frames", "vtk",
-                 "fig11_force_displacement.png"};
+  cmd.outputs = {rm::kBendForceFile, rm::kBendBrokenBondsFile, "frames", "vtk", rm::kBendPlotFile};
   cmd.sphereCount = [&spec] { return static_cast<double>(spec.resolvedRibbon().sphereCount()); };
   cmd.validate = [&] {
     spec.validate();  // without building the world: cheap at any width
@@ -53,47 +50,14 @@ int main(int argc, char** argv) {
       observers.observe(scene.time(), [&scene](double) { return rm::bendTestSnapshot(scene); });
     };
     const rm::BendTestResult r = rm::runBendTest(spec, options);
-    const std::filesystem::path out(outDir);
-    rm::writeFileAtomic(out / "force_displacement.csv", rm::forceCsv(r.samples));
-    rm::writeFileAtomic(out / "broken_bonds.csv", rm::brokenBondsCsv(r.broken));
-    const nlohmann::json summary = rm::bendTestSummaryJson(spec, r);
-    rm::writeRunSummary(context, summary);
-    const auto& ref = summary["reference"];
-    std::printf("bend_test: %s (%s), formula %s, %d spheres, %d bonds\n",
-                rm::runStatusName(r.status), r.message.c_str(),
-                summary["formula"].get<std::string>().c_str(), r.spheres, r.bonds_total);
-    if (r.broken.empty()) {
-      std::printf(
-          "  no bond broke within the blade's travel: no peak (largest force %.3f N); beam "
-          "estimate %.3f N (span %.1f mm), paper %.2f N\n",
-          r.peak_force, ref["beam_estimate_peak_nominal_span_N"].get<double>(),
-          1e3 * spec.support.span, ref["paper_simulated_peak_N"].get<double>());
-    } else {
-      std::printf("  peak %.3f N at %.3f mm; beam estimate %.3f N (span %.1f mm), paper %.2f N\n",
-                  r.peak_force, 1e3 * r.displacement_at_peak,
-                  ref["beam_estimate_peak_nominal_span_N"].get<double>(), 1e3 * spec.support.span,
-                  ref["paper_simulated_peak_N"].get<double>());
-    }
-    std::printf(
-        "  elastic slope %.1f N/m; Euler-Bernoulli %.1f N/m (span %.1f mm), %.1f N/m "
-        "(effective span %.2f mm)\n",
-        r.elastic_slope, ref["euler_bernoulli_slope_nominal_span_N_per_m"].get<double>(),
-        1e3 * spec.support.span, ref["euler_bernoulli_slope_effective_span_N_per_m"].get<double>(),
-        1e3 * r.effective_span);
-    std::printf("  %d bonds broken, %d fragments; dt %.3g s, wall %.1f s, %.3g sphere-steps/s\n",
-                static_cast<int>(r.broken.size()), r.fragments, r.bond_time_step, r.wall_seconds,
-                summary["sphere_steps_per_s"].get<double>());
-    std::printf("  %s\n",
-                rm::solverReport(spec.solver.contact_model, r.threads, spec.stepLimits()).c_str());
-    for (const auto& note : observers.finish()) std::printf("  %s\n", note.c_str());
+    const nlohmann::json summary = rm::writeBendTestOutputs(context, spec, r);
+    rm::printBendTestReport(spec, r, summary);
+    rm::printReportNotes(observers.finish());
     if (outputs.plots) {
-      const std::string fig =
-          (std::filesystem::path(outDir) / "fig11_force_displacement.png").string();
-      if (rm::runPlotScript("scenes/bend/plot_bend.py", {outDir, "--out", fig}) == 0) {
-        std::printf("  plot %s\n", fig.c_str());
-      } else {
-        std::cerr << "bend_test: the plot script failed (results are written)\n";
-      }
+      const std::string fig = (std::filesystem::path(outDir) / rm::kBendPlotFile).string();
+      rm::reportPlotScript("bend_test",
+                           rm::runPlotScript("scenes/bend/plot_bend.py", {outDir, "--out", fig}),
+                           "plot " + fig);
     }
     return rm::runExitCode("bend_test", r);
   };

@@ -43,13 +43,7 @@ BondSpec BendTestSpec::resolvedBond() const {
 }
 
 void BendTestSpec::registerParams(ParamSet& p) {
-  p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
-           "ribbon formula; the ribbon's size and density and the paper's calibrated bond follow "
-           "it unless set (A: r 0.9 mm, 50 x 20 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, 50 x 26 mm, "
-           "E 300 MPa, 4.5 MPa)");
-  ribbon.registerParams(
-      p, "ribbon", [this] { return formulaRibbon(formula); }, "ribbon.formula");
-  registerFormulaBond(p, bond, bond_overrides, [this] { return formula; });
+  registerFormulaRibbon(p, formula, ribbon, bond, bond_overrides);
   p.real("support.span", &support.span, "m", "distance between the support axes", 1e-3, 1.0);
   p.real("support.radius", &support.radius, "m", "radius of the support cylinders", 1e-5, 0.05);
   p.real("blade.thickness", &blade.thickness, "m", "blade face extent along the ribbon", 1e-5,
@@ -58,17 +52,11 @@ void BendTestSpec::registerParams(ParamSet& p) {
   p.real("blade.speed", &blade.speed, "m/s", "blade speed (down)", 1e-5, 10.0);
   p.real("blade.start_gap", &blade.start_gap, "m", "blade clearance above the ribbon at t = 0", 0.0,
          0.01);
-  contact.registerParams(p, "contact");
-  registerContactSolver(p, solver, "supports and blade included");
-  p.real("solver.time_step", &solver.time_step, "s",
-         "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,
-         1e-3);
-  registerTimeStepFactor(p, &time_step_factor,
-                         "sqrt(sphere mass / bond k_n), with contact.model hertz of the smaller "
-                         "of that and the ribbon sphere's Rayleigh time step (the bond's governs "
-                         "for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us; a "
-                         "one-row strip's bonds are stable up to 0.89)");
-  p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
+  registerBondedSolver(p, contact, solver, &time_step_factor, "supports and blade included",
+                       "sqrt(sphere mass / bond k_n), with contact.model hertz of the smaller "
+                       "of that and the ribbon sphere's Rayleigh time step (the bond's governs "
+                       "for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us; a "
+                       "one-row strip's bonds are stable up to 0.89)");
   p.real("run.max_displacement", &max_displacement, "m",
          "blade travel after touching at which the run ends", 1e-5, 0.05);
   p.real("run.drop_fraction", &drop_fraction, "-",

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bend/bend_report.hpp"
 #include "core/config.hpp"
 #include "core/paper_reference.hpp"
 #include "core/stats.hpp"
