@@ -22,6 +22,7 @@
 #include "engine/world_health.hpp"
 #include "pipeline/shear_sequence.hpp"
 #include "shear_cell/shear_cell.hpp"
+#include "shear_cell/shear_cell_report.hpp"
 
 namespace rm {
 namespace {

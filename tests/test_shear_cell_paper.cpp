@@ -23,6 +23,7 @@
 #include <gtest/gtest.h>
 
 #include "shear_cell/shear_cell.hpp"
+#include "shear_cell/shear_cell_report.hpp"
 
 namespace rm {
 namespace {

@@ -3,7 +3,7 @@
 ribbonmill_spec_library(scene_shear_cell_spec shear_cell_spec.cpp)
 target_link_libraries(scene_shear_cell_spec PUBLIC scene_common_spec)
 
-add_library(scene_shear_cell STATIC shear_cell.cpp)
+add_library(scene_shear_cell STATIC shear_cell.cpp shear_cell_report.cpp)
 target_link_libraries(scene_shear_cell PUBLIC scene_shear_cell_spec scene_common)
 ribbonmill_warnings(scene_shear_cell)
 

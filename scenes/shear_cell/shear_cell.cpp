@@ -1,34 +1,17 @@
 #include "shear_cell/shear_cell.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
-#include <functional>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
-#include "core/config.hpp"
-#include "core/csv_table.hpp"
-#include "core/paper_reference.hpp"
 #include "engine/body_state.hpp"
 #include "engine/world_health.hpp"
-#include "pipeline/stage_data.hpp"
 #include "run/run_loop.hpp"
+#include "run/scene_report.hpp"
 
 namespace rm {
-
-namespace {
-
-double wallSeconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
-}  // namespace
 
 // ---------------------------------------------------------------------------------------------
 
@@ -234,8 +217,7 @@ void ShearCellScene::startEvent() {
   brokenAtStart_ = totalBroken(pieces_);
   stepsAtStart_ = steps_;
   sphereStepsAtStart_ = sphereSteps_;
-  wallAtStart_ = wallSeconds();
-  cpuAtStart_ = static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+  eventCost_.restart();
   pending_ = ShearEventRecord();
   pending_.event = event_;
   pending_.rotation_deg = spec_.rotationPerEvent() * 180 / std::numbers::pi;
@@ -267,8 +249,8 @@ void ShearCellScene::sieve() {
   e.bonds_broken = totalBroken(pieces_) - brokenAtStart_;
   e.steps = steps_ - stepsAtStart_;
   e.sphere_steps = sphereSteps_ - sphereStepsAtStart_;
-  e.wall_s = wallSeconds() - wallAtStart_;
-  e.cpu_s = static_cast<double>(std::clock()) / CLOCKS_PER_SEC - cpuAtStart_;
+  e.wall_s = eventCost_.wallSeconds();
+  e.cpu_s = eventCost_.cpuSeconds();
   events_.push_back(e);
 }
 
@@ -356,22 +338,14 @@ ShearCellResult runShearCell(const ShearCellSpec& spec, const ShearCellRunOption
   RunLoop<ShearCellScene> loop;
   loop.label = "shear_cell";
   loop.end_time = spec.load.settle_time + spec.max_events * spec.cycleDuration();
-  loop.progress = options.progress;
-  loop.stop_on_interrupt = options.stopOnInterrupt;
+  loop.apply(options);
   loop.progress_every = 1024;
-  if (options.observer) loop.observer = options.observer;
   loop.progress_text = [](const ShearCellScene& s) {
-    char buf[160];
     const double cum = s.events().empty() ? 0.0 : s.events().back().cumulative_fraction;
-    std::snprintf(buf, sizeof buf, "event %d, %.0f %% passed, lid %.1f kPa, %d spheres",
-                  s.currentEvent(), 100 * cum, 1e-3 * s.lastLidForce() / s.loadArea(),
-                  s.liveSpheres());
-    return std::string(buf);
+    return formatText("event %d, %.0f %% passed, lid %.1f kPa, %d spheres", s.currentEvent(),
+                      100 * cum, 1e-3 * s.lastLidForce() / s.loadArea(), s.liveSpheres());
   };
-  ShearCellResult r;
-  static_cast<RunRecord&>(r) = loop.run(scene);
-  r.seed = spec.seed;
-  r.time_step = scene.dt();
+  ShearCellResult r = loop.runInto<ShearCellResult>(scene, spec.seed, scene.dt());
   r.threads = scene.threads();
   r.events = scene.events();
   r.passing = scene.passing();
@@ -427,53 +401,6 @@ ShearCellResult runShearCell(const ShearCellSpec& spec, const ShearCellRunOption
   return r;
 }
 
-std::string shearEventsTableCsv(const ShearCellSpec& spec, const ShearCellResult& r) {
-  std::ostringstream out;
-  out << "event,rotation_deg,contents_mass_kg,passing_mass_kg,passing_pct,cumulative_pct,"
-         "normal_stress_Pa,target_stress_Pa,lid_on_base_fraction,lid_rise_m,work_J,kinetic_mean_J,"
-         "kinetic_max_J,bonds_broken,fragments_after,wall_s,cpu_s,sphere_steps,"
-         "stress_off_target\n";
-  char buf[512];
-  for (const ShearEventRecord& e : r.events) {
-    std::snprintf(buf, sizeof buf,
-                  "%d,%.4f,%.6e,%.6e,%.4f,%.4f,%.6e,%.6e,%.5e,%.5e,%.5e,%.5e,%.5e,%d,%d,%.3f,"
-                  "%.3f,%lld,%d\n",
-                  e.event, e.rotation_deg, e.contents_mass, e.passing_mass,
-                  100 * e.passing_fraction, 100 * e.cumulative_fraction, e.normal_stress,
-                  spec.targetStress(), e.lid_on_base, e.lid_rise, e.work, e.kinetic_mean,
-                  e.kinetic_max, static_cast<int>(e.bonds_broken), e.contents_fragments, e.wall_s,
-                  e.cpu_s, e.sphere_steps, e.stress_off_target ? 1 : 0);
-    out << buf;
-  }
-  return out.str();
-}
-
-std::string shearEventsCsv(const std::string& condition, const ShearCellResult& r) {
-  std::ostringstream out;
-  out << "condition,event,mass_kg,sieve_size_m\n";
-  char buf[256];
-  for (const ShearEventRecord& e : r.events) {
-    for (const CellFragment& f : e.contents) {
-      std::snprintf(buf, sizeof buf, "%s,%d,%.9e,%.6e\n", condition.c_str(), e.event, f.mass,
-                    f.sieve_size);
-      out << buf;
-    }
-  }
-  return out.str();
-}
-
-std::string passingFragmentsCsv(const std::vector<CellFragment>& passing) {
-  std::ostringstream out;
-  out << "event,piece,fragment,spheres,mass_kg,sieve_size_m,longest_m\n";
-  char buf[256];
-  for (const CellFragment& f : passing) {
-    std::snprintf(buf, sizeof buf, "%d,%d,%d,%d,%.9e,%.6e,%.6e\n", f.event, f.piece, f.fragment,
-                  f.spheres, f.mass, f.sieve_size, f.longest);
-    out << buf;
-  }
-  return out.str();
-}
-
 std::vector<std::vector<Fragment>> eventContents(const ShearCellResult& r) {
   std::vector<std::vector<Fragment>> out;
   for (const ShearEventRecord& e : r.events) {
@@ -482,94 +409,6 @@ std::vector<std::vector<Fragment>> eventContents(const ShearCellResult& r) {
     out.push_back(std::move(v));
   }
   return out;
-}
-
-std::vector<double> paperCumulativePassing(const std::string& condition) {
-  static const std::vector<PassingSeries> series =
-      readPassingCsv(paperDataDir() + "/table9_passing.csv");
-  for (const PassingSeries& s : series) {
-    if (s.condition == condition) return s.cumulative;
-  }
-  return {};
-}
-
-nlohmann::json shearCellSummaryJson(const ShearCellSpec& spec, const ShearCellResult& r) {
-  nlohmann::json j;
-  j["scene"] = "shear_cell";
-  writeRunRecord(j, r);
-  j["formula"] = formulaName(spec.formula);
-  writeSolverSummary(j, spec.solver.contact_model, r.threads, spec.stepLimits());
-  j["condition"] = spec.load.condition;
-  j["shear_conditions"] = spec.shearConditionName();
-  j["target_normal_stress_Pa"] = r.target_stress;
-  j["lid_force_N"] = r.lid_force;
-  j["load_area_m2"] = r.load_area;
-  j["feed_sector_deg"] = spec.feedSectorAngle() * 180 / std::numbers::pi;
-  j["strain_per_event"] = r.strain;
-  j["rotation_per_event_deg"] = r.rotation_deg;
-  j["base_speed_m_s"] = spec.load.speed;
-  j["pieces"] = r.pieces;
-  j["spheres"] = r.spheres;
-  j["sheared_mass_kg"] = r.sheared_mass;
-  j["set_aside_mass_kg"] = r.set_aside_mass;
-  j["set_aside_pieces"] = r.set_aside_count;
-  j["mass_scale"] = spec.mass_scale;
-  j["lid_mass_kg_scaled"] = r.lid_mass;
-  j["energy_ratio"] = r.energy_ratio;
-  j["energy_excess_fraction"] = r.energy_excess;
-  j["bonds_broken"] = r.bonds_broken;
-  j["bonds_broken_settling"] = r.bonds_broken_settling;
-  j["events_off_target"] = r.events_off_target;
-  j["stress_tolerance"] = kStressTolerance;
-  j["inertial_number"] = r.inertial_number;
-  j["events_to_pass_all"] =
-      r.events_to_pass_all > 0 ? nlohmann::json(r.events_to_pass_all) : nlohmann::json(nullptr);
-  j["first_event_passing_pct"] = r.events.empty()
-                                     ? nlohmann::json(nullptr)
-                                     : nlohmann::json(100 * r.events[0].passing_fraction);
-  nlohmann::json ev = nlohmann::json::array();
-  double stressSum = 0;
-  for (const ShearEventRecord& e : r.events) {
-    stressSum += e.normal_stress;
-    ev.push_back({{"event", e.event},
-                  {"rotation_deg", e.rotation_deg},
-                  {"passing_mass_kg", e.passing_mass},
-                  {"passing_pct", 100 * e.passing_fraction},
-                  {"cumulative_pct", 100 * e.cumulative_fraction},
-                  {"normal_stress_Pa", e.normal_stress},
-                  {"lid_on_base_fraction", e.lid_on_base},
-                  {"work_J", e.work},
-                  {"kinetic_max_J", e.kinetic_max},
-                  {"bonds_broken", e.bonds_broken},
-                  {"stress_off_target", e.stress_off_target},
-                  {"wall_s", e.wall_s},
-                  {"cpu_s", e.cpu_s},
-                  {"sphere_steps", e.sphere_steps}});
-  }
-  j["events"] = ev;
-  j["mean_normal_stress_Pa"] =
-      r.events.empty() ? nlohmann::json(nullptr) : nlohmann::json(stressSum / r.events.size());
-  const std::vector<double> paper = paperCumulativePassing(spec.load.condition);
-  nlohmann::json ref;
-  ref["source"] = "paper Table 9 (data/paper/table9_passing.csv)";
-  if (!paper.empty()) {
-    nlohmann::json pct = nlohmann::json::array();
-    int all = -1;
-    for (std::size_t k = 0; k < paper.size(); ++k) {
-      pct.push_back(100 * paper[k]);
-      if (all < 0 && paper[k] >= 1.0 - 1e-12) all = static_cast<int>(k) + 1;
-    }
-    ref["cumulative_pct"] = pct;
-    ref["first_event_passing_pct"] = 100 * paper[0];
-    ref["events_to_pass_all"] = all > 0 ? nlohmann::json(all) : nlohmann::json(nullptr);
-    nlohmann::json diff = nlohmann::json::array();
-    for (std::size_t k = 0; k < r.events.size() && k < paper.size(); ++k) {
-      diff.push_back(100 * (r.events[k].cumulative_fraction - paper[k]));
-    }
-    ref["cumulative_difference_pct_points"] = diff;
-  }
-  j["paper"] = ref;
-  return j;
 }
 
 }  // namespace rm

@@ -24,8 +24,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "common/ribbon_fragments.hpp"
 #include "engine/annular_cell.hpp"
 #include "engine/bonded_ribbon.hpp"
@@ -34,6 +32,7 @@
 #include "engine/prescribed_motion.hpp"
 #include "engine/world_health.hpp"
 #include "pipeline/shear_sequence.hpp"
+#include "run/run_clock.hpp"
 #include "run/run_loop.hpp"
 #include "run/run_record.hpp"
 #include "run/scene_state.hpp"
@@ -164,7 +163,7 @@ class ShearCellScene : public SceneState {
   double lidZ0_ = 0, lidV0_ = 0;
   int brokenAtStart_ = 0;
   long long stepsAtStart_ = 0, sphereStepsAtStart_ = 0;
-  double wallAtStart_ = 0, cpuAtStart_ = 0;
+  CostClock eventCost_;  // the current event's
   ShearEventRecord pending_;
   double lidForce_ = 0;
   std::vector<ShearEventRecord> events_;
@@ -204,17 +203,7 @@ using ShearCellRunOptions = SceneRunOptions<ShearCellScene>;
 
 ShearCellResult runShearCell(const ShearCellSpec& spec, const ShearCellRunOptions& options);
 
-// event,rotation_deg,contents_mass_kg,passing_mass_kg,passing_pct,cumulative_pct,
-// normal_stress_Pa,target_stress_Pa,...
-std::string shearEventsTableCsv(const ShearCellSpec& spec, const ShearCellResult& r);
-// condition,event,mass_kg,sieve_size_m: the cell's contents after each event (stage_data.hpp).
-std::string shearEventsCsv(const std::string& condition, const ShearCellResult& r);
-// event,piece,fragment,spheres,mass_kg,sieve_size_m,longest_m
-std::string passingFragmentsCsv(const std::vector<CellFragment>& passing);
 // The cell's contents after each event as the sieve sequence reads them (mass check).
 std::vector<std::vector<Fragment>> eventContents(const ShearCellResult& r);
-// Table 9's cumulative passing fractions (0..1) for `condition`; empty if it has none.
-std::vector<double> paperCumulativePassing(const std::string& condition);
-nlohmann::json shearCellSummaryJson(const ShearCellSpec& spec, const ShearCellResult& r);
 
 }  // namespace rm

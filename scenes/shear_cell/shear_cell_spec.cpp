@@ -102,17 +102,12 @@ void ShearCellSpec::registerParams(ParamSet& p) {
   p.integer("run.max_events", &max_events, "-", "at most this many shearing events", 1, 100);
   p.real("run.mass_scale", &mass_scale, "-",
          "mass scaling of spheres and lid (gravity divided by it); 1: none", 1.0, 1e6);
-  contact.registerParams(p, "contact");
-  registerContactSolver(p, solver, "base, walls and lid included");
-  p.real("solver.time_step", &solver.time_step, "s",
-         "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,
-         1e-2);
-  registerTimeStepFactor(p, &time_step_factor,
-                         "sqrt(scaled sphere mass / bond k_n), with contact.model hertz of the "
-                         "smaller of that and the scaled sphere's Rayleigh time step (the bond's "
-                         "governs for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us, "
-                         "both times sqrt(run.mass_scale))");
-  p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
+  registerBondedSolver(p, contact, solver, &time_step_factor, "base, walls and lid included",
+                       "sqrt(scaled sphere mass / bond k_n), with contact.model hertz of the "
+                       "smaller of that and the scaled sphere's Rayleigh time step (the bond's "
+                       "governs for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us, "
+                       "both times sqrt(run.mass_scale))",
+                       1e-2);
   p.seed("run.seed", &seed, "seed of the bond strength draws");
 }
 
