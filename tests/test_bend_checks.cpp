@@ -11,7 +11,7 @@
 #include "bend/bend_report.hpp"
 #include "bend/calibration.hpp"
 #include "clumped_mill/clumped_mill.hpp"
-#include "clumped_mill/clumped_mill_run.hpp"
+#include "clumped_mill/clumped_mill_report.hpp"
 #include "engine/ribbon.hpp"
 
 namespace rm {

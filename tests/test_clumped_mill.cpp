@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "clumped_mill/clumped_mill.hpp"
-#include "clumped_mill/clumped_mill_run.hpp"
+#include "clumped_mill/clumped_mill_report.hpp"
 #include "clumped_mill/kinematic_first_impact.hpp"
 #include "world_health.hpp"
 

@@ -22,7 +22,6 @@
 #include <gtest/gtest.h>
 
 #include "clumped_mill/clumped_mill.hpp"
-#include "clumped_mill/clumped_mill_run.hpp"
 #include "core/paper_reference.hpp"
 
 namespace rm {

@@ -8,7 +8,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "clumped_mill/clumped_mill_run.hpp"
+#include "clumped_mill/clumped_mill_report.hpp"
 #include "clumped_mill/clumped_mill_snapshot.hpp"
 #include "renderer.hpp"
 #include "scene_outputs.hpp"

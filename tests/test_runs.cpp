@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "clumped_mill/clumped_mill_run.hpp"
+#include "clumped_mill/clumped_mill_report.hpp"
 #include "core/stats.hpp"
 #include "run/campaign.hpp"
 #include "run/run_io.hpp"

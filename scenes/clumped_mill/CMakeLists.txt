@@ -4,7 +4,7 @@ ribbonmill_spec_library(scene_clumped_mill_spec clumped_mill_spec.cpp)
 
 add_library(scene_clumped_mill STATIC
   clumped_mill.cpp
-  clumped_mill_run.cpp
+  clumped_mill_report.cpp
   first_impact.cpp
   kinematic_first_impact.cpp
 )

@@ -6,7 +6,6 @@
 #include <benchmark/benchmark.h>
 
 #include "clumped_mill/clumped_mill.hpp"
-#include "clumped_mill/clumped_mill_run.hpp"
 
 namespace {
 

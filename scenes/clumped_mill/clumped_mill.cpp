@@ -5,10 +5,13 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/config.hpp"
+#include "clumped_mill/kinematic_first_impact.hpp"
 #include "core/stats.hpp"
 #include "engine/body_state.hpp"
 #include "engine/world_health.hpp"
+#include "run/run_clock.hpp"
+#include "run/run_io.hpp"
+#include "run/run_loop.hpp"
 
 namespace rm {
 
@@ -188,6 +191,58 @@ void ClumpedMillScene::step() {
         std::any_of(awaitingImpact_.begin(), awaitingImpact_.end(), [](char c) { return c != 0; });
     if (!waiting && time_ >= spec_.min_duration) status_ = RunStatus::Finished;
   }
+}
+
+namespace {
+ClumpedMillResult runKinematic(const ClumpedMillSpec& spec, const RunOptions& options) {
+  const CostClock cost;
+  KinematicOptions ko;
+  ko.follow_time = spec.follow_time;
+  const RibbonSpec ribbon = spec.resolvedRibbon();
+  const auto releases = planReleases(spec.feeder, spec.mill, ribbon, spec.seed);
+  const double endTime = releases.empty() ? 0.0 : releases.back().time + spec.follow_time;
+  Progress progress("clumped_mill", endTime, options.progress);
+  ClumpedMillResult r;
+  r.status = RunStatus::Finished;
+  r.impacts.reserve(releases.size());
+  for (const auto& release : releases) {
+    if (options.stopOnInterrupt && interruptRequested()) {
+      r.status = RunStatus::Running;
+      r.message = "interrupted by a signal";
+      break;
+    }
+    r.impacts.push_back(kinematicFirstImpact(spec.mill, ribbon, release, ko));
+    progress.update(release.time, std::to_string(r.impacts.size()) + "/" +
+                                      std::to_string(releases.size()) + " ribbons");
+  }
+  r.summary = summarize(r.impacts);
+  for (const auto& i : r.impacts) r.simulated_time = std::max(r.simulated_time, i.time);
+  r.wall_seconds = progress.wallSeconds();
+  r.cpu_seconds = cost.cpuSeconds();
+  r.seed = spec.seed;
+  progress.finish(r.simulated_time, runStatusName(r.status));
+  return r;
+}
+}  // namespace
+
+ClumpedMillResult runClumpedMill(const ClumpedMillSpec& spec, const RunOptions& options) {
+  if (spec.mode == ImpactMode::Kinematic) return runKinematic(spec, options);
+  ClumpedMillScene scene(spec);
+  RunLoop<ClumpedMillScene> loop;
+  loop.label = "clumped_mill";
+  loop.end_time = scene.endTime();
+  loop.apply(options);
+  loop.before_step = [](ClumpedMillScene& s) { s.skipIdleTime(); };
+  loop.progress_text = [&spec](const ClumpedMillScene& s) {
+    int hit = 0;
+    for (const auto& r : s.impacts()) hit += r.hit ? 1 : 0;
+    return std::to_string(hit) + "/" + std::to_string(spec.feeder.ribbon_count) +
+           " first impacts, " + std::to_string(s.liveRibbons()) + " ribbons in the mill";
+  };
+  ClumpedMillResult r = loop.runInto<ClumpedMillResult>(scene, spec.seed, spec.solver.time_step);
+  r.impacts = scene.impacts();
+  r.summary = summarize(r.impacts);
+  return r;
 }
 
 }  // namespace rm

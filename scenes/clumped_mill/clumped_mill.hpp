@@ -10,13 +10,12 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "clumped_mill/clumped_mill_spec.hpp"
 #include "clumped_mill/first_impact.hpp"
 #include "engine/clump.hpp"
 #include "engine/mill.hpp"
 #include "engine/physics_world.hpp"
+#include "run/run_loop.hpp"
 #include "run/run_record.hpp"
 #include "run/scene_state.hpp"
 
@@ -77,5 +76,16 @@ class ClumpedMillScene : public SceneState {
   std::size_t nextRelease_ = 0;
   double endTime_ = 0;
 };
+
+using RunOptions = SceneRunOptions<ClumpedMillScene>;
+
+// The run's record (status, cost; run/run_record.hpp) and the scene's results.
+struct ClumpedMillResult : RunRecord {
+  std::vector<FirstImpact> impacts;
+  ClumpedMillSummary summary;
+};
+
+// Runs the scene until it finishes, goes unstable or is interrupted.
+ClumpedMillResult runClumpedMill(const ClumpedMillSpec& spec, const RunOptions& options);
 
 }  // namespace rm
