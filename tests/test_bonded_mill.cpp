@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bonded_mill/bonded_mill.hpp"
+#include "bonded_mill/bonded_mill_report.hpp"
 #include "contact_solver_keys.hpp"
 #include "engine/world_health.hpp"
 #include "pipeline/stage_data.hpp"

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "bonded_mill/bonded_mill.hpp"
+#include "bonded_mill/bonded_mill_report.hpp"
 
 namespace rm {
 namespace {

@@ -6,6 +6,7 @@ target_link_libraries(scene_bonded_mill_spec PUBLIC scene_common_spec)
 
 add_library(scene_bonded_mill STATIC
   bonded_mill.cpp
+  bonded_mill_report.cpp
   shear_events.cpp
 )
 target_link_libraries(scene_bonded_mill PUBLIC scene_bonded_mill_spec scene_common)

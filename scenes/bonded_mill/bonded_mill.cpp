@@ -6,17 +6,15 @@
 #include <limits>
 #include <map>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
+#include "bonded_mill/bonded_mill_report.hpp"
 #include "core/config.hpp"
-#include "core/paper_reference.hpp"
 #include "engine/body_state.hpp"
 #include "engine/world_health.hpp"
 #include "pipeline/fragment_shape.hpp"
 #include "pipeline/stage_data.hpp"
+#include "run/scene_report.hpp"
 
 namespace rm {
 
@@ -345,94 +343,21 @@ std::vector<RibbonFragment> BondedMillScene::fragments() const {
   return all;
 }
 
-std::string barSeriesCsv(const BondedMillScene& scene) {
-  std::string s = "time_s,bar,max_force_N,contacts_at_max,stress_at_max_Pa,mean_force_N\n";
-  const double dt = scene.dt();
-  const double area = std::pow(scene.ribbonSpec().sphereDiameter(), 2);
-  const auto& bars = scene.barSamples();
-  if (bars.empty() || bars[0].empty()) return s;
-  const long long per = std::max(1LL, std::llround(scene.spec().series_interval / dt));
-  const long long n = static_cast<long long>(bars[0].size());
-  char line[160];
-  for (long long start = 0; start < n; start += per) {
-    const long long end = std::min(n, start + per);
-    for (std::size_t b = 0; b < bars.size(); ++b) {
-      float best = 0;
-      int c = 0;
-      double sum = 0;
-      for (long long i = start; i < end; ++i) {
-        const BarSample& x = bars[b][i];
-        sum += x.force;
-        if (x.force > best) {
-          best = x.force;
-          c = x.contacts;
-        }
-      }
-      const double sigma = c > 0 ? best / (c * area) : 0.0;
-      std::snprintf(line, sizeof line, "%.6f,%zu,%.6g,%d,%.6g,%.6g\n",
-                    scene.firstSampleTime() + end * dt, b, best, c, sigma,
-                    sum / static_cast<double>(end - start));
-      s += line;
-    }
-  }
-  return s;
-}
-
-std::string troughExitsCsv(const std::vector<TroughExit>& exits) {
-  std::string s = "ribbon,release_time_s,exit_time_s,residence_s,spheres,mass_kg,sieve_size_m\n";
-  char line[200];
-  for (const TroughExit& e : exits) {
-    std::snprintf(line, sizeof line, "%d,%.6f,%.6f,%.6f,%d,%.9g,%.6g\n", e.ribbon, e.release_time,
-                  e.time, e.time - e.release_time, e.spheres, e.mass, e.sieve_size);
-    s += line;
-  }
-  return s;
-}
-
-std::string millConditionsCsv(const BondedMillSpec& spec, const ShearEventStats& stats) {
-  const MillCondition c =
-      millCondition(stats, conditionName(spec), formulaName(spec.formula), spec.mill.speed_rpm,
-                    spec.mill.bar_count, spec.resolvedRibbon().length);
-  char line[320];
-  if (stats.events == 0) {
-    // No shearing event: no stress, duration or strain was measured. The row keeps the
-    // condition and leaves those values empty (not 0, which would read as a measured zero
-    // stress); predict --conditions refuses it.
-    std::snprintf(line, sizeof line, "%s,%s,%.6g,%d,%.6g,,,,,\n", c.name.c_str(), c.formula.c_str(),
-                  c.speed_rpm, c.bars, c.ribbon_length);
-  } else {
-    std::snprintf(line, sizeof line, "%s,%s,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n",
-                  c.name.c_str(), c.formula.c_str(), c.speed_rpm, c.bars, c.ribbon_length,
-                  c.max_stress, c.avg_stress, c.t_shear, c.strain, stats.theta_deg);
-  }
-  return std::string(
-             "condition,formula,speed_rpm,bars,ribbon_length_m,max_stress_Pa,"
-             "avg_stress_Pa,t_shear_s,strain,shear_angle_deg\n") +
-         line;
-}
-
 BondedMillResult runBondedMill(const BondedMillSpec& spec, const BondedMillRunOptions& options) {
   BondedMillScene scene(spec);
   RunLoop<BondedMillScene> loop;
   loop.label = "bonded_mill";
   loop.end_time = spec.plannedEndTime();
   loop.known_end = [](const BondedMillScene& s) { return s.endTime(); };
-  loop.progress = options.progress;
-  loop.stop_on_interrupt = options.stopOnInterrupt;
-  loop.observer = options.observer;
+  loop.apply(options);
   loop.progress_text = [](const BondedMillScene& s) {
-    char t[96];
     int broken = 0;
     for (int k = 0; k < s.releasedCount(); ++k) {
       broken += static_cast<int>(s.ribbon(k).bonds().broken().size());
     }
-    std::snprintf(t, sizeof t, "%d ribbons in, %d bonds broken", s.releasedCount(), broken);
-    return std::string(t);
+    return formatText("%d ribbons in, %d bonds broken", s.releasedCount(), broken);
   };
-  BondedMillResult r;
-  static_cast<RunRecord&>(r) = loop.run(scene);
-  r.seed = spec.seed;
-  r.time_step = scene.dt();
+  BondedMillResult r = loop.runInto<BondedMillResult>(scene, spec.seed, scene.dt());
   r.threads = scene.threads();
   r.rules = spec.eventRules();
 
@@ -479,89 +404,6 @@ BondedMillResult runBondedMill(const BondedMillSpec& spec, const BondedMillRunOp
   }
   for (const RibbonFragment& f : r.fragments) r.fragment_mass += f.mass;
   return r;
-}
-
-nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMillResult& r) {
-  nlohmann::json j;
-  writeRunRecord(j, r);
-  j["condition"] = conditionName(spec);
-  j["formula"] = formulaName(spec.formula);
-  j["speed_rpm"] = spec.mill.speed_rpm;
-  const RibbonSpec ribbon = spec.resolvedRibbon();
-  const BondSpec bond = spec.resolvedBond();
-  j["ribbon_length_m"] = ribbon.length;
-  j["sphere_radius_m"] = ribbon.sphere_radius;
-  j["ribbon_width_m"] = ribbon.width;
-  j["ribbon_density_kg_m3"] = ribbon.density;
-  j["bond_youngs_modulus_Pa"] = bond.youngs_modulus;
-  j["bond_tensile_strength_Pa"] = bond.tensile_strength;
-  j["bar_trough_gap_m"] = spec.mill.bar_trough_gap;
-  j["bar_speed_m_s"] = spec.mill.barSpeed();
-  writeSolverSummary(j, spec.solver.contact_model, r.threads, spec.stepLimits());
-  j["ribbons_released"] = r.ribbons_released;
-  j["last_release_s"] = r.last_release;
-  j["casing"] = {{"enabled", spec.casing.enabled},
-                 {"roof_height_m", spec.casing.roof_height},
-                 {"highest_sphere_top_m", r.highest_sphere_top},
-                 {"mill_wall_top_m", 2 * spec.mill.troughRadius()},
-                 {"steps_above_mill_walls", r.steps_above_mill_walls}};
-  j["spheres"] = r.spheres;
-  j["bonds"] = r.bonds_total;
-  j["bonds_broken"] = r.bonds_broken;
-  j["energy_excess_fraction"] = r.energy_excess;
-  j["fragments"] = static_cast<int>(r.fragments.size());
-  j["mass_kg"] = r.total_mass;
-  j["fragment_mass_kg"] = r.fragment_mass;
-  j["events"] = r.stats.events;
-  j["events_truncated"] = r.stats.truncated;
-  j["merge_gap_s"] = spec.merge_gap;
-  j["cell_height_m"] = spec.cell_height;
-  // Table 8's columns; null without a shearing event (nothing was measured).
-  const bool measured = r.stats.events > 0;
-  auto value = [measured](double v) { return measured ? nlohmann::json(v) : nlohmann::json(); };
-  j["max_stress_kPa"] = value(1e-3 * r.stats.max_stress);
-  j["average_stress_kPa"] = value(1e-3 * r.stats.average_stress);
-  j["t_shear_s"] = value(r.stats.t_shear);
-  j["strain"] = value(r.stats.strain);
-  j["theta_deg"] = value(r.stats.theta_deg);
-  j["sd_max_stress_kPa"] = value(1e-3 * r.stats.sd_max_stress);
-  j["sd_average_stress_kPa"] = value(1e-3 * r.stats.sd_average_stress);
-  j["sd_t_shear_s"] = value(r.stats.sd_t_shear);
-  nlohmann::json sens = nlohmann::json::array();
-  for (const SensitivityRow& s : r.sensitivity) {
-    sens.push_back({{"merge_gap_s", s.merge_gap},
-                    {"events", s.stats.events},
-                    {"max_stress_kPa", 1e-3 * s.stats.max_stress},
-                    {"average_stress_kPa", 1e-3 * s.stats.average_stress},
-                    {"t_shear_s", s.stats.t_shear}});
-  }
-  j["merge_gap_sensitivity"] = sens;
-  if (spec.trough_sieve.enabled) {
-    double m = 0;
-    for (const TroughExit& e : r.exits) m += e.mass;
-    j["trough_sieve"] = {{"aperture_m", spec.trough_sieve.aperture},
-                         {"exits", static_cast<int>(r.exits.size())},
-                         {"exited_mass_fraction", r.total_mass > 0 ? m / r.total_mass : 0.0}};
-  }
-  if (const std::optional<MillCondition> c = paperTable8Row(spec)) {
-    j["paper"] = {{"max_stress_kPa", 1e-3 * c->max_stress},
-                  {"average_stress_kPa", 1e-3 * c->avg_stress},
-                  {"t_shear_s", c->t_shear},
-                  {"strain", c->strain}};
-  }
-  return j;
-}
-
-std::optional<MillCondition> paperTable8Row(const BondedMillSpec& spec) {
-  const RibbonSpec ribbon = spec.resolvedRibbon();
-  for (const MillCondition& c : readConditionsCsv(paperDataDir() + "/table8_mill_conditions.csv")) {
-    if (c.formula == formulaName(spec.formula) &&
-        std::fabs(c.speed_rpm - spec.mill.speed_rpm) < 1e-9 &&
-        std::fabs(c.ribbon_length - ribbon.length) < 1e-6) {
-      return c;
-    }
-  }
-  return std::nullopt;
 }
 
 }  // namespace rm

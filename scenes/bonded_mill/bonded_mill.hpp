@@ -25,8 +25,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "bonded_mill/bonded_mill_spec.hpp"
 #include "bonded_mill/shear_events.hpp"
 #include "common/ribbon_fragments.hpp"
@@ -166,18 +164,5 @@ struct BondedMillResult : RunRecord {
 
 using BondedMillRunOptions = SceneRunOptions<BondedMillScene>;
 BondedMillResult runBondedMill(const BondedMillSpec& spec, const BondedMillRunOptions& options);
-
-// Per-bar time series: per series_interval and bar, the step of largest F in it with its c
-// and sigma (Eq. 1), and the mean F over the interval.
-// time_s,bar,max_force_N,contacts_at_max,stress_at_max_Pa,mean_force_N
-std::string barSeriesCsv(const BondedMillScene& scene);
-// ribbon,release_time_s,exit_time_s,residence_s,spheres,mass_kg,sieve_size_m
-std::string troughExitsCsv(const std::vector<TroughExit>& exits);
-// condition,formula,speed_rpm,bars,ribbon_length_m,max_stress_Pa,avg_stress_Pa,t_shear_s,
-// strain,shear_angle_deg: the row `predict --conditions` reads.
-std::string millConditionsCsv(const BondedMillSpec& spec, const ShearEventStats& stats);
-nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMillResult& r);
-// The paper's Table 8 row for the case (formula, speed and ribbon length), if it has one.
-std::optional<MillCondition> paperTable8Row(const BondedMillSpec& spec);
 
 }  // namespace rm

@@ -60,13 +60,7 @@ ShearEventRules BondedMillSpec::eventRules() const {
 }
 
 void BondedMillSpec::registerParams(ParamSet& p) {
-  p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
-           "ribbon formula; the ribbon's size and density and the paper's calibrated bond follow "
-           "it unless set (A: r 0.9 mm, 50 x 20 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, 50 x 26 mm, "
-           "E 300 MPa, 4.5 MPa)");
-  ribbon.registerParams(
-      p, "ribbon", [this] { return formulaRibbon(formula); }, "ribbon.formula");
-  registerFormulaBond(p, bond, bond_overrides, [this] { return formula; });
+  registerFormulaRibbon(p, formula, ribbon, bond, bond_overrides);
   // Eq. 2 divides by the bar-trough gap, so the bonded mill needs one; 10 um is far below any
   // sphere (0.9-1.8 mm) and keeps the strain finite.
   mill.registerParams(p, "mill", 1e-5);
@@ -94,20 +88,14 @@ void BondedMillSpec::registerParams(ParamSet& p) {
          1e-5, 0.1);
   p.real("mill.trough_touch", &trough_sieve.touch, "-",
          "a sphere within this fraction of its radius of the trough touches it", 0.0, 1.0);
-  contact.registerParams(p, "contact");
-  registerContactSolver(p, solver,
-                        "the bars through their own capsule contacts, the trough, walls, casing "
-                        "and sphere pairs through the world's");
-  p.real("solver.time_step", &solver.time_step, "s",
-         "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,
-         1e-3);
-  registerTimeStepFactor(p, &time_step_factor,
-                         "sqrt(sphere mass / bond k_n), with contact.model hertz of the smallest "
-                         "of that, the ribbon sphere's Rayleigh time step and the pinch limit of "
-                         "a sphere squeezed through the bar-trough gap (A: pinch 8.65 us, bond "
-                         "12.0 us, Rayleigh 19.5 us; B: bond 3.55 us, Rayleigh 12.9 us, no "
-                         "pinch)");
-  p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
+  registerBondedSolver(p, contact, solver, &time_step_factor,
+                       "the bars through their own capsule contacts, the trough, walls, casing "
+                       "and sphere pairs through the world's",
+                       "sqrt(sphere mass / bond k_n), with contact.model hertz of the smallest "
+                       "of that, the ribbon sphere's Rayleigh time step and the pinch limit of "
+                       "a sphere squeezed through the bar-trough gap (A: pinch 8.65 us, bond "
+                       "12.0 us, Rayleigh 19.5 us; B: bond 3.55 us, Rayleigh 12.9 us, no "
+                       "pinch)");
   p.real("run.duration", &duration, "s", "simulated time after the last release", 0.0, 1000.0);
   p.real("run.merge_gap", &merge_gap, "s",
          "contact runs on a bar separated by at most this gap are one shearing event", 0.0, 1.0);

@@ -1,0 +1,228 @@
+#include "bonded_mill/bonded_mill_report.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include "common/formula_bond.hpp"
+#include "core/paper_reference.hpp"
+#include "run/run_io.hpp"
+#include "run/scene_cli.hpp"
+#include "run/scene_report.hpp"
+
+namespace rm {
+
+std::string barSeriesCsv(const BondedMillScene& scene) {
+  std::string s = "time_s,bar,max_force_N,contacts_at_max,stress_at_max_Pa,mean_force_N\n";
+  const double dt = scene.dt();
+  const double area = std::pow(scene.ribbonSpec().sphereDiameter(), 2);
+  const auto& bars = scene.barSamples();
+  if (bars.empty() || bars[0].empty()) return s;
+  const long long per = std::max(1LL, std::llround(scene.spec().series_interval / dt));
+  const long long n = static_cast<long long>(bars[0].size());
+  for (long long start = 0; start < n; start += per) {
+    const long long end = std::min(n, start + per);
+    for (std::size_t b = 0; b < bars.size(); ++b) {
+      float best = 0;
+      int c = 0;
+      double sum = 0;
+      for (long long i = start; i < end; ++i) {
+        const BarSample& x = bars[b][i];
+        sum += x.force;
+        if (x.force > best) {
+          best = x.force;
+          c = x.contacts;
+        }
+      }
+      const double sigma = c > 0 ? best / (c * area) : 0.0;
+      appendText(s, "%.6f,%zu,%.6g,%d,%.6g,%.6g\n", scene.firstSampleTime() + end * dt, b, best, c,
+                 sigma, sum / static_cast<double>(end - start));
+    }
+  }
+  return s;
+}
+
+std::string troughExitsCsv(const std::vector<TroughExit>& exits) {
+  std::string s = "ribbon,release_time_s,exit_time_s,residence_s,spheres,mass_kg,sieve_size_m\n";
+  for (const TroughExit& e : exits) {
+    appendText(s, "%d,%.6f,%.6f,%.6f,%d,%.9g,%.6g\n", e.ribbon, e.release_time, e.time,
+               e.time - e.release_time, e.spheres, e.mass, e.sieve_size);
+  }
+  return s;
+}
+
+std::string millConditionsCsv(const BondedMillSpec& spec, const ShearEventStats& stats) {
+  const MillCondition c =
+      millCondition(stats, conditionName(spec), formulaName(spec.formula), spec.mill.speed_rpm,
+                    spec.mill.bar_count, spec.resolvedRibbon().length);
+  std::string s =
+      "condition,formula,speed_rpm,bars,ribbon_length_m,max_stress_Pa,"
+      "avg_stress_Pa,t_shear_s,strain,shear_angle_deg\n";
+  if (stats.events == 0) {
+    // No shearing event: no stress, duration or strain was measured. The row keeps the
+    // condition and leaves those values empty (not 0, which would read as a measured zero
+    // stress); predict --conditions refuses it.
+    appendText(s, "%s,%s,%.6g,%d,%.6g,,,,,\n", c.name.c_str(), c.formula.c_str(), c.speed_rpm,
+               c.bars, c.ribbon_length);
+  } else {
+    appendText(s, "%s,%s,%.6g,%d,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", c.name.c_str(),
+               c.formula.c_str(), c.speed_rpm, c.bars, c.ribbon_length, c.max_stress, c.avg_stress,
+               c.t_shear, c.strain, stats.theta_deg);
+  }
+  return s;
+}
+
+nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMillResult& r) {
+  nlohmann::json j;
+  writeRunRecord(j, r);
+  j["condition"] = conditionName(spec);
+  j["formula"] = formulaName(spec.formula);
+  j["speed_rpm"] = spec.mill.speed_rpm;
+  const RibbonSpec ribbon = spec.resolvedRibbon();
+  const BondSpec bond = spec.resolvedBond();
+  j["ribbon_length_m"] = ribbon.length;
+  j["ribbon_width_m"] = ribbon.width;
+  writeRibbonBondSummary(j, ribbon, bond);
+  j["bar_trough_gap_m"] = spec.mill.bar_trough_gap;
+  j["bar_speed_m_s"] = spec.mill.barSpeed();
+  writeSolverSummary(j, spec.solver.contact_model, r.threads, spec.stepLimits());
+  j["ribbons_released"] = r.ribbons_released;
+  j["last_release_s"] = r.last_release;
+  j["casing"] = {{"enabled", spec.casing.enabled},
+                 {"roof_height_m", spec.casing.roof_height},
+                 {"highest_sphere_top_m", r.highest_sphere_top},
+                 {"mill_wall_top_m", 2 * spec.mill.troughRadius()},
+                 {"steps_above_mill_walls", r.steps_above_mill_walls}};
+  j["spheres"] = r.spheres;
+  j["bonds"] = r.bonds_total;
+  j["bonds_broken"] = r.bonds_broken;
+  j["energy_excess_fraction"] = r.energy_excess;
+  j["fragments"] = static_cast<int>(r.fragments.size());
+  j["mass_kg"] = r.total_mass;
+  j["fragment_mass_kg"] = r.fragment_mass;
+  j["events"] = r.stats.events;
+  j["events_truncated"] = r.stats.truncated;
+  j["merge_gap_s"] = spec.merge_gap;
+  j["cell_height_m"] = spec.cell_height;
+  // Table 8's columns; null without a shearing event (nothing was measured).
+  const bool measured = r.stats.events > 0;
+  auto value = [measured](double v) { return valueOrNull(measured, v); };
+  j["max_stress_kPa"] = value(1e-3 * r.stats.max_stress);
+  j["average_stress_kPa"] = value(1e-3 * r.stats.average_stress);
+  j["t_shear_s"] = value(r.stats.t_shear);
+  j["strain"] = value(r.stats.strain);
+  j["theta_deg"] = value(r.stats.theta_deg);
+  j["sd_max_stress_kPa"] = value(1e-3 * r.stats.sd_max_stress);
+  j["sd_average_stress_kPa"] = value(1e-3 * r.stats.sd_average_stress);
+  j["sd_t_shear_s"] = value(r.stats.sd_t_shear);
+  nlohmann::json sens = nlohmann::json::array();
+  for (const SensitivityRow& s : r.sensitivity) {
+    sens.push_back({{"merge_gap_s", s.merge_gap},
+                    {"events", s.stats.events},
+                    {"max_stress_kPa", 1e-3 * s.stats.max_stress},
+                    {"average_stress_kPa", 1e-3 * s.stats.average_stress},
+                    {"t_shear_s", s.stats.t_shear}});
+  }
+  j["merge_gap_sensitivity"] = sens;
+  if (spec.trough_sieve.enabled) {
+    double m = 0;
+    for (const TroughExit& e : r.exits) m += e.mass;
+    j["trough_sieve"] = {{"aperture_m", spec.trough_sieve.aperture},
+                         {"exits", static_cast<int>(r.exits.size())},
+                         {"exited_mass_fraction", r.total_mass > 0 ? m / r.total_mass : 0.0}};
+  }
+  if (const std::optional<MillCondition> c = paperTable8Row(spec)) {
+    j["paper"] = {{"max_stress_kPa", 1e-3 * c->max_stress},
+                  {"average_stress_kPa", 1e-3 * c->avg_stress},
+                  {"t_shear_s", c->t_shear},
+                  {"strain", c->strain}};
+  }
+  return j;
+}
+
+std::optional<MillCondition> paperTable8Row(const BondedMillSpec& spec) {
+  const RibbonSpec ribbon = spec.resolvedRibbon();
+  for (const MillCondition& c : readConditionsCsv(paperDataDir() + "/table8_mill_conditions.csv")) {
+    if (c.formula == formulaName(spec.formula) &&
+        std::fabs(c.speed_rpm - spec.mill.speed_rpm) < 1e-9 &&
+        std::fabs(c.ribbon_length - ribbon.length) < 1e-6) {
+      return c;
+    }
+  }
+  return std::nullopt;
+}
+
+void noteBondedMillSeed(const BondedMillSpec& spec) {
+  if (spec.resolvedBond().strength_cov != 0) return;
+  std::fprintf(stderr,
+               "bonded_mill: note: bond.strength_cov is 0, so run.seed changes nothing "
+               "(every seed gives this same run); for run-to-run scatter vary "
+               "mill.initial_phase_deg or bond.strength_cov\n");
+}
+
+nlohmann::json writeBondedMillOutputs(const RunContext& context, const BondedMillSpec& spec,
+                                      const BondedMillResult& r) {
+  const std::filesystem::path out(context.outDir);
+  writeFileAtomic(out / kMillBarSeriesFile, r.series_csv);
+  writeFileAtomic(out / kMillEventsFile, shearEventsCsv(r.events));
+  writeFileAtomic(out / kMillFragmentsFile, ribbonFragmentsCsv(r.fragments));
+  if (spec.trough_sieve.enabled) {
+    writeFileAtomic(out / kMillTroughExitsFile, troughExitsCsv(r.exits));
+  }
+  writeFileAtomic(out / kMillConditionsFile, millConditionsCsv(spec, r.stats));
+  const nlohmann::json summary = bondedMillSummaryJson(spec, r);
+  writeRunSummary(context, summary);
+  return summary;
+}
+
+void printBondedMillReport(const BondedMillSpec& spec, const BondedMillResult& r,
+                           const nlohmann::json& summary) {
+  std::printf(
+      "bonded_mill: %s%s%s, %s, %d ribbons (%d spheres, %d of %d bonds broken, %d "
+      "fragments)\n",
+      runStatusName(r.status), r.message.empty() ? "" : ": ", r.message.c_str(),
+      conditionName(spec).c_str(), r.ribbons_released, r.spheres, r.bonds_broken, r.bonds_total,
+      static_cast<int>(r.fragments.size()));
+  const auto& st = r.stats;
+  printReportLine(formatText("simulated: %d shearing events (%d still open at the end, left out)",
+                             st.events, st.truncated));
+  if (st.events > 0) {
+    printReportLine(
+        formatText("max stress %.2f kPa, average stress %.3f kPa, t_shear %.4f s, strain %.1f, "
+                   "theta %.1f deg (h %.2f mm)",
+                   1e-3 * st.max_stress, 1e-3 * st.average_stress, st.t_shear, st.strain,
+                   st.theta_deg, 1e3 * spec.cell_height));
+  } else {
+    printReportLine("no shearing event: no stress, t_shear or strain (null in summary.json)");
+  }
+  if (summary.contains("paper")) {
+    const auto& p = summary["paper"];
+    printReportLine(
+        formatText("paper Table 8: max %.1f kPa, average %.3f kPa, t_shear %.2f s, strain %.0f",
+                   p["max_stress_kPa"].get<double>(), p["average_stress_kPa"].get<double>(),
+                   p["t_shear_s"].get<double>(), p["strain"].get<double>()));
+  }
+  const std::string roof =
+      spec.casing.enabled ? formatText("%.3f m", spec.casing.roof_height) : std::string("none");
+  printReportLine(formatText(
+      "highest sphere top %.3f m (mill walls %.3f m, casing roof %s), %lld steps above the "
+      "mill walls",
+      r.highest_sphere_top, 2 * spec.mill.troughRadius(), roof.c_str(), r.steps_above_mill_walls));
+  if (summary.contains("trough_sieve")) {
+    printReportLine(
+        formatText("trough sieve: %d fragments left the mill (%.1f %% of the mass)",
+                   summary["trough_sieve"]["exits"].get<int>(),
+                   100 * summary["trough_sieve"]["exited_mass_fraction"].get<double>()));
+  }
+  printReportLine(
+      formatText("mass %.6g kg made, %.6g kg in fragments; dt %.3g s, wall %.1f s, cpu %.1f s, "
+                 "%.3g sphere-steps/s",
+                 r.total_mass, r.fragment_mass, r.time_step, r.wall_seconds, r.cpu_seconds,
+                 summary["sphere_steps_per_s"].get<double>()));
+  printReportLine(solverReport(spec.solver.contact_model, r.threads, spec.stepLimits()));
+}
+
+}  // namespace rm
