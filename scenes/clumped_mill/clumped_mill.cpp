@@ -5,85 +5,15 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/config.hpp"
+#include "clumped_mill/kinematic_first_impact.hpp"
 #include "core/stats.hpp"
 #include "engine/body_state.hpp"
 #include "engine/world_health.hpp"
+#include "run/run_clock.hpp"
+#include "run/run_io.hpp"
+#include "run/run_loop.hpp"
 
 namespace rm {
-
-RibbonSpec ClumpedMillSpec::clumpedRibbon(Formula which) {
-  return RibbonSpec{0.9e-3, 50.4e-3, 25.2e-3, formulaProperties(which).density};
-}
-
-RibbonSpec ClumpedMillSpec::resolvedRibbon() const {
-  return ribbon.over(clumpedRibbon(formula));
-}
-
-void ClumpedMillSpec::registerParams(ParamSet& p) {
-  p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
-           "ribbon formula; ribbon.density follows it unless set (Table 2: A 4000, B 7000 "
-           "kg/m^3)");
-  ribbon.registerParams(
-      p, "ribbon", [this] { return clumpedRibbon(formula); }, "ribbon.formula");
-  mill.registerParams(p, "mill");
-  feeder.registerParams(p, "feeder");
-  contact.registerParams(p, "contact");
-  p.real("solver.time_step", &solver.time_step, "s", "fixed time step", 1e-7, 1e-3);
-  p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
-  p.flag("solver.direct_clump_contacts", &solver.direct_clump_contacts,
-         "per-sphere clump-trough and clump-bar contacts (false: Bullet's generic compound "
-         "algorithm, same contacts, slower)");
-  p.choice("run.mode", &mode,
-           {{"kept", ImpactMode::Kept},
-            {"first_impact", ImpactMode::FirstImpact},
-            {"kinematic", ImpactMode::Kinematic}},
-           "kept: ribbons stay after their first impact (paper); first_impact: each is removed at "
-           "it; kinematic: no DEM, first contacts of free-falling ribbons computed exactly");
-  p.real("run.follow_time", &follow_time, "s",
-         "a ribbon with no contact this long after release is recorded as a miss", 0.01, 100.0);
-  p.real("run.escape_margin", &escape_margin, "m",
-         "a body this far outside the mill has escaped and the run is unstable", 1e-3, 10.0);
-  p.real("run.min_duration", &min_duration, "s",
-         "simulate at least this long, even after every first impact is recorded", 0.0, 1e5);
-  p.seed("run.seed", &seed, "seed of the release schedule (phase, heading, position)");
-}
-
-void ClumpedMillSpec::validate() const {
-  const RibbonSpec rb = resolvedRibbon();
-  rb.check("ribbon");
-  mill.validate("mill");
-  // The ribbon falls long side vertical: across the opening (y) it spans its width times
-  // |sin yaw| plus its thickness times |cos yaw|, along the axis (x) the other way round.
-  const double hw = 0.5 * rb.gridWidth(), ht = rb.sphere_radius;
-  const bool across = feeder.orientation != ReleaseOrientation::WidthAlongAxis;
-  const bool along = feeder.orientation != ReleaseOrientation::WidthAcrossAxis;
-  const double halfY = feeder.orientation == ReleaseOrientation::RandomYaw
-                           ? std::hypot(hw, ht)  // the largest over the headings
-                           : (across ? hw : ht);
-  const double halfX =
-      feeder.orientation == ReleaseOrientation::RandomYaw ? std::hypot(hw, ht) : (along ? hw : ht);
-  const double R = mill.troughRadius(), halfL = 0.5 * mill.length();
-  const std::string orient =
-      std::string("feeder.orientation = ") +
-      (feeder.orientation == ReleaseOrientation::RandomYaw        ? "random_yaw"
-       : feeder.orientation == ReleaseOrientation::WidthAlongAxis ? "width_along_axis"
-                                                                  : "width_across_axis");
-  const std::string size = formatReal(rb.gridWidth()) + " m wide (ribbon.width " +
-                           formatReal(rb.width) + " m, " + std::to_string(rb.spheresWide()) +
-                           " spheres)";
-  if (!(halfY + 1e-4 < R)) {
-    throw std::invalid_argument(
-        "ribbon.width, " + orient + ": a ribbon " + size +
-        " does not fit across the mill's opening, 2 x trough radius = " + formatReal(2 * R) +
-        " m (mill.bar_centre_radius + mill.bar_radius + mill.bar_trough_gap)");
-  }
-  if (!(halfX < halfL)) {
-    throw std::invalid_argument("ribbon.width, " + orient + ": a ribbon " + size +
-                                " does not fit between the mill's end walls, " +
-                                formatReal(2 * halfL) + " m apart (mill.length_to_diameter)");
-  }
-}
 
 ClumpedMillSummary summarize(const std::vector<FirstImpact>& impacts) {
   ClumpedMillSummary s;
@@ -261,6 +191,58 @@ void ClumpedMillScene::step() {
         std::any_of(awaitingImpact_.begin(), awaitingImpact_.end(), [](char c) { return c != 0; });
     if (!waiting && time_ >= spec_.min_duration) status_ = RunStatus::Finished;
   }
+}
+
+namespace {
+ClumpedMillResult runKinematic(const ClumpedMillSpec& spec, const RunOptions& options) {
+  const CostClock cost;
+  KinematicOptions ko;
+  ko.follow_time = spec.follow_time;
+  const RibbonSpec ribbon = spec.resolvedRibbon();
+  const auto releases = planReleases(spec.feeder, spec.mill, ribbon, spec.seed);
+  const double endTime = releases.empty() ? 0.0 : releases.back().time + spec.follow_time;
+  Progress progress("clumped_mill", endTime, options.progress);
+  ClumpedMillResult r;
+  r.status = RunStatus::Finished;
+  r.impacts.reserve(releases.size());
+  for (const auto& release : releases) {
+    if (options.stopOnInterrupt && interruptRequested()) {
+      r.status = RunStatus::Running;
+      r.message = "interrupted by a signal";
+      break;
+    }
+    r.impacts.push_back(kinematicFirstImpact(spec.mill, ribbon, release, ko));
+    progress.update(release.time, std::to_string(r.impacts.size()) + "/" +
+                                      std::to_string(releases.size()) + " ribbons");
+  }
+  r.summary = summarize(r.impacts);
+  for (const auto& i : r.impacts) r.simulated_time = std::max(r.simulated_time, i.time);
+  r.wall_seconds = progress.wallSeconds();
+  r.cpu_seconds = cost.cpuSeconds();
+  r.seed = spec.seed;
+  progress.finish(r.simulated_time, runStatusName(r.status));
+  return r;
+}
+}  // namespace
+
+ClumpedMillResult runClumpedMill(const ClumpedMillSpec& spec, const RunOptions& options) {
+  if (spec.mode == ImpactMode::Kinematic) return runKinematic(spec, options);
+  ClumpedMillScene scene(spec);
+  RunLoop<ClumpedMillScene> loop;
+  loop.label = "clumped_mill";
+  loop.end_time = scene.endTime();
+  loop.apply(options);
+  loop.before_step = [](ClumpedMillScene& s) { s.skipIdleTime(); };
+  loop.progress_text = [&spec](const ClumpedMillScene& s) {
+    int hit = 0;
+    for (const auto& r : s.impacts()) hit += r.hit ? 1 : 0;
+    return std::to_string(hit) + "/" + std::to_string(spec.feeder.ribbon_count) +
+           " first impacts, " + std::to_string(s.liveRibbons()) + " ribbons in the mill";
+  };
+  ClumpedMillResult r = loop.runInto<ClumpedMillResult>(scene, spec.seed, spec.solver.time_step);
+  r.impacts = scene.impacts();
+  r.summary = summarize(r.impacts);
+  return r;
 }
 
 }  // namespace rm

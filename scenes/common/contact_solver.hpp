@@ -23,8 +23,8 @@
 
 #include "engine/bond.hpp"
 #include "engine/contact_law.hpp"
-#include "engine/physics_world.hpp"
 #include "engine/ribbon.hpp"
+#include "engine/solver_spec.hpp"
 
 namespace rm {
 
@@ -73,6 +73,14 @@ double pinchTimeScale(double bondScale, double bondOmega, double sphereRadius, d
 // solver.time_step_factor into *factor, range [0.01, 0.40]. `limits` says what it is a
 // fraction of in the scene; the bonds' stability and margin are said the same way everywhere.
 void registerTimeStepFactor(ParamSet& params, double* factor, const std::string& limits);
+
+// The bonded scenes' contact and solver keys, in this order: contact.* (Table 3) into
+// `contact`, contact.model and solver.threads (registerContactSolver with `hertzText`),
+// solver.time_step (0: automatic; at most `maxTimeStep` s), solver.time_step_factor into
+// *factor (registerTimeStepFactor with `limits`) and solver.iterations.
+void registerBondedSolver(ParamSet& params, InteractionSpec& contact, SolverSpec& solver,
+                          double* factor, const std::string& hertzText, const std::string& limits,
+                          double maxTimeStep = 1e-3);
 
 // The limits of a scene of unscaled bonded ribbons: its sphere's mass and bond, Table 2's
 // ribbon, the bond's sub-steps.

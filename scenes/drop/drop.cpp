@@ -1,25 +1,18 @@
 #include "drop/drop.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 #include <btBulletDynamicsCommon.h>
-#include <nlohmann/json.hpp>
 
-#include "core/config.hpp"
-#include "core/paper_reference.hpp"
 #include "engine/body_state.hpp"
 #include "engine/world_health.hpp"
 #include "pipeline/shearable.hpp"
-#include "pipeline/stage_data.hpp"
-#include "run/run_io.hpp"
 #include "run/run_loop.hpp"
+#include "run/scene_report.hpp"
 
 namespace rm {
 
@@ -27,156 +20,7 @@ namespace {
 
 constexpr double kGravity = 9.81;  // m/s^2, PhysicsWorld's default gravity
 
-double wallNow() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-double cpuNow() {
-  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
-}
-
-// The paper's drop speeds per zone (3.5), from data/paper.
-const ImpactStage& paperDropSpeeds() {
-  static const ImpactStage s = readImpactCsv(paperDataDir() + "/impact_drop_tests.csv");
-  return s;
-}
-
 }  // namespace
-
-DropTestSpec::DropTestSpec() {
-  // Bond-to-bond scatter of strength: a modelling choice, not a paper value. The paper gives
-  // no bond scatter; the only scatter it measured is the ribbons' bend breakage force (Table 5:
-  // CV 24 % for A, 22 % for B). Without any scatter the ten ribbons of a run would be ten
-  // copies of one result. 0.2 is a round value below both measured CVs: per-bond scatter does
-  // not carry over one-to-one into a ribbon's strength (the weakest of many loaded bonds
-  // fails first), so this is an assumption to vary (bond.strength_cov), not a calibration.
-  bond.strength_cov = 0.2;
-  // Exact-AABB sweep and prune over a cube holding the floor and any rebound (the default
-  // Dbvt broadphase pairs every two spheres within 5 cm; physics_world.hpp). 2 h / 65536 =
-  // 4.6 um per quantisation level, 1 % of a 0.45 mm sphere.
-  solver.broadphase_half_extent = 0.15;
-}
-
-TimeStepLimits DropTestSpec::stepLimits() const {
-  return ribbonStepLimits(solver.contact_model, resolvedRibbon(), resolvedBond());
-}
-
-double DropTestSpec::autoTimeStep() const {
-  // Hertz contacts: the smaller of the bond's and the Rayleigh limit; the bond's governs for
-  // both formulas (A 12.0 us against 19.5 us, B 3.55 us against 12.9 us).
-  return time_step_factor * stepLimits().governing();
-}
-
-void DropTestSpec::validate() const {
-  const RibbonSpec r = resolvedRibbon();
-  if (r.spheresLong() < 1 || r.spheresWide() < 1) {
-    throw std::invalid_argument("ribbon.length, ribbon.width: the ribbon has no spheres");
-  }
-  const BondSpec b = resolvedBond();
-  checkBondBackend(solver.contact_model, b.backend);
-  // The factor multiplies the governing limit (the bond's for the formulas).
-  checkBondStep(
-      timeStep(), solver.time_step, time_step_factor, stepLimits().governing(),
-      gridBondStepLimit(b, r.sphere_radius, r.sphereMass(), r.spheresLong(), r.spheresWide()));
-  // The ribbon lands on a corner and falls flat (the slap-down) about its landing point near
-  // the floor's centre: lying flat in any orientation it reaches its half diagonal from there.
-  const double reach = 0.5 * std::hypot(r.gridLength(), r.gridWidth());
-  if (!(base.half_width > reach)) {
-    char buf[320];
-    std::snprintf(buf, sizeof buf,
-                  "base.half_width: %.4g m is too small for the ribbon (ribbon.length %.4g m, "
-                  "ribbon.width %.4g m): it lands at the floor's centre and falls flat, reaching "
-                  "%.4g m (its half diagonal) from it; set base.half_width above that (the "
-                  "default 1 m also holds fragments thrown sideways)",
-                  base.half_width, r.length, r.width, reach);
-    throw std::invalid_argument(buf);
-  }
-}
-
-ImpactZone DropTestSpec::resolvedZone() const {
-  if (zone != ImpactZone::Auto) return zone;
-  const ImpactStage& p = paperDropSpeeds();
-  return std::fabs(impact.speed - p.top_speed) < std::fabs(impact.speed - p.bottom_speed)
-             ? ImpactZone::Top
-             : ImpactZone::Bottom;
-}
-
-const char* DropTestSpec::zoneName() const {
-  return resolvedZone() == ImpactZone::Top ? "top" : "bottom";
-}
-
-std::uint64_t DropTestSpec::ribbonSeed(int k) const {
-  // splitmix64 of (seed, k): neighbouring seeds and ribbons draw unrelated strengths.
-  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(k + 1);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
-  return z ^ (z >> 31);
-}
-
-RibbonSpec DropTestSpec::formulaRibbon(Formula which) {
-  return formulaBondedRibbon(which);
-}
-
-void DropTestSpec::registerParams(ParamSet& p) {
-  p.choice("ribbon.formula", &formula, {{"A", Formula::A}, {"B", Formula::B}},
-           "ribbon formula; the ribbon's size and density and the paper's calibrated bond follow "
-           "it unless set "
-           "(A: r 0.9 mm, 50 x 20 mm, E 60 MPa, 2.9 MPa; B: r 0.45 mm, 50 x 26 mm, E 300 MPa, "
-           "4.5 MPa)");
-  ribbon.registerParams(
-      p, "ribbon", [this] { return formulaRibbon(formula); }, "ribbon.formula");
-  registerFormulaBond(p, bond, bond_overrides, [this] { return formula; });
-  p.real("impact.speed", &impact.speed, "m/s",
-         "speed at creation, straight down (paper: 4 bottom, 2.75 top)", 0.01, 50.0);
-  p.real("impact.angle_deg", &impact.angle_deg, "deg",
-         "angle of the ribbon's long axis to the horizontal at impact", 0.0, 90.0);
-  p.real("impact.start_gap", &impact.start_gap, "m",
-         "gap between the ribbon's lowest point and the base at creation", 0.0, 0.01);
-  p.choice("impact.zone", &zone,
-           {{"auto", ImpactZone::Auto}, {"top", ImpactZone::Top}, {"bottom", ImpactZone::Bottom}},
-           "zone label of impact_fragments.csv; auto: the zone whose paper drop speed "
-           "(2.75 top, 4 bottom) is nearer impact.speed");
-  p.integer("impact.ribbons", &ribbons, "-", "ribbons dropped, one after another", 1, 100000);
-  p.real("base.half_width", &base.half_width, "m", "half the side of the square steel floor", 0.01,
-         10.0);
-  p.real("base.thickness", &base.thickness, "m", "thickness of the floor", 1e-4, 1.0);
-  p.real("base.margin", &base.margin, "m", "Bullet collision margin of the floor box", 0.0, 1e-3);
-  contact.registerParams(p, "contact");
-  registerContactSolver(p, solver, "the base included");
-  p.real("solver.time_step", &solver.time_step, "s",
-         "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,
-         1e-3);
-  registerTimeStepFactor(p, &time_step_factor,
-                         "sqrt(sphere mass / bond k_n), with contact.model hertz of the smaller "
-                         "of that and the ribbon sphere's Rayleigh time step (the bond's governs "
-                         "for A and B: 12.0 us against 19.5 us, 3.55 us against 12.9 us)");
-  p.integer("solver.iterations", &solver.iterations, "-", "sequential-impulse iterations", 1, 1000);
-  p.real("solver.broadphase_half_extent", &solver.broadphase_half_extent, "m",
-         "half side of the sweep-and-prune broadphase cube (0: Bullet's Dbvt)", 0.0, 100.0);
-  p.real("run.quiet_time", &quiet_time, "s",
-         "a ribbon's run can end once no bond has broken for this long", 0.0, 1.0);
-  p.real("run.rehit_fraction", &rehit_fraction, "-",
-         "a ribbon's run can end once no sphere can hit the base again faster than this "
-         "fraction of impact.speed",
-         0.0, 10.0);
-  p.real("run.settle_tolerance", &settle_tolerance, "-",
-         "a ribbon's run can end once its mechanical energy has fallen by less than this "
-         "fraction of the energy before impact over the last run.quiet_time",
-         0.0, 1.0);
-  p.real("run.max_time", &max_time, "s", "a ribbon's run ends this long after its first contact",
-         1e-5, 10.0);
-  p.seed("run.seed", &seed, "seed of the bond strength draws (ribbon k: derived from it and k)");
-}
-
-Eigen::Isometry3d DropTestSpec::ribbonOrientation() const {
-  const double a = impact.angle_deg * std::numbers::pi / 180.0;
-  const double c = std::cos(a), s = std::sin(a);
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  // Columns: the ribbon frame's x (width), y (thickness), z (length) in the world.
-  pose.linear() << 0, -s, c,  //
-      1, 0, 0,                //
-      0, c, s;
-  return pose;
-}
 
 double DropRecord::gravityWork() const {
   return mass * kGravity * (z_before - z_after);
@@ -248,8 +92,7 @@ void DropTestScene::startRibbon() {
     above += m * kGravity * (ribbon_->position(i).z() - ribbonSpec_.sphere_radius);
   }
   audit_.enter(rm::mechanicalEnergy(*world_), kineticEnergy() + above);
-  wall0_ = wallNow();
-  cpu0_ = cpuNow();
+  cost_.restart();
 }
 
 double DropTestScene::kineticEnergy() const {
@@ -403,8 +246,8 @@ void DropTestScene::finishRibbon(bool settled) {
   rec_.z_after = centreHeight();
   rec_.bonds_broken = static_cast<int>(ribbon_->bonds().broken().size());
   rec_.fragments = ribbonFragments(*ribbon_, current_);
-  rec_.wall_seconds = wallNow() - wall0_;
-  rec_.cpu_seconds = cpuNow() - cpu0_;
+  rec_.wall_seconds = cost_.wallSeconds();
+  rec_.cpu_seconds = cost_.cpuSeconds();
   records_.push_back(std::move(rec_));
   ++current_;
   if (current_ >= spec_.ribbons) {
@@ -485,147 +328,20 @@ DropTestResult runDropTest(const DropTestSpec& spec, const DropRunOptions& optio
   loop.label = "drop_test";
   // The latest it can end: every ribbon to run.max_time after touching.
   loop.end_time = spec.ribbons * (spec.max_time + spec.impact.start_gap / spec.impact.speed);
-  loop.progress = options.progress;
-  loop.stop_on_interrupt = options.stopOnInterrupt;
+  loop.apply(options);
   loop.progress_every = 1024;
-  if (options.observer) loop.observer = options.observer;
   loop.progress_text = [](const DropTestScene& s) {
-    char buf[160];
     const int broken = s.ribbon() ? static_cast<int>(s.ribbon()->bonds().broken().size()) : 0;
-    std::snprintf(buf, sizeof buf, "ribbon %d/%d, t %.2f ms, %d bonds broken", s.currentIndex() + 1,
-                  s.spec().ribbons, 1e3 * s.ribbonTime(), broken);
-    return std::string(buf);
+    return formatText("ribbon %d/%d, t %.2f ms, %d bonds broken", s.currentIndex() + 1,
+                      s.spec().ribbons, 1e3 * s.ribbonTime(), broken);
   };
-  DropTestResult r;
-  static_cast<RunRecord&>(r) = loop.run(scene);
-  r.seed = spec.seed;
-  r.time_step = scene.dt();
+  DropTestResult r = loop.runInto<DropTestResult>(scene, spec.seed, scene.dt());
   r.bond_time_step = spec.timeStep();
   r.threads = scene.threads();
   r.records = scene.records();
   r.stats = dropStats(r.records);
   r.spheres = spec.resolvedRibbon().sphereCount();
   return r;
-}
-
-double bondWaveStressPerSpeed(const DropTestSpec& spec) {
-  const BondSection b = bondSection(spec.resolvedBond(), spec.resolvedRibbon().sphere_radius,
-                                    2 * spec.resolvedRibbon().sphere_radius);
-  return std::sqrt(b.k_normal * spec.resolvedRibbon().sphereMass()) / b.area;
-}
-
-double waveCriticalSpeed(const DropTestSpec& spec, double restitution) {
-  return spec.resolvedBond().tensile_strength / ((1 + restitution) * bondWaveStressPerSpeed(spec));
-}
-
-std::string dropFragmentsCsv(const std::vector<DropRecord>& records) {
-  std::vector<RibbonFragment> all;
-  for (const DropRecord& d : records) all.insert(all.end(), d.fragments.begin(), d.fragments.end());
-  return ribbonFragmentsCsv(all);
-}
-
-std::string impactFragmentsCsv(const DropTestSpec& spec, const std::vector<DropRecord>& records) {
-  std::string s = "formula,zone,mass_kg,sieve_size_m,longest_m\n";
-  char line[200];
-  for (const DropRecord& d : records) {
-    for (const RibbonFragment& f : d.fragments) {
-      std::snprintf(line, sizeof line, "%s,%s,%.9g,%.6g,%.6g\n", formulaName(spec.formula),
-                    spec.zoneName(), f.mass, f.sieve_size, f.longest);
-      s += line;
-    }
-  }
-  return s;
-}
-
-std::string dropRibbonsCsv(const std::vector<DropRecord>& records) {
-  std::ostringstream out;
-  out << "ribbon,seed,impact_time_s,end_time_s,settled,ke_before_J,ke_after_J,gravity_work_J,"
-         "energy_ratio,bonds_total,bonds_broken,fragments,largest_mass_fraction,steps,wall_s,"
-         "cpu_s\n";
-  char buf[400];
-  for (const DropRecord& d : records) {
-    double largest = 0;
-    for (const RibbonFragment& f : d.fragments) largest = std::max(largest, f.mass);
-    std::snprintf(buf, sizeof buf,
-                  "%d,%llu,%.7f,%.7f,%d,%.6e,%.6e,%.6e,%.5f,%d,%d,%d,%.5f,%lld,%.3f,%.3f\n",
-                  d.ribbon, static_cast<unsigned long long>(d.seed), d.impact_time, d.end_time,
-                  d.settled ? 1 : 0, d.ke_before, d.ke_after, d.gravityWork(), d.energyRatio(),
-                  d.bonds_total, d.bonds_broken, static_cast<int>(d.fragments.size()),
-                  largest / d.mass, d.steps, d.wall_seconds, d.cpu_seconds);
-    out << buf;
-  }
-  return out.str();
-}
-
-nlohmann::json dropTestSummaryJson(const DropTestSpec& spec, const DropTestResult& r) {
-  nlohmann::json j;
-  j["scene"] = "drop_test";
-  writeRunRecord(j, r);
-  j["formula"] = formulaName(spec.formula);
-  j["zone"] = spec.zoneName();
-  j["impact_speed_m_s"] = spec.impact.speed;
-  j["impact_angle_deg"] = spec.impact.angle_deg;
-  j["ribbons"] = spec.ribbons;
-  j["ribbons_done"] = static_cast<int>(r.records.size());
-  j["ribbons_settled"] = static_cast<int>(std::count_if(
-      r.records.begin(), r.records.end(), [](const DropRecord& d) { return d.settled; }));
-  j["spheres_per_ribbon"] = r.spheres;
-  j["spheres_long"] = spec.resolvedRibbon().spheresLong();
-  j["spheres_wide"] = spec.resolvedRibbon().spheresWide();
-  j["ribbon_mass_kg"] = spec.resolvedRibbon().mass();
-  j["sphere_radius_m"] = spec.resolvedRibbon().sphere_radius;
-  j["ribbon_density_kg_m3"] = spec.resolvedRibbon().density;
-  j["bond_youngs_modulus_Pa"] = spec.resolvedBond().youngs_modulus;
-  j["bond_tensile_strength_Pa"] = spec.resolvedBond().tensile_strength;
-  j["bond_time_step_s"] = r.bond_time_step;
-  writeSolverSummary(j, spec.solver.contact_model, r.threads, spec.stepLimits());
-  j["bond_strength_cov"] = spec.bond.strength_cov;
-  const DropStats& s = r.stats;
-  j["stats"] = {{"speed_m_s", spec.impact.speed},
-                {"fragments_per_ribbon_mean", s.fragments_mean},
-                {"fragments_per_ribbon_sd", s.fragments_sd},
-                {"largest_fragment_mass_fraction_mean", s.largest_fraction_mean},
-                {"passing_3350um_mass_fraction", s.passing_3350},
-                {"passing_1000um_mass_fraction", s.passing_1000},
-                {"shearable_mass_fraction", s.shearable},
-                {"energy_ratio_mean", s.energy_ratio_mean},
-                {"energy_ratio_sd", s.energy_ratio_sd},
-                {"bonds_broken_fraction", s.bonds_broken_fraction}};
-  double wall = 0, cpu = 0;
-  long long ss = 0;
-  for (const DropRecord& d : r.records) {
-    wall += d.wall_seconds;
-    cpu += d.cpu_seconds;
-    ss += d.sphere_steps;
-  }
-  const double n = std::max<std::size_t>(1, r.records.size());
-  j["cost_per_ribbon"] = {
-      {"wall_s", wall / n}, {"cpu_s", cpu / n}, {"sphere_steps", static_cast<double>(ss) / n}};
-  nlohmann::json ribbons = nlohmann::json::array();
-  for (const DropRecord& d : r.records) {
-    ribbons.push_back({{"ribbon", d.ribbon},
-                       {"settled", d.settled},
-                       {"impact_time_s", d.impact_time},
-                       {"end_time_s", d.end_time},
-                       {"ke_before_J", d.ke_before},
-                       {"ke_after_J", d.ke_after},
-                       {"gravity_work_J", d.gravityWork()},
-                       {"energy_ratio", d.energyRatio()},
-                       {"bonds_broken", d.bonds_broken},
-                       {"energy_excess_fraction", d.energy_excess},
-                       {"fragments", static_cast<int>(d.fragments.size())}});
-  }
-  j["per_ribbon"] = ribbons;
-  const auto shear = readShearableCsv(paperDataDir() + "/shearable_fraction.csv");
-  const double e = spec.contact.pair(Material::Ribbon, Material::Steel).restitution;
-  j["reference"] = {
-      {"bond_wave_stress_per_speed_Pa_s_per_m", bondWaveStressPerSpeed(spec)},
-      {"wave_critical_speed_m_s", {waveCriticalSpeed(spec, e), waveCriticalSpeed(spec, 0.0)}},
-      {"paper_shearable_fraction", shear.at(formulaName(spec.formula))},
-      {"paper_fig15",
-       "qualitative: formula B breaks more than A, and 4 m/s much more than 2.75 m/s"},
-      {"source", "paper 2.6, 3.5 (data/paper/shearable_fraction.csv)"}};
-  return j;
 }
 
 }  // namespace rm
