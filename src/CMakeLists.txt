@@ -8,8 +8,9 @@
 #   pipeline   the paper's prediction pipeline (sieving, shear sequences, residence time)
 #                                                                                (core, run)
 #   chain      the prediction simulated end to end: scene runs as child processes, then the
-#              pipeline on their outputs (no engine: it runs the scene executables)
-#                                                                     (core, run, pipeline)
+#              pipeline on their outputs (no engine: it runs the scene executables; it
+#              builds their configurations from the scenes' Bullet-free specs)
+#                                           (core, run, pipeline, the scenes' spec headers)
 #
 # Scenes (scenes/<scene>/) build on these; the renderer (render/) observes the scenes. The
 # direction is checked at include level by tests/test_layers.sh (label unit).
@@ -83,7 +84,10 @@ add_library(ribbonmill_chain STATIC
   chain/simulated_chain.cpp
   chain/stage_runner.cpp
 )
-target_link_libraries(ribbonmill_chain PUBLIC ribbonmill_pipeline)
+# The scenes' specs (scenes/<scene>/<scene>_spec.*, Bullet-free), which the chain builds in code
+# and writes as each stage's --config: never the scenes' libraries or the engine's headers.
+target_link_libraries(ribbonmill_chain PUBLIC ribbonmill_pipeline PRIVATE scene_clumped_mill_spec
+  scene_bonded_mill_spec scene_drop_spec scene_shear_cell_spec)
 
 foreach(layer core run engine pipeline chain)
   target_include_directories(ribbonmill_${layer} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -27,7 +27,13 @@ out=$(
   layer_check 'src/run/*' "core run"
   layer_check 'src/engine/*' "core engine"
   layer_check 'src/pipeline/*' "core run pipeline"
-  layer_check 'src/chain/*' "core run pipeline chain"
+  layer_check 'src/chain/*' "core run pipeline chain clumped_mill bonded_mill drop shear_cell"
+  # ... and of the scenes only their specs (the Bullet-free <scene>/<scene>_spec.hpp).
+  git grep -h -o '#include "\(clumped_mill\|bonded_mill\|drop\|shear_cell\)/[^"]*"' -- 'src/chain/*' |
+    sed 's|#include "||; s|"$||' | sort -u | while read -r h; do
+      case $h in */*_spec.hpp) [ "${h%%/*}" = "$(basename "$h" _spec.hpp)" ] && continue ;; esac
+      echo "FAIL src/chain includes $h: of a scene, the chain includes only its <scene>/<scene>_spec.hpp"
+    done
   # A scene's physics and report: the library and the scenes, never the renderer (its snapshot
   # adapter and its main are the observers' side and may include render/ headers, which are
   # included without a folder).

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <map>
@@ -11,13 +12,18 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bonded_mill/bonded_mill_spec.hpp"
 #include "chain/stage_contract.hpp"
+#include "clumped_mill/clumped_mill_spec.hpp"
+#include "core/config.hpp"
 #include "core/csv_table.hpp"
 #include "core/random.hpp"
+#include "drop/drop_spec.hpp"
 #include "pipeline/fines_model.hpp"
 #include "pipeline/stage_data.hpp"
 #include "run/campaign.hpp"
 #include "run/run_io.hpp"
+#include "shear_cell/shear_cell_spec.hpp"
 
 namespace rm {
 
@@ -37,16 +43,48 @@ namespace millKeys = chain_contract::bonded_mill;
 namespace dropKeys = chain_contract::drop_test;
 namespace cellKeys = chain_contract::shear_cell;
 
+// The shear cell scene's defaults the chain relies on (ShearCellSpec's).
+const ShearCellSpec& cellDefaults() {
+  static const ShearCellSpec spec;
+  return spec;
+}
 // The shear cell's annulus is 20 mm wide: longer impact fragments are set aside (paper 3.5).
-constexpr double kCellAnnulus = cellKeys::kAnnulusWidth;  // m
+double cellAnnulus() {
+  return cellDefaults().feed.max_longest;
+}  // m
 // The Ajax cell's median radius (60 and 80 mm radii) and the base speed the chain turns it
 // at: the shear cell scene's default, slow enough to stay quasi-static (its README section).
-constexpr double kCellMedianRadius = cellKeys::kMedianRadius;  // m
-constexpr double kCellBaseSpeed = cellKeys::kBaseSpeed;        // m/s at the median radius
+double cellMedianRadius() {
+  return cellDefaults().cell.medianRadius();
+}  // m
+double cellBaseSpeed() {
+  return cellDefaults().load.speed;
+}  // m/s at the median radius
 
 // "key=value" for --set.
 std::string assign(const char* key, const std::string& value) {
   return std::string(key) + "=" + value;
+}
+
+// A value as the chain passed it to a stage as text before the stages were typed: fmt's six
+// significant digits. Kept so that the stages run the configurations they ran then (the
+// golden digests); a value read from an earlier stage (a speed, a stress) would otherwise
+// differ in its seventh digit.
+double asPassed(double v) {
+  return std::strtod(fmt(v).c_str(), nullptr);
+}
+
+Formula formulaOf(const ChainSpec& spec) {
+  return spec.formula == "B" ? Formula::B : Formula::A;
+}
+
+// A stage's --config file: its spec, every key its registerParams registers with the value
+// the chain set in code (a derived key the chain leaves unset is a comment, as in config.yaml).
+template <class Spec>
+std::string specYaml(Spec spec, const std::string& stage) {
+  ParamSet params;
+  spec.registerParams(params);
+  return params.toYaml("the simulated chain's " + stage + " stage");
 }
 
 // Mean impact speed of a zone from the clumped mill's summary, or the paper's drop speed when
@@ -87,10 +125,10 @@ std::string drawCellFeed(const fs::path& top, const fs::path& bottom, double top
   std::string header, headerBottom;
   std::vector<FeedRow> pool[2];
   for (const FeedRow& r : dropFragments(top, &header)) {
-    if (r.longest <= kCellAnnulus) pool[0].push_back(r);
+    if (r.longest <= cellAnnulus()) pool[0].push_back(r);
   }
   for (const FeedRow& r : dropFragments(bottom, &headerBottom)) {
-    if (r.longest <= kCellAnnulus) pool[1].push_back(r);
+    if (r.longest <= cellAnnulus()) pool[1].push_back(r);
   }
   Rng rng(seed ^ 0x5CE11FEEDull);
   std::string out = header + "\n";
@@ -148,7 +186,7 @@ std::string chainOwner(const std::string& stage, const std::string& key) {
              "--ribbon-length";
     }
     if (key == cellKeys::kNormalStress || key == cellKeys::kStrain) {
-      return std::string("the chain takes it from the bonded mill's ") + millKeys::kConditionsFile;
+      return std::string("the chain takes it from the bonded mill's ") + kMillConditionsFile;
     }
     if (key == cellKeys::kFeedCsv) {
       return "the chain draws the feed from the drop tests (use --cell-pieces)";
@@ -218,13 +256,19 @@ void ChainSpec::validate() const {
 
 std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) {
   const fs::path stages = dir / "stages";
-  const std::string F = spec.formula, L = fmt(spec.ribbon_length), rpm = fmt(spec.speed_rpm);
-  auto extra = [&spec](const std::string& stage, std::vector<std::string> sets) {
-    for (const auto& s : spec.stage_sets) {
+  // The user's --stage-set assignments of a stage, after the chain's own. (A copy: the
+  // stages outlive `spec`.)
+  auto config = [stageSets = spec.stage_sets](const std::string& stage, std::string yaml,
+                                              std::vector<std::string> sets) {
+    for (const auto& s : stageSets) {
       if (s.rfind(stage + ":", 0) == 0) sets.push_back(s.substr(stage.size() + 1));
     }
-    return sets;
+    return StageConfig{std::move(yaml), std::move(sets)};
   };
+  // The renderer's key is the scene executable's (its OutputSpec), not its spec's.
+  const std::vector<std::string> noFrames = {assign(cc::all::kRenderEnabled, "false")};
+  const Formula formula = formulaOf(spec);
+  const double length = asPassed(spec.ribbon_length), rpm = asPassed(spec.speed_rpm);
   std::vector<ChainStage> out;
 
   ChainStage clumped;
@@ -234,11 +278,14 @@ std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) 
                  " clumped ribbons: the top/bottom split and mean speeds";
   clumped.seed = spec.seed;
   clumped.outputs = {};  // its summary.json: the split and mean speeds
-  clumped.sets = [=] {
-    return extra("clumped_mill",
-                 {assign(cc::all::kFormula, F), assign(cc::all::kRibbonLength, L),
-                  assign(clumpedKeys::kSpeed, rpm),
-                  assign(clumpedKeys::kRibbonCount, std::to_string(spec.clumped_ribbons))});
+  clumped.config = [=] {
+    ClumpedMillSpec s;
+    s.formula = formula;
+    s.ribbon.length = length;
+    s.mill.speed_rpm = rpm;
+    s.feeder.ribbon_count = spec.clumped_ribbons;
+    s.seed = spec.seed;
+    return config("clumped_mill", specYaml(s, "clumped_mill"), {});
   };
   out.push_back(clumped);
 
@@ -250,40 +297,47 @@ std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) 
   mill.what = std::to_string(spec.mill_ribbons) + " bonded ribbons in the mill for " +
               fmt(spec.mill_duration) + " s after the last release: stress, strain, t_shear";
   mill.seed = spec.seed;
-  mill.outputs = {millKeys::kConditionsFile};
-  mill.sets = [=] {
-    return extra("bonded_mill", {assign(cc::all::kFormula, F), assign(cc::all::kRibbonLength, L),
-                                 assign(millKeys::kSpeed, rpm),
-                                 assign(millKeys::kRibbonCount, std::to_string(spec.mill_ribbons)),
-                                 assign(millKeys::kDuration, fmt(spec.mill_duration)),
-                                 assign(cc::all::kRenderEnabled, "false")});
+  mill.outputs = {kMillConditionsFile};
+  mill.config = [=] {
+    BondedMillSpec s;
+    s.formula = formula;
+    s.ribbon.length = length;
+    s.mill.speed_rpm = rpm;
+    s.release.ribbon_count = spec.mill_ribbons;
+    s.duration = asPassed(spec.mill_duration);
+    s.seed = spec.seed;
+    return config("bonded_mill", specYaml(s, "bonded_mill"), noFrames);
   };
   out.push_back(mill);
 
-  for (const char* zone : {"top", "bottom"}) {
+  for (const ImpactZone zone : {ImpactZone::Top, ImpactZone::Bottom}) {
+    const bool top = zone == ImpactZone::Top;
+    const std::string zoneName = top ? "top" : "bottom", stage = "drop_" + zoneName;
     ChainStage drop;
-    drop.name = std::string("drop_") + zone;
+    drop.name = stage;
     drop.scene = "drop_test";
-    const bool top = std::string(zone) == "top";
     drop.what = std::to_string(spec.drop_ribbons) + " ribbons dropped at the clumped mill's mean " +
-                zone + " impact speed";
+                zoneName + " impact speed";
     drop.after = {"clumped_mill"};
     drop.seed = spec.seed;
-    drop.outputs = {dropKeys::kFragmentsFile, dropKeys::kImpactFragmentsFile};
-    auto dropSets = [=](double v) {
-      return extra(std::string("drop_") + zone,
-                   {assign(cc::all::kFormula, F), assign(cc::all::kRibbonLength, L),
-                    assign(dropKeys::kSpeed, fmt(v)), assign(dropKeys::kZone, zone),
-                    assign(dropKeys::kRibbons, std::to_string(spec.drop_ribbons)),
-                    assign(cc::all::kRenderEnabled, "false")});
+    drop.outputs = {kDropFragmentsFile, kDropImpactFragmentsFile};
+    auto dropConfig = [=](double v) {
+      DropTestSpec s;
+      s.formula = formula;
+      s.ribbon.length = length;
+      s.impact.speed = asPassed(v);
+      s.zone = zone;
+      s.ribbons = spec.drop_ribbons;
+      s.seed = spec.seed;
+      return config(stage, specYaml(s, stage), noFrames);
     };
-    drop.sets = [=] {
+    drop.config = [=] {
       const auto s = readSummary(stages / "clumped_mill");
-      return dropSets(top ? zoneSpeed(s, clumpedKeys::kMeanTopSpeed, 2.75)
-                          : zoneSpeed(s, clumpedKeys::kMeanBottomSpeed, 4.0));
+      return dropConfig(top ? zoneSpeed(s, clumpedKeys::kMeanTopSpeed, 2.75)
+                            : zoneSpeed(s, clumpedKeys::kMeanBottomSpeed, 4.0));
     };
     // Before the clumped mill has run: the paper's drop speeds stand in for its mean speeds.
-    drop.preview = [=] { return dropSets(top ? 2.75 : 4.0); };
+    drop.preview = [=] { return dropConfig(top ? 2.75 : 4.0); };
     out.push_back(drop);
   }
 
@@ -295,25 +349,27 @@ std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) 
               "3.35 mm between events";
   cell.after = {"clumped_mill", "bonded_mill", "drop_top", "drop_bottom"};
   cell.seed = spec.seed;
-  cell.outputs = {cellKeys::kShearEventsFile};
-  auto cellSets = [=](const std::string& condition, double stress, double strain,
-                      const std::string& feedFile, double ramp) {
-    std::vector<std::string> sets = {
-        assign(cc::all::kFormula, F), assign(cellKeys::kCondition, condition),
-        assign(cellKeys::kNormalStress, fmt(stress)), assign(cellKeys::kStrain, fmt(strain))};
-    if (!feedFile.empty()) sets.push_back(assign(cellKeys::kFeedCsv, feedFile));
-    sets.insert(sets.end(),
-                {assign(cellKeys::kMaxEvents, std::to_string(spec.cell_max_events)),
-                 assign(cellKeys::kSpeed, fmt(kCellBaseSpeed)),
-                 assign(cellKeys::kRampTime, fmt(ramp)), assign(cc::all::kRenderEnabled, "false")});
-    return extra("shear_cell", sets);
+  cell.outputs = {kCellShearEventsFile};
+  auto cellConfig = [=](const std::string& condition, double stress, double strain,
+                        const std::string& feedFile, double ramp) {
+    ShearCellSpec s;
+    s.formula = formula;
+    s.load.condition = condition;
+    s.load.normal_stress = asPassed(stress);
+    s.load.strain = asPassed(strain);
+    s.feed.fragments_csv = feedFile;  // "": the cell's own default pieces
+    s.max_events = spec.cell_max_events;
+    s.load.speed = cellBaseSpeed();
+    s.load.ramp_time = asPassed(ramp);
+    s.seed = spec.seed;
+    return config("shear_cell", specYaml(s, "shear_cell"), noFrames);
   };
   // Before the other stages have run: Table 8's A_50rpm_50mm stress and strain stand in for
   // the bonded mill's, the cell's own default pieces for the drawn feed.
   cell.preview = [=] {
-    return cellSets(spec.conditionName(), 26800, 168, "", cellKeys::kDefaultRampTime);
+    return cellConfig(spec.conditionName(), 26800, 168, "", cellDefaults().load.ramp_time);
   };
-  cell.sets = [=] {
+  cell.config = [=] {
     const auto millSummary = readSummary(stages / "bonded_mill");
     if (numberOr(millSummary, millKeys::kEvents, 0) < 1) {
       throw std::runtime_error(
@@ -321,14 +377,14 @@ std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) 
           "shear at; give it more time (--mill-duration) or more ribbons (--mill-ribbons)");
     }
     const auto conditions =
-        readConditionsCsv((stages / "bonded_mill" / millKeys::kConditionsFile).string());
+        readConditionsCsv((stages / "bonded_mill" / kMillConditionsFile).string());
     const MillCondition& c = conditions.at(0);
     const double topFraction =
         numberOr(readSummary(stages / "clumped_mill"), clumpedKeys::kTopFraction, 0.0);
     int drawn = 0;
-    const std::string feed = drawCellFeed(stages / "drop_top" / dropKeys::kFragmentsFile,
-                                          stages / "drop_bottom" / dropKeys::kFragmentsFile,
-                                          topFraction, spec.cell_pieces, spec.seed, &drawn);
+    const std::string feed = drawCellFeed(stages / "drop_top" / kDropFragmentsFile,
+                                          stages / "drop_bottom" / kDropFragmentsFile, topFraction,
+                                          spec.cell_pieces, spec.seed, &drawn);
     if (drawn == 0) {
       throw std::runtime_error("no impact fragment fits the shear cell's 20 mm annulus");
     }
@@ -337,8 +393,8 @@ std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) 
     // event (a bar's impact rather than a sweep) can turn the base through a fraction of a
     // degree, so the ramps shrink to half that time: same rotation, same strain.
     const double theta = numberOr(millSummary, millKeys::kThetaDeg, 0.0) * std::numbers::pi / 180;
-    const double turnTime = theta * kCellMedianRadius / kCellBaseSpeed;
-    const double ramp = std::min(cellKeys::kDefaultRampTime, 0.5 * turnTime);
+    const double turnTime = theta * cellMedianRadius() / cellBaseSpeed();
+    const double ramp = std::min(cellDefaults().load.ramp_time, 0.5 * turnTime);
     // The feed's content is in its file name, so a different draw (another --cell-pieces,
     // other drop tests) is another configuration of the cell, never a reused one.
     const std::string feedName = "shear_cell_feed_" + textHash(feed).substr(0, 12) + ".csv";
@@ -348,7 +404,7 @@ std::vector<ChainStage> chainStages(const ChainSpec& spec, const fs::path& dir) 
       if (n.rfind("shear_cell_feed", 0) == 0 && n != feedName) fs::remove(e.path());
     }
     writeFileAtomic(feedFile, feed);
-    return cellSets(c.name, c.max_stress, c.strain, feedFile.string(), ramp);
+    return cellConfig(c.name, c.max_stress, c.strain, feedFile.string(), ramp);
   };
   out.push_back(cell);
   return out;
@@ -395,13 +451,13 @@ ChainResult runSimulatedChain(const ChainSpec& spec, const fs::path& dir,
   if (r.complete) {
     const fs::path s = o.stagesDir;
     writeFileAtomic(s / "impact_fragments.csv",
-                    joinImpactFragments(s / "drop_top" / dropKeys::kImpactFragmentsFile,
-                                        s / "drop_bottom" / dropKeys::kImpactFragmentsFile));
+                    joinImpactFragments(s / "drop_top" / kDropImpactFragmentsFile,
+                                        s / "drop_bottom" / kDropImpactFragmentsFile));
     PredictInputs& in = r.inputs;
     in.impact_summary = (s / "clumped_mill" / cc::kSummaryFile).string();
     in.impact_fragments = (s / "impact_fragments.csv").string();
-    in.conditions = (s / "bonded_mill" / millKeys::kConditionsFile).string();
-    in.shear_events = (s / "shear_cell" / cellKeys::kShearEventsFile).string();
+    in.conditions = (s / "bonded_mill" / kMillConditionsFile).string();
+    in.shear_events = (s / "shear_cell" / kCellShearEventsFile).string();
     in.fines_model = spec.fines_model;
     r.prediction = predict(in);
     writePrediction(r.prediction, dir);

@@ -1,14 +1,16 @@
-// Every name through which the chain talks to the scenes, in one place: the config keys it
-// sets on each stage, the output files it reads from each stage's folder, the summary fields
-// it reads, and the scene defaults it relies on. simulated_chain.cpp spells none of them
-// itself.
-//
-// The scenes own these names (each key is registered by its spec's registerParams, each file
-// is written by its executable). Once each scene's spec is its own Bullet-free library
-// (scene_<scene>_spec), the chain builds the specs in code and every entry here becomes a
-// field or a constant of that spec, so that a key or file renamed in a scene breaks the
-// build; until then a rename is caught by tests/test_chain.sh (every stage's configuration is
-// checked with --print-config before any stage runs).
+// The names through which the chain still talks to the scenes as text, in one place. The rest
+// is typed: each stage's configuration is its scene's spec (scenes/<scene>/<scene>_spec.hpp),
+// built in code and written as the stage's --config by the spec's own registerParams, and the
+// output files it reads are the spec headers' constants (kMillConditionsFile,
+// kDropFragmentsFile, kDropImpactFragmentsFile, kCellShearEventsFile), so a field or file
+// renamed in a scene breaks the chain's build. What is left here has no typed counterpart:
+//   - the keys the chain sets itself, by name: a --stage-set STAGE:key=value of one is
+//     refused (chainOwner in simulated_chain.cpp); test_chain_contract checks that each is
+//     registered by its stage's spec;
+//   - the renderer's key, registered by the scene executables' OutputSpec, not by a spec;
+//   - the summary.json file and the summary fields the chain reads (written by the scenes'
+//     mains and run code as JSON, with no constants of their own);
+//   - the column of a drop test's fragments.csv the cell's feed is filtered by.
 #pragma once
 
 namespace rm::chain_contract {
@@ -39,8 +41,7 @@ namespace bonded_mill {
 inline constexpr const char* kSpeed = "mill.speed_rpm";
 inline constexpr const char* kRibbonCount = "release.ribbon_count";
 inline constexpr const char* kDuration = "run.duration";
-// Files and summary.json fields.
-inline constexpr const char* kConditionsFile = "mill_conditions.csv";
+// summary.json
 inline constexpr const char* kEvents = "events";
 inline constexpr const char* kThetaDeg = "theta_deg";
 }  // namespace bonded_mill
@@ -49,9 +50,7 @@ namespace drop_test {
 inline constexpr const char* kSpeed = "impact.speed";
 inline constexpr const char* kZone = "impact.zone";
 inline constexpr const char* kRibbons = "impact.ribbons";
-// Files, and the fragments file's column the cell's feed is filtered by.
-inline constexpr const char* kFragmentsFile = "fragments.csv";
-inline constexpr const char* kImpactFragmentsFile = "impact_fragments.csv";
+// The fragments file's column the cell's feed is filtered by (ribbonFragmentsCsv's).
 inline constexpr const char* kLongestColumn = "longest_m";
 }  // namespace drop_test
 
@@ -59,16 +58,8 @@ namespace shear_cell {
 inline constexpr const char* kCondition = "load.condition";
 inline constexpr const char* kNormalStress = "load.normal_stress";
 inline constexpr const char* kStrain = "load.strain";
-inline constexpr const char* kSpeed = "load.speed";
-inline constexpr const char* kRampTime = "load.ramp_time";
 inline constexpr const char* kFeedCsv = "feed.fragments_csv";
 inline constexpr const char* kMaxEvents = "run.max_events";
-inline constexpr const char* kShearEventsFile = "shear_events.csv";
-// The shear cell scene's defaults the chain relies on (scenes/shear_cell: ShearCellSpec).
-inline constexpr double kAnnulusWidth = 0.02;     // m, feed.max_longest: longer fragments set aside
-inline constexpr double kMedianRadius = 0.07;     // m, of cell.inner_radius 60 and outer 80 mm
-inline constexpr double kBaseSpeed = 0.05;        // m/s, load.speed: quasi-static
-inline constexpr double kDefaultRampTime = 0.02;  // s, load.ramp_time
 }  // namespace shear_cell
 
 }  // namespace rm::chain_contract

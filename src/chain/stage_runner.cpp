@@ -1,12 +1,14 @@
 #include "chain/stage_runner.hpp"
 
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <iterator>
 #include <map>
 #include <stdexcept>
 
+#include "chain/stage_contract.hpp"
 #include "run/campaign.hpp"
 #include "run/child_process.hpp"
 #include "run/process_pool.hpp"
@@ -35,16 +37,63 @@ std::string lastLogLine(const fs::path& log) {
   return line;
 }
 
-std::vector<std::string> sceneArgs(const fs::path& exe, const std::vector<std::string>& sets,
-                                   std::uint64_t seed) {
-  std::vector<std::string> args = {exe.string()};
-  for (const auto& s : sets) args.insert(args.end(), {"--set", s});
-  args.insert(args.end(), {"--seed", std::to_string(seed)});
+// A temporary folder for the stages' --config files, removed with everything in it when the
+// chain is done with them: they are inputs of the stages, not outputs of the chain, so they
+// stay out of the chain's folder (the scenes write the resolved configuration there, as each
+// stage's config.yaml).
+class ConfigFolder {
+ public:
+  ConfigFolder() {
+    std::string pattern = (fs::temp_directory_path() / "ribbonmill-chain-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) {
+      throw std::runtime_error("cannot create a temporary folder for the stages' configurations (" +
+                               pattern + ")");
+    }
+    dir_ = pattern;
+  }
+  ~ConfigFolder() {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  ConfigFolder(const ConfigFolder&) = delete;
+  ConfigFolder& operator=(const ConfigFolder&) = delete;
+
+  // Writes stage s's --config file (replacing an earlier one) and returns its path.
+  fs::path write(const ChainStage& s, const std::string& yaml) const {
+    const fs::path file = dir_ / (s.name + ".yaml");
+    writeFileAtomic(file, yaml);
+    return file;
+  }
+  // A scene's message without the "<config file>: " it puts before a message about its
+  // configuration as a whole (the file is the chain's, and gone once the chain is done).
+  std::string quote(std::string message) const {
+    const std::string prefix = dir_.string() + "/";
+    for (auto at = message.find(prefix); at != std::string::npos; at = message.find(prefix, at)) {
+      const auto end = message.find(".yaml: ", at);
+      if (end == std::string::npos) break;
+      message.erase(at, end + 7 - at);
+    }
+    return message;
+  }
+
+ private:
+  fs::path dir_;
+};
+
+// The scene's command line for stage s: its --config file (written into `configs`), its
+// --set assignments and its seed.
+std::vector<std::string> sceneArgs(const ChainStage& s, const StageConfig& config,
+                                   const ConfigFolder& configs) {
+  std::vector<std::string> args = {(executableDir() / s.scene).string()};
+  if (!config.yaml.empty())
+    args.insert(args.end(), {"--config", configs.write(s, config.yaml).string()});
+  for (const auto& a : config.sets) args.insert(args.end(), {"--set", a});
+  args.insert(args.end(), {"--seed", std::to_string(s.seed)});
   return args;
 }
 
 std::vector<std::string> recordedFiles(const ChainStage& s) {
-  std::vector<std::string> files = {"summary.json"};
+  std::vector<std::string> files = {chain_contract::kSummaryFile};
   files.insert(files.end(), s.outputs.begin(), s.outputs.end());
   return files;
 }
@@ -89,14 +138,15 @@ std::string recordMismatch(const ChainStage& s, const fs::path& dir, const std::
 }  // namespace
 
 void checkChainStages(const std::vector<ChainStage>& stages) {
+  const ConfigFolder configs;
   for (const ChainStage& s : stages) {
-    const std::vector<std::string> sets =
-        s.preview ? s.preview() : (s.sets ? s.sets() : std::vector<std::string>{});
-    std::vector<std::string> args = sceneArgs(executableDir() / s.scene, sets, s.seed);
+    const StageConfig config = s.preview ? s.preview() : (s.config ? s.config() : StageConfig{});
+    std::vector<std::string> args = sceneArgs(s, config, configs);
     args.push_back("--print-config");
     std::string output;
     const int rc = runCapture(args, output);
     if (rc == 0) continue;
+    output = configs.quote(output);
     while (!output.empty() && (output.back() == '\n' || output.back() == '\r')) output.pop_back();
     if (rc == 2) {
       throw std::invalid_argument("stage " + s.name + " (" + s.scene +
@@ -112,6 +162,7 @@ std::vector<StageOutcome> runChainStages(const std::vector<ChainStage>& stages,
                                          const StageRunOptions& options) {
   const std::size_t n = stages.size();
   std::vector<StageOutcome> out(n);
+  const ConfigFolder configs;  // outlives every stage's process (runProcessPool waits for all)
   std::map<std::string, std::size_t> index;
   ProcessPoolJobs pool;
   pool.after.resize(n);
@@ -167,8 +218,7 @@ std::vector<StageOutcome> runChainStages(const std::vector<ChainStage>& stages,
     }
     std::vector<std::string> args;
     try {
-      args = sceneArgs(executableDir() / s.scene, s.sets ? s.sets() : std::vector<std::string>{},
-                       s.seed);
+      args = sceneArgs(s, s.config ? s.config() : StageConfig{}, configs);
     } catch (const std::exception& e) {
       settle(i, RunState::Failed, e.what());
       return std::nullopt;
@@ -178,7 +228,8 @@ std::vector<StageOutcome> runChainStages(const std::vector<ChainStage>& stages,
     print.push_back("--print-config");
     std::string resolved;
     if (runCapture(print, resolved) != 0) {
-      settle(i, RunState::Failed, s.scene + " refused its configuration: " + resolved);
+      settle(i, RunState::Failed,
+             s.scene + " refused its configuration: " + configs.quote(resolved));
       return std::nullopt;
     }
     CampaignRun run;
@@ -226,7 +277,7 @@ std::vector<StageOutcome> runChainStages(const std::vector<ChainStage>& stages,
     if (e.state != RunState::Finished || c.status != RunState::Finished) {
       settle(i, RunState::Failed,
              stages[i].scene + " ended with exit code " + std::to_string(o.exit_code) + " (" +
-                 runStateName(c.status) + "): " + lastLogLine(o.dir / "log.txt"));
+                 runStateName(c.status) + "): " + configs.quote(lastLogLine(o.dir / "log.txt")));
       return;
     }
     try {

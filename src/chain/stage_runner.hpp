@@ -20,19 +20,29 @@
 
 namespace rm {
 
+// A stage's configuration: its scene's spec as a YAML file (written by the spec's own
+// registerParams from a spec the chain built in code, so a renamed key or field breaks the
+// chain's build), and the --set assignments of keys its spec does not own (the renderer's
+// render.enabled, registered by the scene executable's OutputSpec) and of the user's
+// --stage-set (which win over the file).
+struct StageConfig {
+  std::string yaml;               // passed as --config (in a temporary folder); "" for none
+  std::vector<std::string> sets;  // passed as --set, in order
+};
+
 struct ChainStage {
   std::string name;                // folder under the chain's stages/, e.g. "drop_bottom"
   std::string scene;               // scene executable next to this one, e.g. "drop_test"
   std::string what;                // one line: what the stage simulates
   std::vector<std::string> after;  // names of the stages whose outputs it reads
-  // Its --set assignments, computed when it is about to start (its inputs then exist).
-  // Throws std::runtime_error when an input says the stage cannot run.
-  std::function<std::vector<std::string>()> sets;
+  // Its configuration, computed when it is about to start (its inputs then exist). Throws
+  // std::runtime_error when an input says the stage cannot run.
+  std::function<StageConfig()> config;
   std::uint64_t seed = 1;
-  // The same assignments with stand-ins for what it reads from earlier stages (their outputs
-  // do not exist yet), so its configuration can be checked before any stage runs. Unset: the
-  // stage reads nothing upstream and `sets` is used.
-  std::function<std::vector<std::string>()> preview;
+  // The same configuration with stand-ins for what it reads from earlier stages (their
+  // outputs do not exist yet), so it can be checked before any stage runs. Unset: the stage
+  // reads nothing upstream and `config` is used.
+  std::function<StageConfig()> preview;
   // The files of its folder that later stages and the pipeline read (besides summary.json,
   // which is always recorded).
   std::vector<std::string> outputs;
@@ -67,7 +77,7 @@ struct StageRunOptions {
 std::vector<StageOutcome> runChainStages(const std::vector<ChainStage>& stages,
                                          const StageRunOptions& options);
 
-// Checks every stage's configuration (its `preview` assignments, or `sets`, and its seed) by
+// Checks every stage's configuration (its `preview`, or `config`, and its seed) by
 // running its scene with --print-config, which validates without running or writing. Throws
 // std::invalid_argument naming the stage and quoting the scene's message for the first one
 // refused; a scene that cannot be started is refused too.
