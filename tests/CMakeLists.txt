@@ -115,3 +115,7 @@ set_tests_properties(layers PROPERTIES LABELS unit TIMEOUT 60)
 ribbonmill_test(test_nip_grip validation test_nip_grip.cpp)
 # The one scheduler of child processes (campaign, chain) and the one status vocabulary.
 ribbonmill_test(test_process_pool unit test_process_pool.cpp)
+# The chain's typed stages: each stage's spec-written --config resolves as its former key=value
+# assignments did, and every key the chain still names is its stage spec's.
+ribbonmill_test(test_chain_contract unit test_chain_contract.cpp)
+target_link_libraries(test_chain_contract PRIVATE ribbonmill_chain)
