@@ -23,16 +23,18 @@ if(RIBBONMILL_BENCHMARKS)
 endif()
 
 # ribbonmill_spec_library(<name> <sources>...): a scene's definition (its <scene>_spec.*), which
-# the chain builds in code. It is compiled against core and run only, without Bullet's include
+# the chain builds in code. It is compiled against core and run (the shear cell's also a
+# pipeline header), without Bullet's include
 # path, so a spec that includes Bullet, or an engine header that does (physics_world.hpp),
 # does not build: its headers are plain data. Its code calls the data-only engine functions
 # (ribbon.cpp, formula.cpp, materials.cpp, contact_law.cpp and bond.cpp's step limits), which
-# live in the engine's library, so it links that library for its symbols only.
+# live in the engine's library (and the shear cell's strain in the pipeline's), so it links
+# those for their symbols only.
 function(ribbonmill_spec_library name)
   add_library(${name} STATIC ${ARGN})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/scenes)
   target_link_libraries(${name} PUBLIC ribbonmill_core ribbonmill_run
-    $<LINK_ONLY:ribbonmill_engine>)
+    $<LINK_ONLY:ribbonmill_engine> $<LINK_ONLY:ribbonmill_pipeline>)
   ribbonmill_warnings(${name})
 endfunction()
 
