@@ -24,9 +24,8 @@ endif()
 
 # ribbonmill_spec_library(<name> <sources>...): a scene's definition (its <scene>_spec.*), which
 # the chain builds in code. It is compiled against core and run (the shear cell's also a
-# pipeline header), without Bullet's include
-# path, so a spec that includes Bullet, or an engine header that does (physics_world.hpp),
-# does not build: its headers are plain data. Its code calls the data-only engine functions
+# pipeline header), without Bullet's include path, so a spec that includes Bullet, or an
+# engine header that does (physics_world.hpp), does not build: its headers are plain data. Its code calls the data-only engine functions
 # (ribbon.cpp, formula.cpp, materials.cpp, contact_law.cpp and bond.cpp's step limits), which
 # live in the engine's library (and the shear cell's strain in the pipeline's), so it links
 # those for their symbols only.
