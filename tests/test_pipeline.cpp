@@ -151,7 +151,7 @@ TEST(Pipeline, ShearableFractionFromImpactFragmentsWeightedByTheImpactSplit) {
   EXPECT_DOUBLE_EQ(p.residence.at(0).curve.points.back().fraction_exited, 0.6875);
 }
 
-// The impact stage read from a clumped_mill summary.json (keys as clumped_mill_run.cpp writes
+// The impact stage read from a clumped_mill summary.json (keys as clumped_mill_report.cpp writes
 // them): its top fraction weights the impact fragments of each zone.
 TEST(Pipeline, ImpactStageFromAClumpedMillSummary) {
   const std::string summary = writeScratch(
