@@ -1,6 +1,6 @@
 // A bar sweeping a bonded plate along a flat steel floor, through the bonded mill's 1 mm gap:
-// the mechanics behind the bonded mill's long "sweep" events (docs/validation/bonded_mill.md), measured in
-// isolation.
+// the mechanics behind the bonded mill's long "sweep" events (docs/validation/bonded_mill.md),
+// measured in isolation.
 //
 // Set-up: a 5 x 5 plate of formula A spheres (0.9 mm, the calibrated bond) rests on the floor;
 // a 20 mm bar (a capsule along y), its underside 1 mm above the floor, comes along x at the

@@ -90,9 +90,9 @@ TEST(BondedMillPaper, RigidBarForceGrowsAsTheStepShrinks) {
   EXPECT_GT(c.max_force, 2.0 * a.max_force);
 }
 
-// Where we differ from Table 8, asserted (docs/validation/bonded_mill.md): the validation band is a factor of
-// two about the paper's means; with Hertz bar contacts our events are mostly impacts of a ribbon on
-// a passing bar, harder and far shorter than the paper's sustained shear, so case 1 lies
+// Where we differ from Table 8, asserted (docs/validation/bonded_mill.md): the validation band is a
+// factor of two about the paper's means; with Hertz bar contacts our events are mostly impacts of a
+// ribbon on a passing bar, harder and far shorter than the paper's sustained shear, so case 1 lies
 // outside that band on the far side in all three columns. Reduced case 1 (two ribbons, 0.6 s
 // after the second). Should this test fail, the model has moved towards the paper, and the
 // comparison in docs/validation/bonded_mill.md must be redone.

@@ -15,7 +15,8 @@
 // where or how the ribbons were released, so every release mode is also run, with more
 // ribbons, through the kinematic first-impact computation (which test_clumped_mill.cpp shows
 // gives the DEM's first impacts ribbon by ribbon). A mode whose honest split is outside the
-// paper's band asserts what the kinematics give and is reported as a deviation (docs/validation/clumped_mill.md).
+// paper's band asserts what the kinematics give and is reported as a deviation
+// (docs/validation/clumped_mill.md).
 #include <cmath>
 #include <cstdio>
 

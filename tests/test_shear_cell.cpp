@@ -1,9 +1,9 @@
 // The annular shear cell (Scene 5): sieving bookkeeping, the lid's load, determinism, health,
 // and the passing series against Table 9 on a reduced case.
 //
-// Reduced for CI (docs/scenes/shear_cell.md): a few bonded pieces in one sector of the whole annulus,
-// the lid's load the normal stress times that sector's area, mass scaling as in the default
-// run. The unit cases shorten the rotation (a small strain) so that each takes seconds.
+// Reduced for CI (docs/scenes/shear_cell.md): a few bonded pieces in one sector of the whole
+// annulus, the lid's load the normal stress times that sector's area, mass scaling as in the
+// default run. The unit cases shorten the rotation (a small strain) so that each takes seconds.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -216,7 +216,8 @@ TEST(ShearCell, EnergyAuditCatchesUnstableBonds) {
 // while the lid settled (reported apart) plus each event's make the total.
 TEST(ShearCell, StableRunPassesTheAuditAndCountsEveryBond) {
   ShearCellSpec s = small(1, 10, 1);
-  s.load.normal_stress = 4 * s.targetStress();  // breaks bonds (docs/validation/shear_cell.md: passes everything)
+  // Breaks bonds (docs/validation/shear_cell.md: at 4x the stress everything passes).
+  s.load.normal_stress = 4 * s.targetStress();
   const ShearCellResult r = run(s);
   ASSERT_EQ(r.status, RunStatus::Finished) << r.message;
   EXPECT_LT(r.energy_excess, kEnergyTolerance);

@@ -1,7 +1,7 @@
 // The shear cell against Table 9 (paper 3.6) on a reduced case.
 //
-// Reduced for CI (docs/scenes/shear_cell.md): one 6 x 6 bonded piece of formula A (the default feed's
-// piece) in the whole annulus, the lid's load the Table 8 stress times the area of the
+// Reduced for CI (docs/scenes/shear_cell.md): one 6 x 6 bonded piece of formula A (the default
+// feed's piece) in the whole annulus, the lid's load the Table 8 stress times the area of the
 // piece's sector, the base at 0.1 m/s (twice the default; the kinetic energy stays under
 // 1 % of the work, checked below), one event of the full Eq. 4 rotation.
 //
@@ -15,7 +15,8 @@
 // first event passes 0 %, not 37-51 %, and no number of events passes anything: the test
 // asserts that deviation. Four times the stress crushes the piece into single spheres on
 // loading, so everything passes in the first event: the model brackets Table 9 between the
-// two, and its breakage is a threshold in stress, not the paper's gradual attrition (docs/validation/shear_cell.md).
+// two, and its breakage is a threshold in stress, not the paper's gradual attrition
+// (docs/validation/shear_cell.md).
 #include <cmath>
 #include <cstdio>
 #include <vector>

@@ -20,9 +20,9 @@ std::string readFileText(const std::filesystem::path& path);
 // Creates the output folder (and parents) if needed; throws with a clear message if it cannot.
 void prepareOutputDir(const std::filesystem::path& dir);
 
-// The rule for a run's output folder (docs/command-line.md, "Output folder"): a folder that does not exist
-// or is empty is used as it is. A non-empty one is refused (std::invalid_argument, bad input)
-// unless `force`, which first deletes the entries named in `outputs` (what the executable
+// The rule for a run's output folder (docs/command-line.md, "Output folder"): a folder that does
+// not exist or is empty is used as it is. A non-empty one is refused (std::invalid_argument, bad
+// input) unless `force`, which first deletes the entries named in `outputs` (what the executable
 // writes) and its own temporaries ("<output>.tmp.<pid>", left by an interrupted atomic
 // write); other entries are left alone. Even with `force`, a folder holding another
 // executable's run (a config.yaml or summary.json it wrote, campaign.json, ...) is refused.

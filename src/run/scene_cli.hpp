@@ -12,7 +12,8 @@ namespace rm {
 
 class ParamSet;
 
-// Spheres a run may build unless the user raises limits.max_spheres (docs/command-line.md, "Size limit").
+// Spheres a run may build unless the user raises limits.max_spheres (docs/command-line.md, "Size
+// limit").
 constexpr int kDefaultMaxSpheres = 200000;
 
 // What a scene's run function is given.
