@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <numbers>
 #include <vector>
@@ -62,30 +63,22 @@ double nipAngle() {
   return std::acos((kBarRadius + kGap - kR) / (kBarRadius + kR));
 }
 
-// N, the normal force at the narrowest point: two Hertz contacts in series sharing 2 r - g.
-double squeezeForce(double eStar) {
+// N, the normal force at the narrowest point: the bar's and the floor's Hertz contacts in
+// series, with the floor on a spring of stiffness k (N/m; infinite: a rigid floor). The two
+// overlaps and the floor's give share the interference, d_bar(N) + d_floor(N) + N / k =
+// 2 r - g; solved by bisection between 0 and the force of the bar's contact taking it all.
+double squeezeForce(double eStar, double k = std::numeric_limits<double>::infinity()) {
   const double rBar = 1.0 / (1.0 / kR + 1.0 / kBarRadius), rFloor = kR;
   const double kBar = 4.0 / 3.0 * eStar * std::sqrt(rBar);
   const double kFloor = 4.0 / 3.0 * eStar * std::sqrt(rFloor);
-  // kBar dBar^1.5 = kFloor dFloor^1.5  =>  dFloor = dBar (kBar / kFloor)^(2/3).
-  const double ratio = std::pow(kBar / kFloor, 2.0 / 3.0);
-  const double dBar = (2 * kR - kGap) / (1 + ratio);
-  return kBar * std::pow(dBar, 1.5);
-}
-
-// N, the same with the floor on a spring of stiffness k (N/m): the two overlaps and the
-// floor's give share the interference, d_bar(N) + d_floor(N) + N / k = 2 r - g (bisection).
-double squeezeForce(double eStar, double k) {
-  const double rBar = 1.0 / (1.0 / kR + 1.0 / kBarRadius), rFloor = kR;
-  const double kBar = 4.0 / 3.0 * eStar * std::sqrt(rBar);
-  const double kFloor = 4.0 / 3.0 * eStar * std::sqrt(rFloor);
-  auto interference = [&](double n) {
+  const double interference = 2 * kR - kGap;
+  auto taken = [&](double n) {
     return std::pow(n / kBar, 2.0 / 3.0) + std::pow(n / kFloor, 2.0 / 3.0) + n / k;
   };
-  double lo = 0, hi = squeezeForce(eStar);
+  double lo = 0, hi = kBar * std::pow(interference, 1.5);
   for (int i = 0; i < 200; ++i) {
     const double mid = 0.5 * (lo + hi);
-    (interference(mid) < 2 * kR - kGap ? lo : hi) = mid;
+    (taken(mid) < interference ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
 }

@@ -450,12 +450,13 @@ ChainResult runSimulatedChain(const ChainSpec& spec, const fs::path& dir,
   }
   if (r.complete) {
     const fs::path s = o.stagesDir;
-    writeFileAtomic(s / "impact_fragments.csv",
-                    joinImpactFragments(s / "drop_top" / kDropImpactFragmentsFile,
-                                        s / "drop_bottom" / kDropImpactFragmentsFile));
+    // Both drop tests' impact fragments in one file, named as each drop test names its own.
+    const fs::path joined = s / kDropImpactFragmentsFile;
+    writeFileAtomic(joined, joinImpactFragments(s / "drop_top" / kDropImpactFragmentsFile,
+                                                s / "drop_bottom" / kDropImpactFragmentsFile));
     PredictInputs& in = r.inputs;
     in.impact_summary = (s / "clumped_mill" / cc::kSummaryFile).string();
-    in.impact_fragments = (s / "impact_fragments.csv").string();
+    in.impact_fragments = joined.string();
     in.conditions = (s / "bonded_mill" / kMillConditionsFile).string();
     in.shear_events = (s / "shear_cell" / kCellShearEventsFile).string();
     in.fines_model = spec.fines_model;
