@@ -65,6 +65,31 @@ TEST(Stats, WilsonIntervalIsHonestAtTheEdges) {
   EXPECT_NEAR(mid.high, 0.3 + 1.96 * se, 2e-3);
 }
 
+TEST(Stats, StudentTQuantileMatchesTheTables) {
+  // Standard table values of t_{0.975, df} (e.g. Abramowitz & Stegun Table 26.10).
+  EXPECT_NEAR(studentT975(1), 12.706, 1e-3);
+  EXPECT_NEAR(studentT975(4), 2.776, 1e-3);
+  EXPECT_NEAR(studentT975(9), 2.262, 1e-3);
+  EXPECT_NEAR(studentT975(30), 2.042, 1e-3);
+  // Beyond the table, the expansion: 40, 60, 120 and the normal limit.
+  EXPECT_NEAR(studentT975(40), 2.021, 1e-3);
+  EXPECT_NEAR(studentT975(60), 2.000, 1e-3);
+  EXPECT_NEAR(studentT975(120), 1.980, 1e-3);
+  EXPECT_NEAR(studentT975(100000), 1.960, 1e-3);
+  EXPECT_THROW(studentT975(0), std::invalid_argument);
+}
+
+TEST(Stats, MeanIntervalIsTheStudentInterval) {
+  // 1, 2, 3, 4, 5: mean 3, sd sqrt(2.5), half width 2.776 sqrt(2.5) / sqrt(5) = 1.963.
+  const MeanInterval m = meanInterval95({1, 2, 3, 4, 5});
+  EXPECT_EQ(m.n, 5);
+  EXPECT_DOUBLE_EQ(m.mean, 3.0);
+  EXPECT_NEAR(m.sd, std::sqrt(2.5), 1e-12);
+  EXPECT_NEAR(m.half_width, 1.963, 1e-3);
+  EXPECT_TRUE(std::isnan(meanInterval95({7}).half_width));  // one run: no interval
+  EXPECT_EQ(meanInterval95({}).n, 0);
+}
+
 TEST(ClumpedMillSummary, EmptyZonesAreNullAndMissesAreAStatus) {
   ClumpedMillSpec spec;
   ClumpedMillResult r;
@@ -336,10 +361,14 @@ TEST(Campaign, SummaryTableHasEveryFieldPerCase) {
           {{"status", "finished"}, {"events", 4}, {"stats", {{"max_kPa", 3.0}}}}};
   c[2] = {RunState::Missing, nlohmann::json::object()};
   const auto t = campaignSummaryTable(runs, c);
-  EXPECT_HAS(t.csv, "variant,case,runs_finished,runs_planned,events,stats.max_kPa\n");
-  EXPECT_HAS(t.csv, "\"\",A,2,2,3,2\n");
-  EXPECT_HAS(t.csv, "\"\",B,0,1,,\n");
+  EXPECT_HAS(t.csv,
+             "variant,case,runs_finished,runs_planned,events,events.ci95,stats.max_kPa,"
+             "stats.max_kPa.ci95\n");
+  // Two runs, 2 and 4: mean 3, sd sqrt 2, 95 % half width 12.706 sqrt(2) / sqrt(2) = 12.71.
+  EXPECT_HAS(t.csv, "\"\",A,2,2,3,12.71,2,12.71\n");
+  EXPECT_HAS(t.csv, "\"\",B,0,1,,,,\n");
   EXPECT_HAS(t.markdown, "stats.max_kPa");
+  EXPECT_HAS(t.markdown, "| 3 ± 12.71 |");
   EXPECT_HAS(t.markdown, "| A | B |");
 }
 

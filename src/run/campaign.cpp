@@ -595,8 +595,8 @@ CampaignTable campaignSummaryTable(const std::vector<CampaignRun>& runs,
                                    const std::vector<CollectedRun>& collected) {
   struct Pool {
     int planned = 0;
-    std::set<int> independent;                           // finished runs, by the run that ran
-    std::map<std::string, std::pair<double, int>> sums;  // field -> (sum, runs with it)
+    std::set<int> independent;                          // finished runs, by the run that ran
+    std::map<std::string, std::vector<double>> values;  // field -> one value per run with it
   };
   std::vector<std::pair<std::string, std::string>> order;  // (variant, case), first seen
   std::map<std::pair<std::string, std::string>, Pool> pools;
@@ -613,28 +613,35 @@ CampaignTable campaignSummaryTable(const std::vector<CampaignRun>& runs,
     flatten(collected[i].summary, "", row);
     for (const auto& [k, v] : row) {
       fields.insert(k);
-      p.sums[k].first += v;
-      ++p.sums[k].second;
+      p.values[k].push_back(v);
     }
   }
   std::stable_sort(order.begin(), order.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
-  auto mean = [](const Pool& p, const std::string& field) {
-    const auto it = p.sums.find(field);
-    if (it == p.sums.end() || it->second.second == 0) return std::string();
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.10g", it->second.first / it->second.second);
-    return std::string(buf);
+  // The mean over the runs and the half width of its 95 % interval between runs (Student's t;
+  // empty for fewer than two runs).
+  auto interval = [](const Pool& p, const std::string& field) {
+    const auto it = p.values.find(field);
+    if (it == p.values.end() || it->second.empty())
+      return std::make_pair(std::string(), std::string());
+    const MeanInterval m = meanInterval95(it->second);
+    char mean[64], half[64] = "";
+    std::snprintf(mean, sizeof mean, "%.10g", m.mean);
+    if (m.n >= 2) std::snprintf(half, sizeof half, "%.4g", m.half_width);
+    return std::make_pair(std::string(mean), std::string(half));
   };
   std::ostringstream csv, md;
   csv << "variant,case,runs_finished,runs_planned";
-  for (const auto& f : fields) csv << "," << f;
+  for (const auto& f : fields) csv << "," << f << "," << f << ".ci95";
   csv << "\n";
   for (const auto& key : order) {
     const Pool& p = pools[key];
     csv << "\"" << key.first << "\"," << key.second << "," << p.independent.size() << ","
         << p.planned;
-    for (const auto& f : fields) csv << "," << mean(p, f);
+    for (const auto& f : fields) {
+      const auto [m, h] = interval(p, f);
+      csv << "," << m << "," << h;
+    }
     csv << "\n";
   }
   // Markdown: one table per variant, a column per case, a row per summary field.
@@ -644,7 +651,7 @@ CampaignTable campaignSummaryTable(const std::vector<CampaignRun>& runs,
     std::size_t end = k;
     while (end < order.size() && order[end].first == variant) ++end;
     if (!variant.empty() || k > 0) md << (k > 0 ? "\n" : "") << "**" << variant << "**\n\n";
-    md << "| summary field (mean of the finished runs) |";
+    md << "| summary field (mean of the finished runs ± 95 % interval between them) |";
     for (std::size_t c = k; c < end; ++c) md << " " << order[c].second << " |";
     md << "\n|---|";
     for (std::size_t c = k; c < end; ++c) md << "---|";
@@ -659,8 +666,8 @@ CampaignTable campaignSummaryTable(const std::vector<CampaignRun>& runs,
     for (const auto& f : fields) {
       md << "| " << f << " |";
       for (std::size_t c = k; c < end; ++c) {
-        const std::string v = mean(pools[order[c]], f);
-        md << " " << (v.empty() ? "–" : v) << " |";
+        const auto [m, h] = interval(pools[order[c]], f);
+        md << " " << (m.empty() ? "–" : m) << (h.empty() ? "" : " ± " + h) << " |";
       }
       md << "\n";
     }
