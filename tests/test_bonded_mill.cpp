@@ -20,6 +20,7 @@
 #include "bonded_mill/bonded_mill.hpp"
 #include "bonded_mill/bonded_mill_report.hpp"
 #include "contact_solver_keys.hpp"
+#include "core/stats.hpp"
 #include "engine/world_health.hpp"
 #include "pipeline/stage_data.hpp"
 #include "scratch_dir.hpp"
@@ -37,6 +38,7 @@ BondedMillSpec small(int ribbons, double duration) {
   // Bar 0 passes the bottom of the trough (-90 deg) 0.12 s in, as the first ribbon lands
   // there (50 rpm: 36 deg in 0.12 s): the short runs see a bar sweep a ribbon.
   s.mill.initial_phase_deg = -126.0;
+  s.release.draws = ReleaseDrawSpec::none();  // the paper's one set-up: this phase, no waits
   s.duration = duration;
   return s;
 }
@@ -89,6 +91,93 @@ TEST(BondedMill, ReleasesOneAtATimeBelowTheRest) {
   EXPECT_NEAR(scene.time() - scene.lastReleaseTime(), s.duration, 1.5 * scene.dt());
 }
 
+// The seed draws each release within its bands (release.draws): the rotor's phase over one bar
+// pitch, each later ribbon's wait over jitter bar-passing intervals, its offsets and tilt; the
+// same seed the same draws, and ribbon k's draws do not depend on how many ribbons there are.
+TEST(BondedMill, SeedDrawsTheReleaseWithinItsBands) {
+  BondedMillSpec s;  // the defaults: every draw on
+  const ReleaseDrawSpec& d = s.release.draws;
+  ASSERT_TRUE(d.phase);
+  const double pitch = 360.0 / s.mill.bar_count, interval = s.mill.barPassInterval();
+  std::vector<double> phases;
+  std::set<double> distinct;
+  for (std::uint64_t seed = 1; seed <= 60; ++seed) {
+    s.seed = seed;
+    const double phase = s.drawnInitialPhaseDeg();
+    EXPECT_GE(phase, s.mill.initial_phase_deg);
+    EXPECT_LT(phase, s.mill.initial_phase_deg + pitch);
+    phases.push_back(phase - s.mill.initial_phase_deg);
+    distinct.insert(phase);
+    EXPECT_EQ(s.drawRelease(0).delay, 0.0) << "the first release waits for nothing";
+    for (int k = 0; k < 8; ++k) {
+      const ReleaseDraw r = s.drawRelease(k);
+      if (k > 0) {
+        EXPECT_GE(r.delay, 0.0);
+        EXPECT_LT(r.delay, d.jitter * interval);
+      }
+      EXPECT_LE(std::fabs(r.offset_across), d.offset_across);
+      EXPECT_LE(std::fabs(r.offset_along), d.offset_along);
+      EXPECT_LE(std::fabs(r.tilt_deg - s.release.tilt_deg), d.tilt_band_deg);
+      const ReleaseDraw again = s.drawRelease(k);
+      EXPECT_EQ(again.delay, r.delay);
+      EXPECT_EQ(again.tilt_deg, r.tilt_deg);
+    }
+  }
+  EXPECT_EQ(distinct.size(), 60u);
+  // Uniform over the pitch: the mean of 60 draws is within 4 standard errors of pitch / 2
+  // (SE = pitch / sqrt(12 * 60) = 3.4 deg).
+  EXPECT_NEAR(mean(phases), 0.5 * pitch, 4 * pitch / std::sqrt(12.0 * 60));
+  // No draws: the paper's set-up.
+  s.release.draws = ReleaseDrawSpec::none();
+  EXPECT_EQ(s.drawnInitialPhaseDeg(), s.mill.initial_phase_deg);
+  const ReleaseDraw none = s.drawRelease(3);
+  EXPECT_EQ(none.delay, 0.0);
+  EXPECT_EQ(none.offset_across, 0.0);
+  EXPECT_EQ(none.tilt_deg, s.release.tilt_deg);
+}
+
+// A later ribbon goes its drawn wait after it became due (the one before release.spacing
+// below it), at its drawn offset; the rotor turns from the drawn phase.
+TEST(BondedMill, ReleaseWaitsItsDrawAndGoesWhereDrawn) {
+  BondedMillSpec s = small(2, 0.001);
+  s.seed = 11;
+  s.release.draws = ReleaseDrawSpec{};
+  s.release.draws.jitter = 0.5;
+  BondedMillScene scene(s);
+  EXPECT_EQ(scene.initialPhaseDeg(), s.drawnInitialPhaseDeg());
+  EXPECT_NE(scene.initialPhaseDeg(), s.mill.initial_phase_deg);
+  const double lowest = s.releaseLowest();
+  double due = -1;
+  bool checkedPose = false;
+  while (!scene.done()) {
+    if (scene.releasedCount() == 1 && due < 0) {
+      double top = -1e9;
+      const BondedRibbon& r0 = scene.ribbon(0);
+      for (int i = 0; i < r0.sphereCount(); ++i) top = std::max(top, r0.position(i).z());
+      if (top + r0.spec().sphere_radius <= lowest - s.release.spacing) due = scene.time();
+    }
+    scene.step();
+    if (!checkedPose && scene.releasedCount() == 1) {
+      // One step after the release: the centre is where it was drawn (x, y), to the step's
+      // drift (the ribbon falls straight down).
+      Eigen::Vector3d c = Eigen::Vector3d::Zero();
+      const BondedRibbon& r0 = scene.ribbon(0);
+      for (int i = 0; i < r0.sphereCount(); ++i) c += r0.position(i);
+      c /= r0.sphereCount();
+      const ReleaseDraw d0 = s.drawRelease(0);
+      EXPECT_NEAR(c.x(), d0.offset_along, 1e-6);
+      EXPECT_NEAR(c.y(), d0.offset_across, 1e-6);
+      EXPECT_NE(d0.offset_across, 0.0);
+      checkedPose = true;
+    }
+  }
+  ASSERT_EQ(scene.releasedCount(), 2);
+  ASSERT_GT(due, 0);
+  const double delay = s.drawRelease(1).delay;
+  EXPECT_GT(delay, 0.0);
+  EXPECT_NEAR(scene.releaseTime(1), due + delay, scene.dt());
+}
+
 // Every sphere made is in exactly one fragment, whatever broke; the fragments' masses add up
 // to the ribbons' (sphere counts exactly, masses to rounding). The run must also stay healthy
 // (the scene's own check ends it as unstable otherwise) and hit the bars.
@@ -135,6 +224,22 @@ TEST(BondedMill, SameSeedSameRun) {
     EXPECT_EQ(a.fragments[i].centre, b.fragments[i].centre);
   }
   EXPECT_EQ(a.series_csv, b.series_csv);
+}
+
+// With the release draws on (the default), the seed is the ensemble member: one seed twice
+// gives the same events file byte for byte, two seeds give different events.
+TEST(BondedMill, SeedIsTheEnsembleMember) {
+  BondedMillSpec s = small(2, 0.05);
+  s.release.draws = ReleaseDrawSpec{};
+  s.seed = 3;
+  const BondedMillResult a = run(s), b = run(s);
+  ASSERT_FALSE(a.events.empty());
+  EXPECT_EQ(shearEventsCsv(a.events), shearEventsCsv(b.events));
+  EXPECT_EQ(a.series_csv, b.series_csv);
+  s.seed = 4;
+  const BondedMillResult c = run(s);
+  EXPECT_NE(shearEventsCsv(a.events), shearEventsCsv(c.events));
+  EXPECT_NE(a.initial_phase_deg, c.initial_phase_deg);
 }
 
 // The events are the bar record's: every event's maximum force is a sample's, and the

@@ -28,6 +28,7 @@ BondedMillSpec dropOnBar(ContactModel model, double factor) {
   // From rest, 2 mm above the mill top and 5 mm above bar 0's top at 90 deg, the ribbon's
   // lowest sphere lands after ~0.032 s; at 50 rpm the bar turns 9.6 deg meanwhile.
   s.mill.initial_phase_deg = 90.0 - 9.6;
+  s.release.draws = ReleaseDrawSpec::none();  // this one impact
   s.duration = 0.06;
   return s;
 }

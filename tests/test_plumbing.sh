@@ -215,22 +215,29 @@ collect=$(sed -n 's/^ *then: *//p' "$tmp/hint.log")
 # bonded run takes minutes): the resolved config the plan checks, and a finished summary.
 cfgb=$src/scenes/bonded_mill/configs
 "$bin/campaign" --scene bonded_mill --configs "$cfgb/bonded_A_50mm_50rpm.yaml" \
-  "$cfgb/bonded_B_50mm_50rpm.yaml" --seeds 1 --plan --quiet --out "$tmp/bc" >/dev/null \
+  "$cfgb/bonded_B_50mm_50rpm.yaml" --seeds 1,2 --plan --quiet --out "$tmp/bc" >/dev/null \
   || no "bonded campaign --plan"
 n=0
 for c in A B; do
-  n=$((n + 1))
-  r=$tmp/bc/runs/bonded_${c}_50mm_50rpm__seed1
-  mkdir -p "$r"
-  { echo "# run_id: fake$c"; "$bin/bonded_mill" --config "$cfgb/bonded_${c}_50mm_50rpm.yaml" --seed 1 \
-    --print-config; } >"$r/config.yaml"
-  echo "{\"status\": \"finished\", \"run_id\": \"fake$c\", \"events\": $n, \"stats\": {\"max_stress_kPa\": 1.5}}" \
-    >"$r/summary.json"
+  for seed in 1 2; do
+    n=$((n + 1))
+    r=$tmp/bc/runs/bonded_${c}_50mm_50rpm__seed$seed
+    mkdir -p "$r"
+    { echo "# run_id: fake$c$seed"; "$bin/bonded_mill" --config "$cfgb/bonded_${c}_50mm_50rpm.yaml" \
+      --seed $seed --print-config; } >"$r/config.yaml"
+    echo "{\"status\": \"finished\", \"run_id\": \"fake$c$seed\", \"events\": $n, \"stats\": {\"max_stress_kPa\": 1.5}}" \
+      >"$r/summary.json"
+  done
 done
 "$bin/campaign" --collect "$tmp/bc" --quiet >"$tmp/bc.log" 2>&1 || no "bonded collect: $(cat "$tmp/bc.log")"
 [ -s "$tmp/bc/campaign_table.csv" ] && [ -s "$tmp/bc/campaign_table.md" ] || no "bonded campaign: no table"
 grep -q "bonded_B_50mm_50rpm" "$tmp/bc/campaign_table.csv" 2>/dev/null || no "bonded table: no row per case"
 grep -q "stats.max_stress_kPa" "$tmp/bc/campaign_table.md" 2>/dev/null || no "bonded table: a summary field missing"
+# Each column with its 95 % interval between the runs: events 1 and 2 for A, mean 1.5, sd
+# 0.7071, half width 12.706 * 0.7071 / sqrt(2) = 6.353; the same stress twice, half width 0.
+grep -q "events.ci95" "$tmp/bc/campaign_table.csv" 2>/dev/null || no "bonded table: no interval column"
+grep -q "| 1.5 ± 6.353 |" "$tmp/bc/campaign_table.md" 2>/dev/null || no "bonded table: events interval"
+grep -q "| 1.5 ± 0 |" "$tmp/bc/campaign_table.md" 2>/dev/null || no "bonded table: zero interval"
 
 [ $fail -eq 0 ] && echo "all plumbing checks passed"
 exit $fail

@@ -161,6 +161,52 @@ TEST(ShearEvents, TableEightColumnsAreMeansOverEvents) {
   EXPECT_NEAR(rows[2].stats.t_shear, 0.5 * (600 + 200) * kDt, 1e-12);
 }
 
+// Saved samples: a post-processor reading the state every `interval` sees the sample of the
+// step that holds each save time, and nothing between. A record of 0.1 ms steps: an impact of
+// 3 steps, 0.4-0.7 ms, and a sweep of 79, 2.0-9.9 ms.
+TEST(ShearEvents, SavedSamplesSeeOnlyWhatSpansASaveTime) {
+  const int n = 150;  // 15 ms
+  auto force = [](int i) { return (i >= 4 && i < 7) || (i >= 20 && i < 99) ? 2.0f : 0.0f; };
+  const auto rec = record(n, force, [&](int i) { return force(i) > 0 ? 1 : 0; });
+  // Every step: both, the impact 0.3 ms, the sweep 7.9 ms.
+  const auto all = findShearEvents(rec, 0, rules());
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_NEAR(all[0].duration, 3e-4, 1e-12);
+  EXPECT_NEAR(all[1].duration, 7.9e-3, 1e-12);
+  // The impact lasts under d_p / V_r = 1.97 ms, the sweep longer.
+  EXPECT_FALSE(isSweep(all[0], rules()));
+  EXPECT_TRUE(isSweep(all[1], rules()));
+  // Saved every 1 ms: samples at 1, 2, ..., 15 ms; in contact at 3-9 ms (the step ending at
+  // 2.0 ms has no contact; the one holding 10 ms, 9.9-10.0, has none either): the impact is
+  // not seen, the sweep is 7 samples, 7 ms.
+  const auto saved = sampleRecord(rec, kDt, 1e-3);
+  ASSERT_EQ(saved.size(), 15u);
+  EXPECT_NEAR(saved[0].time, 1e-3, 1e-15);
+  EXPECT_NEAR(saved.back().time, 15e-3, 1e-15);
+  ShearEventRules r1 = rules();
+  r1.time_step = 1e-3;
+  const auto seen = findShearEvents(saved, 0, r1);
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_NEAR(seen[0].duration, 7e-3, 1e-12);
+  EXPECT_NEAR(seen[0].start, 2e-3, 1e-12);
+  // Every 5 ms: samples at 5, 10, 15 ms; one in contact (5 ms), one sample, 5 ms long.
+  const auto s5 = sampledEventStats({rec}, rules(), {0.0, 1e-3, 5e-3});
+  ASSERT_EQ(s5.size(), 3u);
+  EXPECT_EQ(s5[0].all.events, 2);
+  EXPECT_EQ(s5[0].impacts.events, 1);
+  EXPECT_EQ(s5[0].sweeps.events, 1);
+  EXPECT_EQ(s5[1].all.events, 1);
+  EXPECT_EQ(s5[1].impacts.events, 0);
+  EXPECT_NEAR(s5[1].sweeps.t_shear, 7e-3, 1e-12);
+  EXPECT_EQ(s5[2].all.events, 1);
+  EXPECT_NEAR(s5[2].all.t_shear, 5e-3, 1e-12);
+  // The stress is the sample's own: sigma = F / (c d_p^2) at the saved step.
+  EXPECT_NEAR(s5[2].all.max_stress, 2.0 / (kDp * kDp), 1e-6);
+  // An interval of one step or less is the record itself.
+  EXPECT_EQ(sampleRecord(rec, kDt, kDt).size(), rec.size());
+  EXPECT_EQ(sampleRecord(rec, kDt, 0.0).size(), rec.size());
+}
+
 TEST(ShearEvents, RefusesBadRulesAndSamples) {
   const auto ok = record(
       10, [](int) { return 1.0; }, [](int) { return 1; });

@@ -15,6 +15,7 @@ rm::BondedMillSpec spec(int ribbons, rm::ContactModel contacts) {
   s.formula = rm::Formula::A;
   s.release.ribbon_count = ribbons;
   s.solver.contact_model = contacts;
+  s.release.draws = rm::ReleaseDrawSpec::none();  // the same steps as the earlier figures
   return s;
 }
 

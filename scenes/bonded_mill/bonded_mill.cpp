@@ -32,8 +32,10 @@ BondedMillScene::BondedMillScene(const BondedMillSpec& spec)
     : spec_(spec),
       ribbonSpec_(spec.resolvedRibbon()),
       bondSpec_(spec.resolvedBond()),
+      millSpec_(spec.mill),
       barProbe_(mill_tag::bar, {kBondedSphereTag}, spec.mill.bar_count) {
   spec.validateSetup();
+  millSpec_.initial_phase_deg = spec.drawnInitialPhaseDeg();
   dt_ = spec.timeStep();
   SolverSpec solver = spec.solver;
   solver.time_step = dt_;
@@ -50,13 +52,13 @@ BondedMillScene::BondedMillScene(const BondedMillSpec& spec)
   solver.swept_aabbs = false;
   solver.series_integration = true;
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
-  mill_ = std::make_unique<Mill>(spec.mill, *world_, 0.0);
+  mill_ = std::make_unique<Mill>(millSpec_, *world_, 0.0);
   if (spec.solver.contact_model == ContactModel::Hertz) {
     // Hertz contacts: the bars on their own capsule law (the world's Hertz contacts see them
     // as Bullet's capsules, which the soft contacts filter out), the rest in the world's.
     // The bars as mill.cpp makes them: capsules along the axis stopping one bar radius short
     // of each end wall, turning rigidly with the rotor about the mill axis.
-    const MillSpec m = spec.mill;
+    const MillSpec m = millSpec_;
     softBars_ = std::make_unique<SoftCapsuleContacts>(
         *world_, mill_->bars(), Material::Steel, [m](int i, double t) {
           const Eigen::Vector2d c = m.barCentre(i, t);
@@ -83,7 +85,14 @@ void BondedMillScene::releaseWhenDue() {
   const int n = releasedCount();
   if (n >= spec_.release.ribbon_count) return;
   if (n > 0 && highestSphereTop(*ribbons_.back()) > releaseZ_ - spec_.release.spacing) return;
-  const Eigen::Isometry3d pose = releasePose(spec_, ribbonSpec_, releaseZ_);
+  // Due: the drawn wait runs from the first step the ribbon before was clear, and the
+  // ribbon goes only when that one is still clear (one bounced back up stays in the way).
+  if (dueSince_ < 0) dueSince_ = time_;
+  const ReleaseDraw draw = spec_.drawRelease(n);
+  if (time_ < dueSince_ + draw.delay - 0.5 * dt_) return;
+  dueSince_ = -1;
+  draws_.push_back(draw);
+  const Eigen::Isometry3d pose = releasePose(ribbonSpec_, draw, releaseZ_);
   // Each ribbon its own strength draws, fixed by the run's seed.
   const std::uint64_t seed = spec_.seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(n);
   ribbons_.push_back(
@@ -361,8 +370,9 @@ BondedMillResult runBondedMill(const BondedMillSpec& spec, const BondedMillRunOp
   r.threads = scene.threads();
   r.rules = spec.eventRules();
 
-  // Events per bar: from the first release on, one sample per step. An event still open at
-  // the end is kept in the CSV as truncated and left out of the statistics.
+  // Events per bar: from the first release on, one sample per step, read at every reported
+  // save interval; Table 8's are those at run.sample_interval. An event still open at the end
+  // is kept in the CSV as truncated and left out of the statistics.
   std::vector<std::vector<BarContactSample>> bars(scene.barSamples().size());
   for (std::size_t b = 0; b < bars.size(); ++b) {
     const auto& src = scene.barSamples()[b];
@@ -371,11 +381,15 @@ BondedMillResult runBondedMill(const BondedMillSpec& spec, const BondedMillRunOp
       bars[b].push_back(BarContactSample{scene.firstSampleTime() + (i + 1) * scene.dt(),
                                          src[i].force, src[i].contacts});
     }
-    for (const ShearEvent& e : findShearEvents(bars[b], static_cast<int>(b), r.rules)) {
-      r.events.push_back(e);
-    }
   }
-  r.stats = shearEventStats(r.events, r.rules);
+  const std::vector<double> intervals = spec.reportedSampleIntervals();
+  std::vector<std::vector<ShearEvent>> eventsAt;
+  r.sampled = sampledEventStats(bars, r.rules, intervals, &eventsAt);
+  const std::size_t table8 =
+      std::find(intervals.begin(), intervals.end(), spec.sample_interval) - intervals.begin();
+  r.events = eventsAt[table8];
+  r.stats = r.sampled[table8].all;
+  if (spec.sample_interval > r.rules.time_step) r.rules.time_step = spec.sample_interval;
   if (r.status == RunStatus::Finished && r.stats.events == 0) {
     r.message = "no shearing event: no bar had a complete contact with a ribbon sphere (" +
                 std::to_string(r.stats.truncated) +
@@ -385,8 +399,13 @@ BondedMillResult runBondedMill(const BondedMillSpec& spec, const BondedMillRunOp
   }
   std::vector<double> gaps;
   for (int k : {0, 1, 2, 5, 10}) gaps.push_back(k * scene.dt());
-  r.sensitivity = eventSensitivity(bars, r.rules, gaps);
+  r.sensitivity = eventSensitivity(bars, spec.eventRules(), gaps);  // on every step
 
+  r.initial_phase_deg = scene.initialPhaseDeg();
+  for (int k = 0; k < scene.releasedCount(); ++k) {
+    r.draws.push_back(scene.releaseDraw(k));
+    r.release_times.push_back(scene.releaseTime(k));
+  }
   r.fragments = scene.fragments();
   r.exits = scene.troughExits();
   r.series_csv = barSeriesCsv(scene);

@@ -6,7 +6,9 @@
 // length inclined release.tilt_deg to the vertical (across the mill, its width along the
 // axis), once every sphere of the ribbon before it is below the new ribbon's lowest point:
 // the paper made all eight at the start, held in boxes, and removed each box in turn (Fig. 7);
-// a held ribbon takes no part in the dynamics, so it is made only when it is let go.
+// a held ribbon takes no part in the dynamics, so it is made only when it is let go. The seed
+// draws what a real feed varies (release.draws): the rotor's phase at the first release, a
+// wait before each later one, the ribbon's offset across and along the mill and its tilt.
 //
 // Per step, each bar's contact with ribbon spheres is probed (engine/contact_probe.hpp): the
 // magnitude F of the total contact force (normal and friction) and the number c of spheres
@@ -77,6 +79,9 @@ class BondedMillScene : public SceneState {
   int releasedCount() const { return static_cast<int>(ribbons_.size()); }
   const BondedRibbon& ribbon(int k) const { return *ribbons_[k]; }
   double releaseTime(int k) const { return releaseTimes_[k]; }
+  const ReleaseDraw& releaseDraw(int k) const { return draws_[k]; }
+  // deg, the rotor's phase at t = 0 (the first release): drawn (release.draw_phase) or given.
+  double initialPhaseDeg() const { return millSpec_.initial_phase_deg; }
   // Whether sphere i of ribbon k has left through the trough.
   bool exited(int k, int i) const { return exited_[k][i] != 0; }
   double lastReleaseTime() const { return releaseTimes_.empty() ? 0.0 : releaseTimes_.back(); }
@@ -108,11 +113,14 @@ class BondedMillScene : public SceneState {
   BondedMillSpec spec_;
   RibbonSpec ribbonSpec_;  // resolved
   BondSpec bondSpec_;      // resolved
+  MillSpec millSpec_;      // spec_.mill with the drawn phase
   double dt_ = 0;
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<Mill> mill_;
   std::vector<std::unique_ptr<BondedRibbon>> ribbons_;
   std::vector<double> releaseTimes_;
+  std::vector<ReleaseDraw> draws_;  // of the released ribbons
+  double dueSince_ = -1;            // s, when the next ribbon became due (-1: not yet)
   std::vector<std::vector<std::uint8_t>> exited_;  // per ribbon, per sphere
   std::vector<TroughExit> exits_;
   struct FragmentCache {
@@ -145,8 +153,14 @@ class BondedMillScene : public SceneState {
 // The whole case: the run's record, the events and Table 8's columns.
 struct BondedMillResult : RunRecord {
   ShearEventRules rules;
-  std::vector<ShearEvent> events;  // every bar's, complete and truncated
-  ShearEventStats stats;
+  std::vector<ShearEvent> events;  // every bar's, complete and truncated, at run.sample_interval
+  ShearEventStats stats;           // Table 8's columns, of those events
+  // The same statistics at each reported save interval (spec.reportedSampleIntervals()),
+  // all events, impacts and sweeps apart.
+  std::vector<SampledEventStats> sampled;
+  double initial_phase_deg = 0;             // deg, the rotor's at the first release
+  std::vector<ReleaseDraw> draws;           // per released ribbon
+  std::vector<double> release_times;        // s
   std::vector<SensitivityRow> sensitivity;  // merge gaps 0, 1, 2, 5, 10 steps
   std::vector<RibbonFragment> fragments;    // at the end
   std::vector<TroughExit> exits;

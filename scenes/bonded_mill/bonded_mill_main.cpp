@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   cmd.seedKey = "run.seed";
   cmd.outputs = {rm::kMillBarSeriesFile,
                  rm::kMillEventsFile,
+                 rm::kMillEventStatisticsFile,
                  rm::kMillFragmentsFile,
                  rm::kMillTroughExitsFile,
                  rm::kMillConditionsFile,

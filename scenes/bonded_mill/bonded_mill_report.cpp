@@ -54,6 +54,42 @@ std::string troughExitsCsv(const std::vector<TroughExit>& exits) {
   return s;
 }
 
+namespace {
+
+const char* kindName(int k) {
+  return k == 0 ? "all" : k == 1 ? "impacts" : "sweeps";
+}
+const ShearEventStats& ofKind(const SampledEventStats& s, int k) {
+  return k == 0 ? s.all : k == 1 ? s.impacts : s.sweeps;
+}
+// "every_step", "every_1ms", "every_5ms", ...
+std::string intervalName(double interval) {
+  if (interval <= 0) return "every_step";
+  return formatText("every_%gms", 1e3 * interval);
+}
+
+}  // namespace
+
+std::string eventStatisticsCsv(const std::vector<SampledEventStats>& sampled) {
+  std::string s =
+      "interval_s,kind,events,truncated,max_stress_kPa,average_stress_kPa,t_shear_s,strain,"
+      "sd_max_stress_kPa,sd_average_stress_kPa,sd_t_shear_s\n";
+  for (const SampledEventStats& x : sampled) {
+    for (int k = 0; k < 3; ++k) {
+      const ShearEventStats& st = ofKind(x, k);
+      appendText(s, "%g,%s,%d,%d", x.interval, kindName(k), st.events, st.truncated);
+      if (st.events == 0) {
+        s += ",,,,,,,\n";
+        continue;
+      }
+      appendText(s, ",%.6g,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g\n", 1e-3 * st.max_stress,
+                 1e-3 * st.average_stress, st.t_shear, st.strain, 1e-3 * st.sd_max_stress,
+                 1e-3 * st.sd_average_stress, st.sd_t_shear);
+    }
+  }
+  return s;
+}
+
 std::string millConditionsCsv(const BondedMillSpec& spec, const ShearEventStats& stats) {
   const MillCondition c =
       millCondition(stats, conditionName(spec), formulaName(spec.formula), spec.mill.speed_rpm,
@@ -127,6 +163,33 @@ nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMil
                     {"t_shear_s", s.stats.t_shear}});
   }
   j["merge_gap_sensitivity"] = sens;
+  // Table 8's columns per save interval and kind (campaign tables pool these by run).
+  j["sample_interval_s"] = spec.sample_interval;
+  nlohmann::json sampled = nlohmann::json::object();
+  for (const SampledEventStats& x : r.sampled) {
+    nlohmann::json at = nlohmann::json::object();
+    for (int k = 0; k < 3; ++k) {
+      const ShearEventStats& st = ofKind(x, k);
+      auto v = [&st](double val) { return valueOrNull(st.events > 0, val); };
+      at[kindName(k)] = {{"events", st.events},
+                         {"max_stress_kPa", v(1e-3 * st.max_stress)},
+                         {"average_stress_kPa", v(1e-3 * st.average_stress)},
+                         {"t_shear_s", v(st.t_shear)},
+                         {"strain", v(st.strain)}};
+    }
+    sampled[intervalName(x.interval)] = at;
+  }
+  j["sampled"] = sampled;
+  // What the seed drew (release.draws).
+  nlohmann::json ribbons = nlohmann::json::array();
+  for (std::size_t k = 0; k < r.draws.size(); ++k) {
+    ribbons.push_back({{"release_time_s", r.release_times[k]},
+                       {"delay_s", r.draws[k].delay},
+                       {"offset_across_m", r.draws[k].offset_across},
+                       {"offset_along_m", r.draws[k].offset_along},
+                       {"tilt_deg", r.draws[k].tilt_deg}});
+  }
+  j["release_draws"] = {{"initial_phase_deg", r.initial_phase_deg}, {"ribbons", ribbons}};
   if (spec.trough_sieve.enabled) {
     double m = 0;
     for (const TroughExit& e : r.exits) m += e.mass;
@@ -156,11 +219,14 @@ std::optional<MillCondition> paperTable8Row(const BondedMillSpec& spec) {
 }
 
 void noteBondedMillSeed(const BondedMillSpec& spec) {
-  if (spec.resolvedBond().strength_cov != 0) return;
+  const ReleaseDrawSpec& d = spec.release.draws;
+  const bool draws = d.phase || (d.jitter > 0 && spec.release.ribbon_count > 1) ||
+                     d.offset_across > 0 || d.offset_along > 0 || d.tilt_band_deg > 0;
+  if (draws || spec.resolvedBond().strength_cov != 0) return;
   std::fprintf(stderr,
-               "bonded_mill: note: bond.strength_cov is 0, so run.seed changes nothing "
-               "(every seed gives this same run); for run-to-run scatter vary "
-               "mill.initial_phase_deg or bond.strength_cov\n");
+               "bonded_mill: note: no release draw and bond.strength_cov 0, so run.seed changes "
+               "nothing (every seed gives this same run); for run-to-run scatter use the "
+               "release draws (release.draw_phase, release.jitter, ...) or bond.strength_cov\n");
 }
 
 nlohmann::json writeBondedMillOutputs(const RunContext& context, const BondedMillSpec& spec,
@@ -168,6 +234,7 @@ nlohmann::json writeBondedMillOutputs(const RunContext& context, const BondedMil
   const std::filesystem::path out(context.outDir);
   writeFileAtomic(out / kMillBarSeriesFile, r.series_csv);
   writeFileAtomic(out / kMillEventsFile, shearEventsCsv(r.events));
+  writeFileAtomic(out / kMillEventStatisticsFile, eventStatisticsCsv(r.sampled));
   writeFileAtomic(out / kMillFragmentsFile, ribbonFragmentsCsv(r.fragments));
   if (spec.trough_sieve.enabled) {
     writeFileAtomic(out / kMillTroughExitsFile, troughExitsCsv(r.exits));
@@ -187,8 +254,12 @@ void printBondedMillReport(const BondedMillSpec& spec, const BondedMillResult& r
       conditionName(spec).c_str(), r.ribbons_released, r.spheres, r.bonds_broken, r.bonds_total,
       static_cast<int>(r.fragments.size()));
   const auto& st = r.stats;
-  printReportLine(formatText("simulated: %d shearing events (%d still open at the end, left out)",
-                             st.events, st.truncated));
+  printReportLine(formatText(
+      "simulated: %d shearing events (%d still open at the end, left out)%s", st.events,
+      st.truncated,
+      spec.sample_interval > 0
+          ? formatText(", read from samples every %g ms", 1e3 * spec.sample_interval).c_str()
+          : ""));
   if (st.events > 0) {
     printReportLine(
         formatText("max stress %.2f kPa, average stress %.3f kPa, t_shear %.4f s, strain %.1f, "
@@ -198,6 +269,22 @@ void printBondedMillReport(const BondedMillSpec& spec, const BondedMillResult& r
   } else {
     printReportLine("no shearing event: no stress, t_shear or strain (null in summary.json)");
   }
+  // Every reported save interval, impacts and sweeps apart (event_statistics.csv).
+  for (const SampledEventStats& x : r.sampled) {
+    std::string line = x.interval > 0 ? formatText("samples every %g ms:", 1e3 * x.interval)
+                                      : std::string("every step:");
+    for (int k = 1; k < 3; ++k) {
+      const ShearEventStats& e = ofKind(x, k);
+      line += formatText(" %s %d", kindName(k), e.events);
+      if (e.events > 0) {
+        line += formatText(" (max %.1f kPa, t_shear %.4f s)", 1e-3 * e.max_stress, e.t_shear);
+      }
+      if (k == 1) line += ",";
+    }
+    printReportLine(line);
+  }
+  printReportLine(
+      formatText("release draws: rotor phase %.1f deg at the first release", r.initial_phase_deg));
   if (summary.contains("paper")) {
     const auto& p = summary["paper"];
     printReportLine(

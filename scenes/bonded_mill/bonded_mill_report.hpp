@@ -22,6 +22,10 @@ struct RunContext;
 std::string barSeriesCsv(const BondedMillScene& scene);
 // ribbon,release_time_s,exit_time_s,residence_s,spheres,mass_kg,sieve_size_m
 std::string troughExitsCsv(const std::vector<TroughExit>& exits);
+// interval_s,kind,events,truncated,max_stress_kPa,average_stress_kPa,t_shear_s,strain,
+// sd_max_stress_kPa,sd_average_stress_kPa,sd_t_shear_s: per reported save interval (0: every
+// step) and kind (all, impacts, sweeps); empty values where a kind had no complete event.
+std::string eventStatisticsCsv(const std::vector<SampledEventStats>& sampled);
 // condition,formula,speed_rpm,bars,ribbon_length_m,max_stress_Pa,avg_stress_Pa,t_shear_s,
 // strain,shear_angle_deg: the row `predict --conditions` reads.
 std::string millConditionsCsv(const BondedMillSpec& spec, const ShearEventStats& stats);
@@ -29,8 +33,8 @@ nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMil
 // The paper's Table 8 row for the case (formula, speed and ribbon length), if it has one.
 std::optional<MillCondition> paperTable8Row(const BondedMillSpec& spec);
 
-// Before the run, on stderr: with bond.strength_cov 0 the seed changes nothing (the seed only
-// draws bond strengths), so a "seed study" would be the same run again and again.
+// Before the run, on stderr: with no release draw and bond.strength_cov 0 the seed changes
+// nothing, so a "seed study" would be the same run again and again.
 void noteBondedMillSeed(const BondedMillSpec& spec);
 // Writes bar_series.csv, events.csv, fragments.csv, trough_exits.csv (trough sieve on),
 // mill_conditions.csv and summary.json (with the run's id) into context.outDir, each

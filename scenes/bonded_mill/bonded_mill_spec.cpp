@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "core/config.hpp"
+#include "core/random.hpp"
 
 namespace rm {
 
@@ -45,7 +46,9 @@ double BondedMillSpec::plannedEndTime() const {
   const RibbonSpec r = resolvedRibbon();
   const double h = r.length + 2 * r.sphere_radius + release.spacing;
   const double fall = std::sqrt(2 * h / 9.81);
-  return release.ribbon_count * fall + duration;
+  // Each later ribbon waits half its jitter on average (release.draws).
+  const double wait = 0.5 * release.draws.jitter * mill.barPassInterval();
+  return release.ribbon_count * fall + (release.ribbon_count - 1) * wait + duration;
 }
 
 ShearEventRules BondedMillSpec::eventRules() const {
@@ -75,6 +78,20 @@ void BondedMillSpec::registerParams(ParamSet& p) {
   p.real("release.spacing", &release.spacing, "m",
          "the next ribbon is let go once the one before is this far below its lowest point", 0.0,
          1.0);
+  ReleaseDrawSpec& d = release.draws;
+  p.flag("release.draw_phase", &d.phase,
+         "the seed draws the rotor's phase at the first release over one bar pitch, added to "
+         "mill.initial_phase_deg (false: mill.initial_phase_deg as given)");
+  p.real("release.jitter", &d.jitter, "-",
+         "each later ribbon waits a draw in [0, jitter) bar-passing intervals (60 / (rpm "
+         "bars) s) once it is due (1: it meets the rotor at any phase; 0: none)",
+         0.0, 100.0);
+  p.real("release.offset_across", &d.offset_across, "m",
+         "half width of the drawn offset of a ribbon's centre across the mill (y)", 0.0, 0.1);
+  p.real("release.offset_along", &d.offset_along, "m",
+         "half width of the drawn offset of a ribbon's centre along the mill axis (x)", 0.0, 0.3);
+  p.real("release.tilt_band_deg", &d.tilt_band_deg, "deg",
+         "half width of the drawn tilt about release.tilt_deg", 0.0, 45.0);
   p.flag("casing.enabled", &casing.enabled,
          "close the mill: end walls and side walls carried up to a roof (false: open above the "
          "mill's walls)");
@@ -108,7 +125,13 @@ void BondedMillSpec::registerParams(ParamSet& p) {
          "a sphere this far outside the casing (without one: the mill) has escaped and the run is "
          "unstable",
          1e-3, 10.0);
-  p.seed("run.seed", &seed, "seed of the bond strength draws");
+  p.real("run.sample_interval", &sample_interval, "s",
+         "Table 8 and events.csv from instantaneous bar-force samples this far apart, as a "
+         "post-processor of saved steps sees them (0: every step)",
+         0.0, 1.0);
+  p.seed("run.seed", &seed,
+         "seed of the release draws (release.draw_phase, jitter, offsets, tilt band) and of "
+         "the bond strengths (bond.strength_cov)");
 }
 
 void BondedMillSpec::validate() const {
@@ -130,6 +153,23 @@ void BondedMillSpec::validateSetup() const {
         "mill.bar_trough_gap: must be > 0 (Eq. 2 divides by the gap; the paper's is 1 mm)");
   }
   checkBondBackend(solver.contact_model, bd.backend);
+  const ReleaseDrawSpec& d = release.draws;
+  if (release.tilt_deg - d.tilt_band_deg < 0 || release.tilt_deg + d.tilt_band_deg > 90) {
+    throw std::invalid_argument(
+        "release.tilt_band_deg: release.tilt_deg +- the band must stay within [0, 90] deg (now " +
+        std::to_string(release.tilt_deg) + " +- " + std::to_string(d.tilt_band_deg) + ")");
+  }
+  if (d.offset_along + 0.5 * rb.width + rb.sphere_radius >= 0.5 * mill.length()) {
+    throw std::invalid_argument(
+        "release.offset_along: a ribbon offset this far would start outside the mill's end "
+        "walls (the band plus half the ribbon's width must stay under half the mill's length, " +
+        std::to_string(0.5 * mill.length()) + " m)");
+  }
+  if (d.offset_across >= 0.5 * mill.troughRadius()) {
+    throw std::invalid_argument("release.offset_across: must stay under half the trough radius (" +
+                                std::to_string(0.5 * mill.troughRadius()) +
+                                " m), so a ribbon falls into the trough");
+  }
   if (trough_sieve.enabled && (bd.backend != BondBackend::Kernel || bd.substeps != 1)) {
     throw std::invalid_argument(
         "mill.trough_sieve: needs bond.backend kernel and bond.substeps 1 (an exited fragment is "
@@ -151,22 +191,63 @@ void BondedMillSpec::validateSetup() const {
   }
 }
 
-Eigen::Isometry3d releasePose(const BondedMillSpec& spec, const RibbonSpec& ribbon, double lowest) {
+Eigen::Isometry3d releasePose(const RibbonSpec& ribbon, const ReleaseDraw& draw, double lowest) {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() =
-      Eigen::AngleAxisd(-spec.release.tilt_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitX())
+      Eigen::AngleAxisd(-draw.tilt_deg * std::numbers::pi / 180.0, Eigen::Vector3d::UnitX())
           .toRotationMatrix();
   double minZ = 1e9;
   for (const Eigen::Vector3d& c : ribbon.centres()) {
     minZ = std::min(minZ, (pose.linear() * c).z());
   }
-  pose.translation() = Eigen::Vector3d(0, 0, lowest + ribbon.sphere_radius - minZ);
+  pose.translation() =
+      Eigen::Vector3d(draw.offset_along, draw.offset_across, lowest + ribbon.sphere_radius - minZ);
   return pose;
+}
+
+namespace {
+
+// The release draws' own stream of the seed, and ribbon k's sub-stream of it (k = -1: the
+// rotor's phase). SplitMix64 decorrelates neighbouring seeds (core/random.hpp).
+Rng releaseStream(std::uint64_t seed, int k) {
+  Rng base(seed ^ 0x5EED0F5E1EA5E5ull);
+  const std::uint64_t s = base.next();
+  return Rng(s + 0x9E3779B97F4A7C15ull * static_cast<std::uint64_t>(k + 1));
+}
+
+}  // namespace
+
+double BondedMillSpec::drawnInitialPhaseDeg() const {
+  if (!release.draws.phase) return mill.initial_phase_deg;
+  Rng rng = releaseStream(seed, -1);
+  return mill.initial_phase_deg + rng.uniform(0.0, 360.0 / mill.bar_count);
+}
+
+ReleaseDraw BondedMillSpec::drawRelease(int k) const {
+  const ReleaseDrawSpec& d = release.draws;
+  Rng rng = releaseStream(seed, k);
+  // Always four draws in this order, so that a band set to 0 leaves the others' values alone.
+  const double u[4] = {rng.uniform(), rng.uniform(), rng.uniform(), rng.uniform()};
+  ReleaseDraw r;
+  r.delay = k == 0 ? 0.0 : u[0] * d.jitter * mill.barPassInterval();
+  r.offset_across = (2 * u[1] - 1) * d.offset_across;
+  r.offset_along = (2 * u[2] - 1) * d.offset_along;
+  r.tilt_deg = release.tilt_deg + (2 * u[3] - 1) * d.tilt_band_deg;
+  return r;
+}
+
+std::vector<double> BondedMillSpec::reportedSampleIntervals() const {
+  std::vector<double> v = {0.0, 1e-3, 5e-3, 10e-3};
+  if (std::find(v.begin(), v.end(), sample_interval) == v.end()) v.push_back(sample_interval);
+  return v;
 }
 
 double BondedMillSpec::releaseHighest() const {
   const RibbonSpec r = resolvedRibbon();
-  const Eigen::Isometry3d pose = releasePose(*this, r, releaseLowest());
+  // The most upright ribbon of the band reaches highest.
+  ReleaseDraw upright;
+  upright.tilt_deg = release.tilt_deg - release.draws.tilt_band_deg;
+  const Eigen::Isometry3d pose = releasePose(r, upright, releaseLowest());
   double top = -1e9;
   for (const Eigen::Vector3d& c : r.centres()) top = std::max(top, (pose * c).z());
   return top + r.sphere_radius;

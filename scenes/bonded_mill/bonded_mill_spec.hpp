@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include <Eigen/Geometry>
 
@@ -25,13 +26,52 @@ namespace rm {
 class ParamSet;
 
 // The bonded mill's output files and folders, in the run's folder.
-inline constexpr const char* kMillBarSeriesFile = "bar_series.csv";      // per bar and interval
-inline constexpr const char* kMillEventsFile = "events.csv";             // every shearing event
+inline constexpr const char* kMillBarSeriesFile = "bar_series.csv";  // per bar and interval
+inline constexpr const char* kMillEventsFile = "events.csv";         // every shearing event
+inline constexpr const char* kMillEventStatisticsFile =
+    "event_statistics.csv";  // Table 8's columns per save interval, impacts and sweeps apart
 inline constexpr const char* kMillFragmentsFile = "fragments.csv";       // at the end
 inline constexpr const char* kMillTroughExitsFile = "trough_exits.csv";  // mill.trough_sieve only
 inline constexpr const char* kMillConditionsFile =
     "mill_conditions.csv";                             // what predict --conditions reads
 inline constexpr const char* kMillPlotsDir = "plots";  // plot_bonded_mill.py's
+
+// What the seed draws for each run, as a real feed varies (each draw uniform in its band): the
+// ensemble whose spread between runs gives Table 8's intervals. The paper's set-up (Fig. 7)
+// fixes all of them; its own runs are one member each. The draws come from their own stream
+// of run.seed (the bond strengths keep theirs), ribbon k's from its own sub-stream, so adding
+// a ribbon leaves the earlier ribbons' draws alone.
+struct ReleaseDrawSpec {
+  // The rotor's phase at the first release: mill.initial_phase_deg plus a draw in
+  // [0, 360 / bar_count) deg, one bar pitch. A feed arrives uncorrelated with the rotor; the
+  // pitch is the period of the rotor's geometry.
+  bool phase = true;
+  // -, in bar-passing intervals 60 / (rpm bar_count) s (0.3 s at 50 rpm): each later ribbon
+  // waits a draw in [0, jitter) of them once it is due (release.spacing below the one
+  // before), so that it meets the rotor at any phase. 1: the phase at each release is
+  // uniform; it adds half an interval per ribbon on average to the run.
+  double jitter = 1.0;
+  // m, half width of the ribbon centre's offset across the mill (y) from the centre line
+  // where the paper lets its ribbons go: 5 mm, small against the trough radius (0.186 m),
+  // so a ribbon still lands near the trough's bottom, not on one line.
+  double offset_across = 5e-3;
+  // m, half width of the offset along the mill axis (x): 10 mm of a mill 0.70 m long; the
+  // end walls stay more than 0.3 m away.
+  double offset_along = 10e-3;
+  // deg, half width of the tilt about release.tilt_deg: the paper's "approximately 60 deg
+  // with the horizontal" (section 2.5) is read as 60 +- 5.
+  double tilt_band_deg = 5.0;
+  // No draws: the paper's single set-up (tests that need one particular impact).
+  static ReleaseDrawSpec none() { return {false, 0.0, 0.0, 0.0, 0.0}; }
+};
+
+// One ribbon's draws (ReleaseDrawSpec).
+struct ReleaseDraw {
+  double delay = 0;          // s after the ribbon is due
+  double offset_across = 0;  // m, y
+  double offset_along = 0;   // m, x
+  double tilt_deg = 0;       // deg, release.tilt_deg plus the draw
+};
 
 struct BondedReleaseSpec {
   int ribbon_count = 8;        // - (paper 2.4: eight per simulation)
@@ -40,6 +80,7 @@ struct BondedReleaseSpec {
   double initial_speed = 0.0;  // m/s, downward; 0: at rest, as when the paper's box is removed
   double spacing = 2e-3;       // m: the next ribbon is let go once every sphere of the one
                                // before is this far below the new ribbon's lowest point
+  ReleaseDrawSpec draws;       // what the seed draws
 };
 
 // The trough as a sieve (beyond the paper, whose trough is solid).
@@ -92,7 +133,12 @@ struct BondedMillSpec {
   double series_interval = 1e-3;  // s, per-bar time series: one row per bar per interval
   double escape_margin = 0.05;    // m: a sphere this far outside the casing (or, without
                                   // one, the mill's walls) has escaped
-  std::uint64_t seed = 1;         // bond strength draws (ribbon k uses seed + k)
+  std::uint64_t seed = 1;         // the release draws (release.draws) and the bond
+                                  // strengths' (bond.strength_cov), each its own stream
+  // s, the interval at which a post-processor would see the bar forces (EDEM's analyses read
+  // saved time steps): Table 8's columns and events.csv come from instantaneous samples this
+  // far apart; 0: every step. The summary reports every step, 1, 5 and 10 ms regardless.
+  double sample_interval = 0.0;
 
   // Stable explicit step for the bonds (scenes/bend/bend.hpp explains the limit: a three-row strip
   // is stable up to factor 0.6 and fails at 0.7). 0.4 keeps a margin of 1.5 for the many
@@ -112,7 +158,13 @@ struct BondedMillSpec {
   ShearEventRules eventRules() const;
   // m above the mill axis: a ribbon's lowest point at its release, and its highest.
   double releaseLowest() const { return mill.troughRadius() + release.clearance; }
-  double releaseHighest() const;
+  double releaseHighest() const;  // over the tilt band (the most upright draw)
+  // deg, the rotor's phase at the first release: initial_phase_deg plus the phase draw.
+  double drawnInitialPhaseDeg() const;
+  // Ribbon k's draws (its delay is 0 for k = 0: the phase draw stands for it).
+  ReleaseDraw drawRelease(int k) const;
+  // s: every step (0), 1, 5 and 10 ms, and sample_interval if it is none of them.
+  std::vector<double> reportedSampleIntervals() const;
   // The bend-test cut of the formula (paper 2.4: ribbons made as for the bend test).
   static RibbonSpec formulaRibbon(Formula which);
   RibbonSpec resolvedRibbon() const { return ribbon.over(formulaRibbon(formula)); }
@@ -128,9 +180,9 @@ struct BondedMillSpec {
 
 // The case's name, formula, speed and ribbon length: e.g. "A_50rpm_50mm".
 std::string conditionName(const BondedMillSpec& spec);
-// Ribbon k's pose at release: its width along the mill axis, its length tilted
-// release.tilt_deg from the vertical towards +y, centred over the axis with its lowest point
-// `lowest` m above it.
-Eigen::Isometry3d releasePose(const BondedMillSpec& spec, const RibbonSpec& ribbon, double lowest);
+// A ribbon's pose at release: its width along the mill axis, its length tilted draw.tilt_deg
+// from the vertical towards +y, its centre draw.offset_along and draw.offset_across from the
+// axis's mid-point, with its lowest point `lowest` m above the axis.
+Eigen::Isometry3d releasePose(const RibbonSpec& ribbon, const ReleaseDraw& draw, double lowest);
 
 }  // namespace rm

@@ -139,6 +139,59 @@ std::vector<SensitivityRow> eventSensitivity(const std::vector<std::vector<BarCo
   return rows;
 }
 
+std::vector<BarContactSample> sampleRecord(const std::vector<BarContactSample>& record, double step,
+                                           double interval) {
+  if (!(step > 0) || !(interval >= 0)) {
+    throw std::invalid_argument("shear events: the record's step must be > 0, the interval >= 0");
+  }
+  // Within a millionth of a step counts as at: the step times are sums of dt.
+  if (interval <= step * (1 + 1e-6)) return record;
+  std::vector<BarContactSample> saved;
+  if (record.empty()) return saved;
+  const double tolerance = 1e-6 * step;
+  // First save time at or after the record's first sample's start.
+  long long k = static_cast<long long>(std::ceil((record.front().time - step) / interval - 1e-9));
+  for (const BarContactSample& s : record) {
+    while (k * interval <= s.time + tolerance) {
+      if (k * interval > s.time - step + tolerance) {
+        BarContactSample x = s;
+        x.time = k * interval;
+        saved.push_back(x);
+      }
+      ++k;
+    }
+  }
+  return saved;
+}
+
+bool isSweep(const ShearEvent& e, const ShearEventRules& rules) {
+  return rules.bar_speed * e.duration >= rules.sphere_diameter * (1 - 1e-9);
+}
+
+std::vector<SampledEventStats> sampledEventStats(
+    const std::vector<std::vector<BarContactSample>>& bars, const ShearEventRules& rules,
+    const std::vector<double>& intervals, std::vector<std::vector<ShearEvent>>* events) {
+  checkRules(rules);
+  std::vector<SampledEventStats> out;
+  if (events) events->clear();
+  for (double interval : intervals) {
+    ShearEventRules r = rules;
+    if (interval > rules.time_step * (1 + 1e-6)) r.time_step = interval;
+    std::vector<ShearEvent> all, impacts, sweeps;
+    for (int b = 0; b < static_cast<int>(bars.size()); ++b) {
+      for (const ShearEvent& e :
+           findShearEvents(sampleRecord(bars[b], rules.time_step, interval), b, r)) {
+        all.push_back(e);
+        (isSweep(e, r) ? sweeps : impacts).push_back(e);
+      }
+    }
+    out.push_back({interval, shearEventStats(all, r), shearEventStats(impacts, r),
+                   shearEventStats(sweeps, r)});
+    if (events) events->push_back(std::move(all));
+  }
+  return out;
+}
+
 MillCondition millCondition(const ShearEventStats& stats, const std::string& name,
                             const std::string& formula, double speed_rpm, int bars,
                             double ribbon_length) {

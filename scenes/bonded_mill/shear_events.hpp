@@ -81,6 +81,34 @@ std::vector<SensitivityRow> eventSensitivity(const std::vector<std::vector<BarCo
                                              const ShearEventRules& rules,
                                              const std::vector<double>& gaps);
 
+// The record a post-processor sees when the state is saved every `interval` s (EDEM's
+// analyses read saved time steps): for each save time k * interval inside the record, the
+// instantaneous sample of the first step ending at or after it, stamped with the save time.
+// A contact that starts and ends between two save times is not seen at all; an event of n
+// consecutive saved contacts lasts n * interval (findShearEvents with time_step = interval).
+// `step` is the record's own step (s); an interval of at most one step gives the record back.
+std::vector<BarContactSample> sampleRecord(const std::vector<BarContactSample>& record, double step,
+                                           double interval);
+
+// Impacts and sweeps. An event is a sweep when the bar moves at least one sphere diameter
+// while it lasts (V_r t >= d_p): the bar carries a fragment along the trough; a shorter
+// contact is an impact (a Hertz impact of a ribbon sphere on a bar lasts about 0.1 ms, and the
+// bar needs 2 ms at 50 rpm to cross a 1.8 mm sphere).
+bool isSweep(const ShearEvent& e, const ShearEventRules& rules);
+
+// Table 8's columns for all events, the impacts and the sweeps of one record, read at one
+// save interval (0: every step).
+struct SampledEventStats {
+  double interval = 0;  // s, 0: every step
+  ShearEventStats all, impacts, sweeps;
+};
+// Per interval in `intervals` (s): every bar's record sampled (sampleRecord), its events
+// found with time_step = the interval and the rules' merge gap, and split by isSweep.
+// `events`, when given, receives each interval's events (every bar's, truncated included).
+std::vector<SampledEventStats> sampledEventStats(
+    const std::vector<std::vector<BarContactSample>>& bars, const ShearEventRules& rules,
+    const std::vector<double>& intervals, std::vector<std::vector<ShearEvent>>* events = nullptr);
+
 // A Table 8 row (the format `predict --conditions` reads) from the statistics of one case.
 MillCondition millCondition(const ShearEventStats& stats, const std::string& name,
                             const std::string& formula, double speed_rpm, int bars,
