@@ -49,6 +49,14 @@ void ClumpedMillSpec::validate() const {
   const RibbonSpec rb = resolvedRibbon();
   rb.check("ribbon");
   mill.validate("mill");
+  // The clumped ribbons meet the trough through Bullet's rigid solver (clump_collision.hpp),
+  // which has no backing: a compliant trough would be silently rigid here.
+  if (mill.troughStiffness() != 0) {
+    throw std::invalid_argument("mill.trough_stiffness: " + formatReal(mill.troughStiffness()) +
+                                " N/m, but the clumped mill's contacts are rigid (Bullet's "
+                                "solver), with no backing; leave it unset or 0 (the bonded mill "
+                                "takes it, under contact.model hertz)");
+  }
   // The ribbon falls long side vertical: across the opening (y) it spans its width times
   // |sin yaw| plus its thickness times |cos yaw|, along the axis (x) the other way round.
   const double hw = 0.5 * rb.gridWidth(), ht = rb.sphere_radius;

@@ -35,13 +35,21 @@ ContactForce hertzMindlin(const HertzMindlinLaw& law, const ContactPoint& c, Eig
   }
   static const double kDamp = 2.0 * std::sqrt(5.0 / 6.0);
   const Eigen::Vector3d& n = c.normal;
-  const double root = std::sqrt(c.r_star * c.overlap);
+  const bool backed = c.backing > 0;
+  // m: the Hertz contact's share of the overlap (all of it on a rigid backing).
+  const double dh = backed ? hertzShareOfOverlap(4.0 / 3.0 * law.e_star * std::sqrt(c.r_star),
+                                                 c.backing, c.overlap)
+                           : c.overlap;
+  const double root = std::sqrt(c.r_star * dh);
   const double sn = 2.0 * law.e_star * root;  // N/m, normal contact stiffness
   const double st = 8.0 * law.g_star * root;  // N/m, tangential contact stiffness
-  const double vn = c.velocity.dot(n);        // > 0: separating
+  // N/m: what the damping sees, the contact and its backing in series.
+  const double s = backed ? sn * c.backing / (sn + c.backing) : sn;
+  const double vn = c.velocity.dot(n);  // > 0: separating
   const Eigen::Vector3d vt = c.velocity - vn * n;
 
-  double fn = 2.0 / 3.0 * sn * c.overlap - kDamp * law.beta * std::sqrt(sn * c.m_star) * vn;
+  const double elastic = 2.0 / 3.0 * sn * dh;  // N, = 4/3 E* sqrt(R*) d_h^1.5 = k_b d_b
+  double fn = elastic - kDamp * law.beta * std::sqrt(s * c.m_star) * vn;
   if (law.limit_tension) fn = std::max(0.0, fn);
   const double press = std::max(0.0, fn);  // what friction and rolling see
 
@@ -63,6 +71,9 @@ ContactForce hertzMindlin(const HertzMindlinLaw& law, const ContactPoint& c, Eig
     out.sliding = true;
   }
   out.normal = fn;
+  out.hertz_overlap = dh;
+  // From the force, not d - d_h: that difference loses its digits when the backing is stiff.
+  out.backing_deflection = backed ? elastic / c.backing : 0.0;
   out.tangential = ft;
   out.force = fn * n + ft;
   // Rolling: a constant torque against the relative rotation. Below 1e-9 rad/s the direction
@@ -72,6 +83,47 @@ ContactForce hertzMindlin(const HertzMindlinLaw& law, const ContactPoint& c, Eig
     out.rolling_per_radius = law.rolling * press * c.angular_velocity / w;
   }
   return out;
+}
+
+double contactEnergy(const HertzMindlinLaw& law, const ContactPoint& c, const ContactForce& f,
+                     const Eigen::Vector3d& xi) {
+  if (!(c.overlap > 0)) return 0.0;
+  const double dh = f.hertz_overlap;
+  const double root = std::sqrt(c.r_star * dh);
+  double energy =
+      8.0 / 15.0 * law.e_star * root * dh * dh + 0.5 * 8.0 * law.g_star * root * xi.squaredNorm();
+  // F^2 / (2 k_b) = k_b d_b^2 / 2.
+  if (c.backing > 0) energy += 0.5 * c.backing * f.backing_deflection * f.backing_deflection;
+  return energy;
+}
+
+double seriesBacking(double a, double b) {
+  if (a > 0 && b > 0) return a * b / (a + b);
+  return a > 0 ? a : (b > 0 ? b : 0.0);
+}
+
+double hertzShareOfOverlap(double c, double k, double d) {
+  if (!(d > 0)) return 0.0;
+  // With x = sqrt(d_h): f(x) = x^3 - a (d - x^2) = 0, a = k / c (m^0.5). f is increasing and
+  // convex for x > 0, with f(0) < 0, so it has one positive root, and Newton's iteration
+  // started above it (f > 0) falls onto it monotonically, never overshooting. Both sqrt(d)
+  // (d_h cannot exceed d) and (a d)^(1/3) (the root of x^3 = a d, the backing taking none of
+  // the overlap) lie above it; the smaller is within a factor 1.33 of the root at worst
+  // (a ~ sqrt(d), where the two shares are comparable), from which 5-6 steps reach the
+  // tolerance. Tolerance: a step below 1e-13 of x. Convergence is quadratic, so the error left
+  // is then ~1e-26, under the double's rounding: d_h and F are exact to rounding, far below
+  // the integrator's O((w dt)^2) ~ 1e-4. The iteration cap only guards against a stall at
+  // the last bit.
+  const double a = k / c;
+  double x = std::min(std::sqrt(d), std::cbrt(a * d));
+  for (int i = 0; i < 60; ++i) {
+    const double f = x * x * x - a * (d - x * x);
+    const double df = 3.0 * x * x + 2.0 * a * x;
+    const double step = f / df;
+    x -= step;
+    if (!(std::abs(step) > 1e-13 * x)) break;
+  }
+  return x * x;
 }
 
 double rayleighTimeStep(double radius, const MaterialSpec& m) {

@@ -21,6 +21,20 @@
 // integration of the normal equation gives e to 1e-8 for e = 0.05-0.9). Clamping F_n at zero
 // (`limit_tension`, LIGGGHTS' limitForce) drops the pull's impulse and the rebound comes out
 // faster: 0.472 for e = 0.4 and 0.397 for e = 0.3. Friction and rolling take max(F_n, 0).
+//
+// A backed contact (ContactPoint::backing > 0): one body rests on a massless Winkler backing
+// of stiffness k_b (N/m, per contact), a surface that gives locally and along the contact
+// normal, such as the mill's sieve mesh. The Hertz contact and the backing are in series: the
+// elastic normal force F satisfies F = 4/3 E* sqrt(R*) d_h^(3/2) = k_b d_b with
+// d_h + d_b = d, the overlap of the geometry. Then
+//   - the Hertz overlap d_h sets the contact's size, so S_n = 2 E* sqrt(R* d_h) and
+//     S_t = 8 G* sqrt(R* d_h) (the backing is normal only: the mesh is taken as rigid in its
+//     own plane, so friction's spring is Mindlin's of the real contact patch);
+//   - Tsuji's damping takes the series normal stiffness S = 1 / (1/S_n + 1/k_b) in place of
+//     S_n (the backing has no damper of its own: a dashpot on a massless backing would make
+//     d_b a state of every contact, and the mesh's own damping is not known);
+//   - the stored energy adds F^2 / (2 k_b).
+// backing = 0 is a rigid backing: the law above, to the bit.
 #pragma once
 
 #include <Eigen/Dense>
@@ -55,6 +69,9 @@ struct ContactPoint {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   // rad/s: A's angular velocity minus B's (the rolling torque opposes it).
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
+  // N/m: stiffness of the backing in series with the contact (seriesBacking of the two
+  // bodies'); 0 is a rigid backing.
+  double backing = 0;
 };
 
 struct ContactForce {
@@ -64,13 +81,28 @@ struct ContactForce {
   // N: mu_r max(F_n, 0) times the unit relative rotation. Body A takes the torque
   // -R_A * rolling_per_radius, body B +R_B * rolling_per_radius.
   Eigen::Vector3d rolling_per_radius = Eigen::Vector3d::Zero();
-  bool sliding = false;  // the tangential force is at the Coulomb limit
+  bool sliding = false;      // the tangential force is at the Coulomb limit
+  double hertz_overlap = 0;  // m, the Hertz contact's share of the overlap (all of it unbacked)
+  double backing_deflection = 0;  // m, the backing's share, F / k_b (0 unbacked)
 };
 
 // The forces of one contact over the step dt (s) that starts now. `xi` (m) is the contact's
 // tangential spring, zero when the contact is new; it is advanced by this step's slip.
 ContactForce hertzMindlin(const HertzMindlinLaw& law, const ContactPoint& contact,
                           Eigen::Vector3d& xi, double dt);
+
+// J: the elastic energy a contact holds after hertzMindlin gave `force` with the spring `xi`:
+// 8/15 E* sqrt(R*) d_h^(5/2) + 1/2 S_t |xi|^2, plus F^2 / (2 k_b) in a backing.
+double contactEnergy(const HertzMindlinLaw& law, const ContactPoint& contact,
+                     const ContactForce& force, const Eigen::Vector3d& xi);
+
+// N/m: the backing of a contact between two bodies of backings a and b (N/m, 0 rigid): the
+// two in series, or the one that is not rigid, or 0 (rigid) if neither gives.
+double seriesBacking(double a, double b);
+
+// m: the Hertz share d_h of an overlap d (m) in series with a backing k_b > 0 (N/m), for
+// Hertz's coefficient c = 4/3 E* sqrt(R*) (N/m^1.5): the root of c d_h^1.5 = k_b (d - d_h).
+double hertzShareOfOverlap(double hertzCoefficient, double backing, double overlap);
 
 // s: Rayleigh's time step of a sphere of radius r (m) and material m, the time a Rayleigh
 // wave takes to cross it: pi r sqrt(rho / G) / (0.1631 nu + 0.8766). EDEM and most DEM codes

@@ -102,6 +102,7 @@ void HertzContacts::compute(const Point& p, double dt, Result& out) const {
   }
   c.velocity = va - vb;
   c.angular_velocity = wA - wB;
+  c.backing = seriesBacking(ia.backing_stiffness, ib.backing_stiffness);
 
   Eigen::Vector3d xi = Eigen::Vector3d::Zero();
   if (const auto it = springs_.find(p.key); it != springs_.end()) {
@@ -119,9 +120,7 @@ void HertzContacts::compute(const Point& p, double dt, Result& out) const {
                                        : Eigen::Vector3d::Zero();
   out.torque_b = ib.rolling_radius > 0 ? Eigen::Vector3d((at - xb).norm() * f.rolling_per_radius)
                                        : Eigen::Vector3d::Zero();
-  const double root = std::sqrt(c.r_star * c.overlap);
-  out.energy = 8.0 / 15.0 * law.e_star * root * c.overlap * c.overlap +
-               0.5 * 8.0 * law.g_star * root * xi.squaredNorm();
+  out.energy = contactEnergy(law, c, f, xi);
 }
 
 void HertzContacts::apply(btDispatcher& dispatcher, double dt, int threads) {

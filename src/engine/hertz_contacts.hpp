@@ -14,7 +14,9 @@
 //   - the tangential spring carried from the previous step while the same point stays in
 //     contact: points are matched by the two bodies and the shape parts Bullet names
 //     (compound child, clump sphere), so a contact that opens for one step starts anew;
-//   - rolling friction only on bodies with a rolling radius (spheres: BodyInfo::rolling_radius).
+//   - rolling friction only on bodies with a rolling radius (spheres: BodyInfo::rolling_radius);
+//   - the backing of the two bodies (BodyInfo::backing_stiffness, in series when both have one;
+//     0: rigid), which the law puts in series with the Hertz contact (contact_law.hpp).
 // Forces act on dynamic bodies only (applyCentralForce, applyTorque, before the integration).
 // Each point's force times dt is written into the point as Bullet's solver would write its
 // impulses (m_appliedImpulse the normal part, m_lateralFrictionDir1 and
@@ -51,7 +53,7 @@ class HertzContacts {
   void apply(btDispatcher& dispatcher, double dt, int threads);
 
   // J: elastic energy of the contacts the last apply() saw (normal: 8/15 E* sqrt(R*) d^(5/2);
-  // tangential: 1/2 S_t |xi|^2 with the spring after the step).
+  // tangential: 1/2 S_t |xi|^2 with the spring after the step; a backing's F^2 / (2 k_b)).
   double storedEnergy() const { return stored_; }
   int contactCount() const { return static_cast<int>(points_.size()); }  // last apply()
 

@@ -28,6 +28,15 @@ void MillSpec::registerParams(ParamSet& p, const std::string& prefix, double min
             1);
   p.real(prefix + ".initial_phase_deg", &initial_phase_deg, "deg",
          "angle of bar 0 from +y towards +z at t = 0", -360.0, 360.0);
+  // A derived key, so that unset it is written as a comment and a rigid mill's resolved
+  // configuration keeps its keys (runs written before the key read the same).
+  double key = 0;  // its unit, help and range; derive() rebinds it to the optional
+  p.real(prefix + ".trough_stiffness", &key, "N/m",
+         "per contact: the sieve mesh's local stiffness behind the trough, in series with each "
+         "sphere's Hertz contact (0: rigid; contact.model hertz only; notes/bar-sweeps.md)",
+         0.0, 1e12);
+  p.derive(
+      prefix + ".trough_stiffness", &trough_stiffness, [] { return 0.0; }, "a rigid trough (0)");
 }
 
 void MillSpec::validate(const std::string& prefix) const {
@@ -50,11 +59,19 @@ Mill::Mill(const MillSpec& spec, PhysicsWorld& world, double startTime)
   const double L = spec.length();
   const double wall = 0.02;  // m, wall thickness: thick walls, so nothing passes through
 
-  // Trough: the lower half cylinder, exact (trough_shape.hpp).
+  // Trough: the lower half cylinder, exact (trough_shape.hpp), on its mesh's backing.
+  const double backing = spec.troughStiffness();
+  if (backing != 0 && world.contactModel() != ContactModel::Hertz) {
+    throw std::invalid_argument("mill.trough_stiffness: " + formatReal(backing) +
+                                " N/m needs contact.model hertz (rigid contacts have no backing; "
+                                "0 is a rigid trough)");
+  }
   auto trough = std::make_unique<TroughShape>(R, L);
   btTransform identity;
   identity.setIdentity();
-  world.addStatic(trough.get(), identity, BodyInfo{nullptr, Material::Steel, mill_tag::trough});
+  BodyInfo troughInfo{nullptr, Material::Steel, mill_tag::trough};
+  troughInfo.backing_stiffness = backing;
+  world.addStatic(trough.get(), identity, troughInfo);
   shapes_.push_back(std::move(trough));
 
   // Side walls: y = +-R, from the axis plane up to z = R, plus a chute of the same walls above

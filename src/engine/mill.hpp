@@ -9,6 +9,7 @@
 #include <array>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,14 @@ struct MillSpec {
   double speed_rpm = 50.0;           // rpm
   int direction = 1;                 // +1: counter-clockwise seen from +x (bars rise at +y)
   double initial_phase_deg = 45.0;   // deg: angle of bar 0 from +y at t = 0
+  // N/m, per contact: the trough's backing (BodyInfo::backing_stiffness), the sieve mesh giving
+  // under each sphere that presses it, in series with the sphere's Hertz contact
+  // (contact_law.hpp). The paper's mesh is pushed away from the bars by its load (section 2);
+  // the local stiffness of a woven mesh of its size is estimated in notes/bar-sweeps.md ("A
+  // compliant trough"). Unset or 0: rigid, as before the key (an unset key is written as a
+  // comment, so a rigid mill's config.yaml is what it was). Hertz contacts only.
+  std::optional<double> trough_stiffness;
+  double troughStiffness() const { return trough_stiffness.value_or(0.0); }  // N/m, 0 rigid
 
   double troughRadius() const { return bar_centre_radius + bar_radius + bar_trough_gap; }  // m
   double length() const { return length_to_diameter * 2.0 * troughRadius(); }              // m
@@ -63,13 +72,16 @@ struct MillSpec {
   // bonded mill's Eq. 2 divides by the gap: it passes a positive one).
   void registerParams(ParamSet& params, const std::string& prefix, double minBarTroughGap = 0.0);
   // Checks what the keys' ranges cannot say (a direction of 0; bars reaching the axis);
-  // throws std::invalid_argument naming the keys.
+  // throws std::invalid_argument naming the keys. (A trough stiffness under rigid contacts is
+  // refused where the world is known: the Mill's constructor, and clumped_mill's validate.)
   void validate(const std::string& prefix) const;
 };
 
 // The mill's bodies in a world; drives the bars.
 class Mill {
  public:
+  // Throws std::invalid_argument for a spec validate() refuses, or a nonzero trough stiffness
+  // in a world without Hertz contacts (Bullet's rigid solver has no backing).
   Mill(const MillSpec& spec, PhysicsWorld& world, double startTime);  // bars placed at startTime
   ~Mill();
   Mill(const Mill&) = delete;

@@ -31,6 +31,10 @@ struct BodyInfo {
   BodyTag tag = kUntagged;
   int index = -1;               // ribbon id, bar number, ... within its tag (-1: none)
   double rolling_radius = 0.0;  // m: radius of the rolling sphere(s) of this body; 0 for steel
+  // N/m, per contact: the stiffness of a massless backing behind this body's surface, in series
+  // with each of its Hertz contacts (contact_law.hpp; the mill's sieve mesh, which gives under
+  // load). 0: a rigid backing. ContactModel::Hertz only: Bullet's rigid contacts ignore it.
+  double backing_stiffness = 0.0;
 };
 
 const BodyInfo& bodyInfo(const btCollisionObject* object);
