@@ -114,6 +114,9 @@ set_tests_properties(layers PROPERTIES LABELS unit TIMEOUT 60)
 # A loose sphere in the bar-floor nip: gripped and pressed through the gap, or pushed ahead, as
 # the roll crusher's gripping condition tan(alpha/2) < mu says.
 ribbonmill_test(test_nip_grip validation test_nip_grip.cpp)
+# The Hertz contact on a backing (the mill's compliant trough): static deflection, impacts
+# against an RK4 of the series law, the mill's key.
+ribbonmill_test(test_backed_contact validation test_backed_contact.cpp)
 # The one scheduler of child processes (campaign, chain) and the one status vocabulary.
 ribbonmill_test(test_process_pool unit test_process_pool.cpp)
 # The chain's typed stages: each stage's spec-written --config resolves as its former key=value

@@ -1,5 +1,6 @@
 // A loose sphere in the nip between a bar and the floor under it (and the spring mount that
-// lets the floor give, engine/spring_mount.hpp): is it drawn in and pressed
+// lets the floor give, engine/spring_mount.hpp, or a backing behind the floor's contacts,
+// engine/contact_law.hpp): is it drawn in and pressed
 // through the gap, or pushed ahead? The mill's 1 mm bar-trough gap meets single spheres chipped
 // off the ribbons; which of the two happens sets the force such a sphere puts on a bar.
 //
@@ -95,7 +96,11 @@ struct Nip {
 // in the bonded mill); rigid: both are Bullet's rigid contacts (the bar a kinematic capsule).
 // floorStiffness > 0: the floor is a 2 g body on a spring of that stiffness (N/m), critically
 // damped, along z (engine/spring_mount.hpp): a surface that gives, as the mill's mesh does.
-Nip pass(ContactModel model, double friction, double dt = 3.46e-6, double floorStiffness = 0) {
+// floorBacking > 0: the floor stays put, but its contacts have a massless backing of that
+// stiffness (N/m, BodyInfo::backing_stiffness, contact_law.hpp), as the mill's trough under
+// mill.trough_stiffness.
+Nip pass(ContactModel model, double friction, double dt = 3.46e-6, double floorStiffness = 0,
+         double floorBacking = 0) {
   InteractionSpec table;  // Table 3, with the friction under test
   table.pair(Material::Ribbon, Material::Steel).sliding_friction = friction;
   SolverSpec solver;
@@ -110,6 +115,8 @@ Nip pass(ContactModel model, double friction, double dt = 3.46e-6, double floorS
   BodyInfo steel;
   steel.material = Material::Steel;
   steel.interactions = &table;
+  BodyInfo floorInfo = steel;
+  floorInfo.backing_stiffness = floorBacking;
   std::unique_ptr<SpringMount> mount;
   if (floorStiffness > 0) {
     // 2 g: light enough that its period on the spring (2 pi sqrt(m / k), 2 ms at 2e4 N/m) is a
@@ -121,7 +128,7 @@ Nip pass(ContactModel model, double friction, double dt = 3.46e-6, double floorS
     mount = std::make_unique<SpringMount>(world, floor, SpringMountSpec{2, floorStiffness, 1.0});
   } else {
     world.addStatic(world.boxShape(Vector3d(0.08, 0.03, 0.005), 1e-4),
-                    placed(Vector3d(0, 0, -0.005)), steel);
+                    placed(Vector3d(0, 0, -0.005)), floorInfo);
   }
   const double m = kRho * 4.0 / 3.0 * kPi * kR * kR * kR;
   btRigidBody* sphere =
@@ -235,6 +242,33 @@ TEST(NipGrip, AFloorThatGivesSetsTheSqueezeForce) {
     ASSERT_TRUE(nip.finite);
     EXPECT_LT(nip.end_x, 0.0) << "k " << k << ": the sphere was pushed ahead, not drawn in";
     EXPECT_NEAR(nip.peak_force, expected, 0.10 * expected) << "k " << k;
+  }
+}
+
+// A floor on a backing (the compliant trough's law, a massless Winkler foundation per contact):
+// the closed form is the spring floor's, d_bar + d_floor + N / k_b = 2 r - g, now without a
+// floor mass at all. At the peak both overlaps stop growing, so the damping is zero there; the
+// peak is sampled every 3.2 um of bar travel, which misses the narrowest point's interference
+// by ~1e-10 m; the rolling friction (mu_r = 0.01) shifts the tangential forces by 1 % of N and
+// so the normal balance by about sin(alpha / 2) of that, 0.2 %. So 1 % of the closed form. At
+// the woven mesh's local stiffness (1.2e7 N/m, notes/bar-sweeps.md) the backing lowers the
+// squeeze by only 1.3 %, within reach of that tolerance; so the drop from the rigid floor's
+// simulated peak, where those errors largely cancel, is held to 25 % of the closed form's drop.
+TEST(NipGrip, ABackedFloorSetsTheSqueezeForce) {
+  const double eStar = ribbonSteel().e_star;
+  const Nip rigid = pass(ContactModel::Hertz, 0.5);
+  for (const double k : {2e5, 1.2e7}) {  // N/m
+    const double expected = squeezeForce(eStar, k);
+    const Nip nip = pass(ContactModel::Hertz, 0.5, 3.46e-6, 0, k);
+    std::printf(
+        "Hertz, mu 0.5, floor backed by %.2g N/m: peak bar force %.2f N (closed form %.2f N; "
+        "rigid floor %.2f N, simulated %.2f N), sphere ends %.2f mm from the bar\n",
+        k, nip.peak_force, expected, squeezeForce(eStar), rigid.peak_force, 1e3 * nip.end_x);
+    ASSERT_TRUE(nip.finite);
+    EXPECT_LT(nip.end_x, 0.0) << "k_b " << k << ": the sphere was pushed ahead, not drawn in";
+    EXPECT_NEAR(nip.peak_force, expected, 0.01 * expected) << "k_b " << k;
+    const double drop = squeezeForce(eStar) - expected;
+    EXPECT_NEAR(rigid.peak_force - nip.peak_force, drop, 0.25 * drop) << "k_b " << k;
   }
 }
 

@@ -50,7 +50,7 @@ struct MillSpec {
   // the local stiffness of a woven mesh of its size is estimated in notes/bar-sweeps.md ("A
   // compliant trough"). Unset or 0: rigid, as before the key (an unset key is written as a
   // comment, so a rigid mill's config.yaml is what it was). Hertz contacts only.
-  std::optional<double> trough_stiffness;
+  std::optional<double> trough_stiffness = std::nullopt;
   double troughStiffness() const { return trough_stiffness.value_or(0.0); }  // N/m, 0 rigid
 
   double troughRadius() const { return bar_centre_radius + bar_radius + bar_trough_gap; }  // m
