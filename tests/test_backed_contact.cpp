@@ -18,17 +18,18 @@
 // O((w dt)^2), w dt <= pi / 50, i.e. <= 0.4 %: restitution and peaks to 1 %, a duration to one
 // step plus 1 %. The RK4 reference runs 20,000 steps per contact (error ~1e-16).
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
 #include <string>
 
-#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
 #include "clumped_mill/clumped_mill_spec.hpp"
 #include "core/config.hpp"
+#include "engine/body_state.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/materials.hpp"
 #include "engine/mill.hpp"
@@ -111,6 +112,13 @@ btRigidBody* backedFloor(PhysicsWorld& world, double kb) {
                          placed(Vector3d(0, 0, -0.005)), info);
 }
 
+double height(const btRigidBody* b) {
+  return bodyState(b).pose.translation().z();
+}
+double speedZ(const btRigidBody* b) {
+  return bodyState(b).velocity.z();
+}
+
 btRigidBody* sphere(PhysicsWorld& world, const Vector3d& at, const Vector3d& v) {
   const double m = sphereMass();
   return world.addDynamic(world.sphereShape(kR), m, Vector3d::Constant(0.4 * m * kR * kR),
@@ -185,14 +193,14 @@ TEST(BackedContact, APressedSphereSettlesAtHertzPlusTheBackingsGive) {
     double settled[3] = {0, 0, 0};
     const double backings[3] = {0.0, 2e5, kEstimate};
     for (int b = 0; b < 3; ++b) {
-      PhysicsWorld world(table(0.1), hertzSolver(dt), btVector3(0, 0, 0));
+      // The press: a gravity of F / m.
+      PhysicsWorld world(table(0.1), hertzSolver(dt), btVector3(0, 0, -force / sphereMass()));
       backedFloor(world, backings[b]);
       btRigidBody* s = sphere(world, Vector3d(0, 0, kR), Vector3d::Zero());
-      world.addPreStepHook([&](double) { s->applyCentralForce(btVector3(0, 0, -force)); });
       // 300 periods: e = 0.1 damps the release's oscillation by e per half period or so, to
       // rounding long before.
       for (int i = 0; i < 300 * steps; ++i) world.step();
-      settled[b] = kR - s->getCenterOfMassPosition().z();
+      settled[b] = kR - height(s);
       const double expected = staticDeflection(force, backings[b]);
       EXPECT_NEAR(settled[b], expected, 1e-6 * expected)
           << "k_b " << backings[b] << ", " << steps << " steps per period";
@@ -259,12 +267,16 @@ TEST(BackedContact, AnImpactOnABackedPlaneIsTheSeriesLaw) {
         int inContact = 0;  // steps that started with a positive overlap
         bool ended = false;
         for (int i = 0; i < 4 * steps && !ended; ++i) {
-          if (kR - s->getCenterOfMassPosition().z() > 0) ++inContact;
+          if (kR - height(s) > 0) ++inContact;
           world.step();
-          if (inContact > 0 && kR - s->getCenterOfMassPosition().z() <= 0) ended = true;
+          if (inContact > 0 && kR - height(s) <= 0) ended = true;
         }
         ASSERT_TRUE(ended) << "k_b " << kb << " e " << e;
-        const double rebound = s->getLinearVelocity().z() / v;
+        const double rebound = speedZ(s) / v;
+        std::printf(
+            "impact 1 m/s, e %.1f, k_b %.2g N/m, %d steps: restitution %.4f (RK4 %.4f), "
+            "duration %.2f us (RK4 %.2f us)\n",
+            e, kb, steps, rebound, ref.restitution, 1e6 * inContact * dt, 1e6 * ref.duration);
         EXPECT_NEAR(rebound, ref.restitution, 0.01 * ref.restitution)
             << "k_b " << kb << " e " << e << ", " << steps << " steps";
         EXPECT_NEAR(inContact * dt, ref.duration, dt + 0.01 * ref.duration)
@@ -290,7 +302,7 @@ TEST(BackedContact, AnElasticImpactStoresItsEnergyInTheContactAndTheBacking) {
   }
   const double kinetic = 0.5 * m * v * v;
   EXPECT_NEAR(peak, kinetic, 0.01 * kinetic);
-  EXPECT_NEAR(s->getLinearVelocity().z(), v, 0.01 * v) << "an elastic rebound";
+  EXPECT_NEAR(speedZ(s), v, 0.01 * v) << "an elastic rebound";
 }
 
 // The mill's trough carries mill.trough_stiffness: a sphere pressed onto the trough's bottom
@@ -303,16 +315,15 @@ TEST(BackedContact, TheMillsTroughCarriesTheKeysBacking) {
   for (const double k : {0.0, kb}) {
     SolverSpec solver = hertzSolver(dt);
     solver.broadphase_half_extent = 0.5;
-    PhysicsWorld world(table(0.1), solver, btVector3(0, 0, 0));
+    PhysicsWorld world(table(0.1), solver, btVector3(0, 0, -force / sphereMass()));
     MillSpec spec;
     spec.bar_trough_gap = 1e-3;
     if (k > 0) spec.trough_stiffness = k;
     Mill mill(spec, world, 0.0);
     const double bottom = -spec.troughRadius();
     btRigidBody* s = sphere(world, Vector3d(0, 0, bottom + kR), Vector3d::Zero());
-    world.addPreStepHook([&](double) { s->applyCentralForce(btVector3(0, 0, -force)); });
     for (int i = 0; i < 300 * 100; ++i) world.step();
-    const double settled = s->getCenterOfMassPosition().z() - (bottom + kR);
+    const double settled = height(s) - (bottom + kR);
     const double expected = staticDeflection(force, k);
     EXPECT_NEAR(-settled, expected, 1e-6 * expected) << "trough stiffness " << k;
   }

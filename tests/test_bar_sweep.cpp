@@ -51,9 +51,15 @@ struct Sweep {
 // ramp: the bar's speed rises from 0 to kBarSpeed over this time after it starts (0: it
 // arrives at full speed, an impact); approach: its underside's leading point starts this far
 // behind the plate's trailing sphere (negative: already pressed into it by that much).
-Sweep sweep(double ramp, double approach) {
+// model: the floor's contacts (Rigid: Bullet's solver; Hertz: the Hertz world's, as the bonded
+// mill's trough under its default contact.model hertz); floorBacking (N/m, Hertz only): the
+// floor's backing, as mill.trough_stiffness gives the trough (0 rigid).
+Sweep sweep(double ramp, double approach, ContactModel model = ContactModel::Rigid,
+            double floorBacking = 0) {
   InteractionSpec contact;  // Table 3: ribbon-steel mu 0.5, floor and bar alike
   SolverSpec solver;
+  solver.contact_model = model;
+  solver.threads = 1;
   const RibbonSpec formula = formulaBondedRibbon(Formula::A);
   RibbonSpec plate = formula;
   plate.length = 5 * plate.sphereDiameter();
@@ -69,8 +75,10 @@ Sweep sweep(double ramp, double approach) {
   btBoxShape floorShape(btVector3(0.3, 0.1, 0.01));
   BodyInfo steel;
   steel.material = Material::Steel;
+  BodyInfo floorInfo = steel;
+  floorInfo.backing_stiffness = floorBacking;
   world.addStatic(&floorShape, btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -0.01)),
-                  steel);
+                  floorInfo);
   btCapsuleShape barShape(kBarRadius, 0.04);  // along y
   btRigidBody* bar = world.addKinematic(&barShape, btTransform::getIdentity(), steel);
 
@@ -146,10 +154,11 @@ Sweep sweep(double ramp, double approach) {
   out.contacts = soft.readings()[0].contacts;
   out.bonds_broken = static_cast<int>(ribbon.bonds().broken().size());
   std::printf(
-      "sweep ramp %.3f s approach %+.1f um: steady force %.4g N (spread %.2f), "
-      "plate speed %.3f m/s, weight %.3g N, %d contacts, %d bonds broken\n",
-      ramp, 1e6 * approach, out.steady_force, out.force_spread, out.plate_speed, out.weight,
-      out.contacts, out.bonds_broken);
+      "sweep ramp %.3f s approach %+.1f um, floor %s backed by %.3g N/m: steady force %.4g N "
+      "(spread %.2f), plate speed %.3f m/s, weight %.3g N, %d contacts, %d bonds broken\n",
+      ramp, 1e6 * approach, model == ContactModel::Hertz ? "hertz" : "rigid", floorBacking,
+      out.steady_force, out.force_spread, out.plate_speed, out.weight, out.contacts,
+      out.bonds_broken);
   return out;
 }
 
@@ -196,6 +205,42 @@ TEST(BarSweep, TheSweepForceIsTheSqueezeLeftByTheCapture) {
     EXPECT_NEAR(s.plate_speed, kBarSpeed, 0.02 * kBarSpeed);
     EXPECT_GT(s.steady_force, 10 * gentle.steady_force) << "squeeze " << squeeze;
   }
+}
+
+// The floor on Hertz contacts (the bonded mill's trough), caught at capture depths 0 (gentle),
+// 5, 10 and 20 um, with the floor rigidly backed, backed at the woven mesh's local stiffness
+// (1.2e7 N/m, notes/bar-sweeps.md "A compliant trough") and at 2e5 N/m (the soft end of what
+// the whole screen gives under a point load there).
+//
+// What the physics says, before running: the held squeeze is shared, in series, by the bar's
+// contact, the floor's and the backing's give F_f / k_b, F_f ~ 0.93 of a trailing sphere's bar
+// force. At 20 um that force is ~0.2 N: the floor's Hertz overlap is ~7 um, the bar's ~7.5 um,
+// and the mesh's give 17 nm, a change of 0.3 % in the path's compliance. So at the mesh's
+// stiffness the sweep force is the unbacked one: to 1 % when pressed; to 5 % when gentle,
+// whose force is the 40 ms mean of a push 10 times smaller, whose fluctuations a 1e-3 change
+// of the floor's compliance can shift. At 2e5 N/m the give is ~1 um, comparable with the
+// overlaps: the force is lower at every pressed depth and, since the series stiffness is
+// below Hertz's and the backing's share grows with the force, it grows less from 5 to 20 um.
+TEST(BarSweep, TheSweepForceAgainstCaptureDepthOnABackedFloor) {
+  constexpr double kMesh = 1.2e7, kSoft = 2e5;  // N/m
+  const double depths[] = {0.0, 5e-6, 10e-6, 20e-6};
+  double unbacked[4], mesh[4], soft[4];
+  for (int i = 0; i < 4; ++i) {
+    unbacked[i] = sweep(kRamp, -depths[i], ContactModel::Hertz, 0.0).steady_force;
+    mesh[i] = sweep(kRamp, -depths[i], ContactModel::Hertz, kMesh).steady_force;
+    soft[i] = sweep(kRamp, -depths[i], ContactModel::Hertz, kSoft).steady_force;
+    std::printf(
+        "capture %4.1f um: sweep force %.4g N unbacked, %.4g N at %.2g N/m, %.4g N at %.2g "
+        "N/m\n",
+        1e6 * depths[i], unbacked[i], mesh[i], kMesh, soft[i], kSoft);
+    const double tolerance = depths[i] > 0 ? 0.01 : 0.05;
+    EXPECT_NEAR(mesh[i], unbacked[i], tolerance * unbacked[i]) << "capture " << depths[i];
+    if (depths[i] > 0) {
+      EXPECT_LT(soft[i], unbacked[i]) << "capture " << depths[i];
+    }
+  }
+  EXPECT_LT(soft[3] - soft[1], unbacked[3] - unbacked[1]);
+  EXPECT_GT(unbacked[3], 10 * unbacked[0]) << "the capture still sets the sweep force";
 }
 
 }  // namespace
