@@ -5,7 +5,9 @@
 // Set-up: a 5 x 5 plate of formula A spheres (0.9 mm, the calibrated bond) rests on the floor;
 // a 20 mm bar (a capsule along y), its underside 1 mm above the floor, comes along x at the
 // bar speed of 50 rpm (0.916 m/s), meets the plate's trailing row and pushes it. The bar's
-// contacts are the mill's Hertz-Mindlin law, the floor's are Bullet's, as in the mill.
+// contacts are the mill's Hertz-Mindlin law, the floor's Bullet's rigid ones (the mill under
+// contact.model rigid); the last test puts the floor on Hertz contacts, as the bonded mill's
+// default puts its trough, with and without the trough's backing (mill.trough_stiffness).
 //
 // Statics: a 1.8 mm sphere on the floor meets the bar 1 mm above it where the contact normal
 // points 68 deg below the horizontal, n = (0.375, -0.927). With the bar's friction T along the
