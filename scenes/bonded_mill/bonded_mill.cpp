@@ -419,6 +419,7 @@ BondedMillResult runBondedMill(const BondedMillSpec& spec, const BondedMillRunOp
     r.spheres += rb.sphereCount();
     r.bonds_total += rb.bonds().size();
     r.bonds_broken += static_cast<int>(rb.bonds().broken().size());
+    for (const BrokenBond& b : rb.bonds().broken()) ++r.broken_by_mode[static_cast<int>(b.mode)];
     r.total_mass += rb.sphereCount() * rb.spec().sphereMass();
   }
   for (const RibbonFragment& f : r.fragments) r.fragment_mass += f.mass;

@@ -168,6 +168,7 @@ struct BondedMillResult : RunRecord {
   int ribbons_released = 0;
   int spheres = 0;
   int bonds_total = 0, bonds_broken = 0;
+  int broken_by_mode[3] = {0, 0, 0};         // -, by BreakMode: tension, shear, compression
   double total_mass = 0, fragment_mass = 0;  // kg: made, and in the fragments at the end
   double last_release = 0;                   // s
   double highest_sphere_top = 0;             // m above the axis (BondedMillScene)

@@ -135,6 +135,12 @@ nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMil
   j["spheres"] = r.spheres;
   j["bonds"] = r.bonds_total;
   j["bonds_broken"] = r.bonds_broken;
+  // What broke them (bond.hpp's three-way rule): a bar pinning a sphere against the trough
+  // loads its bonds in shear and bending, not through the sphere.
+  j["bonds_broken_by_mode"] = nlohmann::json::object();
+  for (BreakMode m : {BreakMode::Tension, BreakMode::Shear, BreakMode::Compression}) {
+    j["bonds_broken_by_mode"][breakModeName(m)] = r.broken_by_mode[static_cast<int>(m)];
+  }
   j["energy_excess_fraction"] = r.energy_excess;
   j["fragments"] = static_cast<int>(r.fragments.size());
   j["mass_kg"] = r.total_mass;
@@ -304,6 +310,8 @@ void printBondedMillReport(const BondedMillSpec& spec, const BondedMillResult& r
                    summary["trough_sieve"]["exits"].get<int>(),
                    100 * summary["trough_sieve"]["exited_mass_fraction"].get<double>()));
   }
+  printReportLine(formatText("bonds broken in tension %d, shear %d, compression %d",
+                             r.broken_by_mode[0], r.broken_by_mode[1], r.broken_by_mode[2]));
   printReportLine(
       formatText("mass %.6g kg made, %.6g kg in fragments; dt %.3g s, wall %.1f s, cpu %.1f s, "
                  "%.3g sphere-steps/s",
