@@ -88,6 +88,27 @@ def main(src, work):
     check(p.returncode == 0 and os.path.isfile(png),
           f"plot_bend.py on a run without a break: {p.returncode} {p.stderr}")
 
+    # Table 8 over an ensemble from a campaign table: every reading's mean and interval as the
+    # campaign wrote them, the paper's row, and a figure.
+    camp = os.path.join(work, "table8_campaign")
+    shutil.rmtree(camp, ignore_errors=True)
+    os.makedirs(camp)
+    fields = ["sampled.every_step.all.events", "sampled.every_step.all.max_stress_kPa",
+              "sampled.every_10ms.all.t_shear_s", "paper.max_stress_kPa", "paper.t_shear_s"]
+    with open(os.path.join(camp, "campaign_table.csv"), "w") as f:
+        f.write("variant,case,runs_finished,runs_planned," +
+                ",".join(x + "," + x + ".ci95" for x in fields) + "\n")
+        f.write('"",bonded_A_50mm_50rpm,6,6,40,30,1110,2240,0.145,0.22,26.8,,0.19,\n')
+    png = os.path.join(work, "table8.png")
+    p = subprocess.run([sys.executable, os.path.join(src, "scenes", "bonded_mill",
+                                                     "table8_ensemble.py"), camp, "--png", png],
+                       capture_output=True, text=True)
+    check(p.returncode == 0 and os.path.isfile(png) and os.path.getsize(png) > 5000,
+          f"table8_ensemble.py: {p.returncode} {p.stderr}")
+    check("| every step | all | 40 ± 30 | 1110 ± 2.2e+03 |" in p.stdout,
+          f"table8_ensemble.py: every-step row: {p.stdout}")
+    check("| paper Table 8 | | | 26.8 |" in p.stdout, f"table8_ensemble.py: paper row: {p.stdout}")
+
     if failures:
         print("\n".join(failures), file=sys.stderr)
         return 1

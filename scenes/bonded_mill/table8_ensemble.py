@@ -90,10 +90,11 @@ def main():
                                fontsize=8)
             ax.set_title(label)
             ax.grid(True, which="both", alpha=0.3)
-        axes[0].legend(fontsize=8)
+        handles, labels = axes[0].get_legend_handles_labels()
+        fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=9)
         fig.suptitle("Table 8 over the ensemble (%s events, mean ± 95 %% interval between runs)"
                      % a.kind)
-        fig.tight_layout()
+        fig.tight_layout(rect=(0, 0.07, 1, 1))
         fig.savefig(a.png, dpi=110)
         print("\ntable8_ensemble: wrote %s" % a.png)
 
