@@ -62,7 +62,8 @@ add_library(ribbonmill_engine STATIC
   engine/trough_shape.cpp
   engine/world_health.cpp
 )
-# Bullet is still PUBLIC: the engine's headers declare Bullet's types as body and shape handles.
+# Bullet is still PUBLIC for the tests that reach into it through engine/bullet/ (the debt list
+# of tests/test_layers.sh); no public engine header includes it (Body and Shape are our handles).
 target_link_libraries(ribbonmill_engine PUBLIC ribbonmill_core Bullet::Bullet
   PRIVATE OpenMP::OpenMP_CXX)
 

@@ -105,21 +105,21 @@ SolverSpec hertzSolver(double dt) {
 }
 
 // A static steel slab whose top face is the plane z = 0, on a backing kb (N/m, 0 rigid).
-btRigidBody* backedFloor(PhysicsWorld& world, double kb) {
+Body* backedFloor(PhysicsWorld& world, double kb) {
   BodyInfo info{nullptr, Material::Steel, 2, 0};
   info.backing_stiffness = kb;
   return world.addStatic(world.boxShape(Vector3d(0.05, 0.05, 0.005), 1e-4),
                          placed(Vector3d(0, 0, -0.005)), info);
 }
 
-double height(const btRigidBody* b) {
+double height(const Body* b) {
   return bodyState(b).pose.translation().z();
 }
-double speedZ(const btRigidBody* b) {
+double speedZ(const Body* b) {
   return bodyState(b).velocity.z();
 }
 
-btRigidBody* sphere(PhysicsWorld& world, const Vector3d& at, const Vector3d& v) {
+Body* sphere(PhysicsWorld& world, const Vector3d& at, const Vector3d& v) {
   const double m = sphereMass();
   return world.addDynamic(world.sphereShape(kR), m, Vector3d::Constant(0.4 * m * kR * kR),
                           placed(at), BodyInfo{nullptr, Material::Ribbon, 1, 0, kR}, v);
@@ -194,9 +194,9 @@ TEST(BackedContact, APressedSphereSettlesAtHertzPlusTheBackingsGive) {
     const double backings[3] = {0.0, 2e5, kEstimate};
     for (int b = 0; b < 3; ++b) {
       // The press: a gravity of F / m.
-      PhysicsWorld world(table(0.1), hertzSolver(dt), btVector3(0, 0, -force / sphereMass()));
+      PhysicsWorld world(table(0.1), hertzSolver(dt), Eigen::Vector3d(0, 0, -force / sphereMass()));
       backedFloor(world, backings[b]);
-      btRigidBody* s = sphere(world, Vector3d(0, 0, kR), Vector3d::Zero());
+      Body* s = sphere(world, Vector3d(0, 0, kR), Vector3d::Zero());
       // 300 periods: e = 0.1 damps the release's oscillation by e per half period or so, to
       // rounding long before.
       for (int i = 0; i < 300 * steps; ++i) world.step();
@@ -260,10 +260,10 @@ TEST(BackedContact, AnImpactOnABackedPlaneIsTheSeriesLaw) {
       const Impact ref = rk4Impact(law, kb, m, v);
       for (const int steps : kStepsPerContact) {
         const double dt = ref.duration / steps;
-        PhysicsWorld world(table(e), hertzSolver(dt), btVector3(0, 0, 0));
+        PhysicsWorld world(table(e), hertzSolver(dt), Eigen::Vector3d(0, 0, 0));
         backedFloor(world, kb);
         // Starts a tenth of a step's travel above the plane.
-        btRigidBody* s = sphere(world, Vector3d(0, 0, kR + 0.1 * v * dt), Vector3d(0, 0, -v));
+        Body* s = sphere(world, Vector3d(0, 0, kR + 0.1 * v * dt), Vector3d(0, 0, -v));
         int inContact = 0;  // steps that started with a positive overlap
         bool ended = false;
         for (int i = 0; i < 4 * steps && !ended; ++i) {
@@ -292,9 +292,9 @@ TEST(BackedContact, AnElasticImpactStoresItsEnergyInTheContactAndTheBacking) {
   const double v = 1.0, m = sphereMass(), kb = 2e5;
   const Impact ref = rk4Impact(ribbonSteel(1.0), kb, m, v);
   const double dt = ref.duration / 200;
-  PhysicsWorld world(table(1.0), hertzSolver(dt), btVector3(0, 0, 0));
+  PhysicsWorld world(table(1.0), hertzSolver(dt), Eigen::Vector3d(0, 0, 0));
   backedFloor(world, kb);
-  btRigidBody* s = sphere(world, Vector3d(0, 0, kR + 0.1 * v * dt), Vector3d(0, 0, -v));
+  Body* s = sphere(world, Vector3d(0, 0, kR + 0.1 * v * dt), Vector3d(0, 0, -v));
   double peak = 0;
   for (int i = 0; i < 400; ++i) {
     world.step();
@@ -315,13 +315,13 @@ TEST(BackedContact, TheMillsTroughCarriesTheKeysBacking) {
   for (const double k : {0.0, kb}) {
     SolverSpec solver = hertzSolver(dt);
     solver.broadphase_half_extent = 0.5;
-    PhysicsWorld world(table(0.1), solver, btVector3(0, 0, -force / sphereMass()));
+    PhysicsWorld world(table(0.1), solver, Eigen::Vector3d(0, 0, -force / sphereMass()));
     MillSpec spec;
     spec.bar_trough_gap = 1e-3;
     if (k > 0) spec.trough_stiffness = k;
     Mill mill(spec, world, 0.0);
     const double bottom = -spec.troughRadius();
-    btRigidBody* s = sphere(world, Vector3d(0, 0, bottom + kR), Vector3d::Zero());
+    Body* s = sphere(world, Vector3d(0, 0, bottom + kR), Vector3d::Zero());
     for (int i = 0; i < 300 * 100; ++i) world.step();
     const double settled = height(s) - (bottom + kR);
     const double expected = staticDeflection(force, k);

@@ -29,6 +29,7 @@
 #include "common/formula_bond.hpp"
 #include "engine/bond.hpp"
 #include "engine/bonded_ribbon.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/materials.hpp"
 #include "engine/physics_world.hpp"
 #include "engine/soft_contacts.hpp"
@@ -71,7 +72,7 @@ Sweep sweep(double ramp, double approach, ContactModel model = ContactModel::Rig
   // The bonded mill's automatic step (bonded_mill.hpp): 0.4 sqrt(m / k_n).
   solver.time_step = 0.4 * std::sqrt(plate.sphereMass() / section.k_normal);
   solver.broadphase_half_extent = 0.15;
-  PhysicsWorld world(contact, solver, btVector3(0, 0, -9.81));
+  PhysicsWorld world(contact, solver, Eigen::Vector3d(0, 0, -9.81));
   const double r = plate.sphere_radius, dt = solver.time_step;
 
   btBoxShape floorShape(btVector3(0.3, 0.1, 0.01));
@@ -79,10 +80,10 @@ Sweep sweep(double ramp, double approach, ContactModel model = ContactModel::Rig
   steel.material = Material::Steel;
   BodyInfo floorInfo = steel;
   floorInfo.backing_stiffness = floorBacking;
-  world.addStatic(&floorShape, btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -0.01)),
-                  floorInfo);
+  addStatic(world, &floorShape, btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -0.01)),
+            floorInfo);
   btCapsuleShape barShape(kBarRadius, 0.04);  // along y
-  btRigidBody* bar = world.addKinematic(&barShape, btTransform::getIdentity(), steel);
+  Body* bar = addKinematic(world, &barShape, btTransform::getIdentity(), steel);
 
   // Plate: ribbon frame (x across, y through, z along) to world (y, z, x); trailing row at
   // x = 0, resting on the floor.

@@ -15,6 +15,7 @@
 
 #include "engine/bond.hpp"
 #include "engine/bonded_ribbon.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 #include "world_health.hpp"
 
@@ -49,14 +50,14 @@ struct Chain {
   InteractionSpec contact;
   std::unique_ptr<PhysicsWorld> world;
   btSphereShape shape{kRadius};
-  std::vector<btRigidBody*> spheres;
+  std::vector<Body*> spheres;
   std::unique_ptr<BondNetwork> bonds;
   double mass = 0, inertia = 0;
 
   Chain(int n, bool clamped, double dt, const BondSpec& spec, std::uint64_t seed = 1) {
     SolverSpec solver;
     solver.time_step = dt;
-    world = std::make_unique<PhysicsWorld>(contact, solver, btVector3(0, 0, 0));
+    world = std::make_unique<PhysicsWorld>(contact, solver, Eigen::Vector3d(0, 0, 0));
     mass = kDensity * 4.0 / 3.0 * std::numbers::pi * std::pow(kRadius, 3);
     inertia = 0.4 * mass * kRadius * kRadius;
     BodyInfo info;
@@ -68,8 +69,8 @@ struct Chain {
       info.index = i;
       spheres.push_back(
           i == 0 && clamped
-              ? world->addStatic(&shape, pose, info)
-              : world->addDynamic(&shape, mass, btVector3(inertia, inertia, inertia), pose, info));
+              ? addStatic(*world, &shape, pose, info)
+              : addDynamic(*world, &shape, mass, btVector3(inertia, inertia, inertia), pose, info));
     }
     bonds = std::make_unique<BondNetwork>(*world, spec, seed);
     for (int i = 0; i + 1 < n; ++i) {
@@ -102,11 +103,12 @@ double staticResponse(Chain& c, const std::function<void(double)>& load,
       ++n;
     }
   }
-  EXPECT_TRUE(testing::worldHealthy(*c.world, btVector3(-1, -1, -1), btVector3(1, 1, 1)));
+  EXPECT_TRUE(
+      testing::worldHealthy(*c.world, Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1)));
   return sum / static_cast<double>(n);
 }
 
-double angleAbout(const btRigidBody* body, int axis) {
+double angleAbout(const Body* body, int axis) {
   btScalar yaw, pitch, roll;
   body->getCenterOfMassTransform().getBasis().getEulerZYX(yaw, pitch, roll);
   return axis == 0 ? roll : (axis == 1 ? pitch : yaw);
@@ -238,7 +240,7 @@ TEST_P(ClampedChain, TipDeflectionMatchesDiscreteStatics) {
   }
   const double wExact = P * sumD2 / s.k_bend + nBonds * P / s.k_shear;
   const double phiExact = P * sumD / s.k_bend;
-  btRigidBody* tip = c.spheres.back();
+  Body* tip = c.spheres.back();
   // Lowest mode of this cantilever: ~730 rad/s (period 8.6 ms). Ramp over 4 periods and
   // average over 4 more.
   double phi = 0;
@@ -288,7 +290,7 @@ TEST_P(SubSteppedKernel, ClampedChainAndCantileverBreak) {
       sumD2 += d * d;
     }
     const double wExact = P * sumD2 / s.k_bend + nBonds * P / s.k_shear;
-    btRigidBody* tip = c.spheres.back();
+    Body* tip = c.spheres.back();
     const double w = staticResponse(
         c, [&](double a) { tip->applyCentralForce(btVector3(0, 0, P * a)); },
         [&] { return tip->getCenterOfMassPosition().z(); }, 35e-3, 35e-3);
@@ -441,7 +443,7 @@ TEST_P(BondBreakage, BrokenPairCollides) {
   Chain c(2, false, 2e-6, spec);
   auto manifolds = [&c] {
     int n = 0;
-    btDispatcher* d = c.world->bullet().getDispatcher();
+    btDispatcher* d = bulletWorld(*c.world).getDispatcher();
     for (int m = 0; m < d->getNumManifolds(); ++m) {
       if (d->getManifoldByIndexInternal(m)->getNumContacts() > 0) ++n;
     }
@@ -478,7 +480,7 @@ TEST_P(BondBreakage, RibbonPlacedAtAnyPoseMovesRigidly) {
   InteractionSpec contact;
   SolverSpec solver;
   solver.time_step = 2e-6;
-  PhysicsWorld world(contact, solver, btVector3(0, 0, 0));
+  PhysicsWorld world(contact, solver, Eigen::Vector3d(0, 0, 0));
   RibbonSpec spec;
   spec.length = 10.8e-3;
   spec.width = 5.4e-3;  // 6 x 3 spheres
@@ -530,7 +532,7 @@ TEST(BondStability, ClosedFormLimitSeparatesStableFromUnstable) {
     InteractionSpec contact;
     SolverSpec solver;
     solver.time_step = dt;
-    PhysicsWorld world(contact, solver, btVector3(0, 0, 0));
+    PhysicsWorld world(contact, solver, Eigen::Vector3d(0, 0, 0));
     BondedRibbon ribbon(world, r, bond, Eigen::Isometry3d::Identity(), 1);
     // The ribbon frame's y (its thickness) is the grid's normal.
     for (int i = 0; i < ribbon.sphereCount(); ++i) {

@@ -14,6 +14,7 @@
 
 #include "engine/bond.hpp"
 #include "engine/bonded_ribbon.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -43,7 +44,7 @@ Trace run(int threads, int substeps, int steps, int every, int along, int across
   // Past a few hundred spheres, sweep-and-prune: Bullet's default broadphase would pair every
   // two spheres of the ribbon (physics_world.hpp).
   if (along * across > 500) solver.broadphase_half_extent = 0.1;
-  PhysicsWorld world(contact, solver, btVector3(0, 0, -9.81));
+  PhysicsWorld world(contact, solver, Eigen::Vector3d(0, 0, -9.81));
   RibbonSpec spec;
   spec.length = along * spec.sphereDiameter();
   spec.width = across * spec.sphereDiameter();
@@ -70,7 +71,7 @@ Trace run(int threads, int substeps, int steps, int every, int along, int across
     ribbon.bonds().checkBreakage(world.time());
     if ((k + 1) % every != 0) continue;
     for (int i = 0; i < ribbon.sphereCount(); ++i) {
-      const btRigidBody* s = ribbon.sphere(i);
+      const Body* s = ribbon.sphere(i);
       push(&t.state, s->getCenterOfMassPosition());
       const btQuaternion q = s->getOrientation();
       t.state.insert(t.state.end(), {q.x(), q.y(), q.z(), q.w()});

@@ -13,8 +13,6 @@
 
 #include <gtest/gtest.h>
 
-#include <btBulletDynamicsCommon.h>
-
 #include <nlohmann/json.hpp>
 
 #include "bonded_mill/bonded_mill.hpp"

@@ -5,6 +5,7 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
+#include "engine/bullet/world.hpp"
 #include "engine/clump.hpp"
 
 namespace rm {
@@ -55,7 +56,8 @@ TEST_P(ClumpGrid, MassCentreAndInertiaMatchAnalyticSums) {
   std::vector<btScalar> masses(c.size(), a.mass / c.size());
   btTransform principal;
   btVector3 inertia;
-  t.shape()->calculatePrincipalAxisTransform(masses.data(), principal, inertia);
+  static_cast<btCompoundShape*>(bulletShape(t.shape()))
+      ->calculatePrincipalAxisTransform(masses.data(), principal, inertia);
   std::vector<double> bullet = {inertia.x(), inertia.y(), inertia.z()};
   std::sort(bullet.begin(), bullet.end());
   // (Bullet takes each child's own inertia from the child shape: exact 2/5 m r^2 for spheres.)

@@ -8,6 +8,7 @@
 #include "clumped_mill/clumped_mill.hpp"
 #include "clumped_mill/clumped_mill_report.hpp"
 #include "clumped_mill/kinematic_first_impact.hpp"
+#include "engine/body_state.hpp"
 #include "world_health.hpp"
 
 namespace rm {
@@ -44,7 +45,7 @@ TEST(ClumpedMill, KeptModeStaysFiniteAndInsideTheMill) {
   ClumpedMillScene scene(spec);
   const double R = spec.mill.troughRadius();
   const double L = spec.mill.length();
-  const btVector3 lo(-0.5 * L, -R, -R), hi(0.5 * L, R, 2 * R + 0.5);
+  const Eigen::Vector3d lo(-0.5 * L, -R, -R), hi(0.5 * L, R, 2 * R + 0.5);
   while (!scene.done()) {
     scene.step();
     if (scene.steps() % 500 == 0) {
@@ -186,11 +187,9 @@ TEST(ClumpedMill, DirectClumpContactsMatchBulletsCompoundAlgorithm) {
       ASSERT_TRUE(followed()) << scene.statusMessage();
       partner = scene.impacts()[0].partner;
       speed = scene.impacts()[0].speed;
-      const btRigidBody* b = scene.live()[0].body;
-      x.emplace_back(b->getCenterOfMassPosition().x(), b->getCenterOfMassPosition().y(),
-                     b->getCenterOfMassPosition().z());
-      v.emplace_back(b->getLinearVelocity().x(), b->getLinearVelocity().y(),
-                     b->getLinearVelocity().z());
+      const BodyState b = bodyState(scene.live()[0].body);
+      x.emplace_back(b.pose.translation().x(), b.pose.translation().y(), b.pose.translation().z());
+      v.emplace_back(b.velocity.x(), b.velocity.y(), b.velocity.z());
     }
     if (seen.count(partner)) continue;
     seen.insert(partner);

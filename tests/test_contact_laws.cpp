@@ -8,6 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "clumped_mill/first_impact.hpp"
+#include "engine/bullet/convert.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/mill.hpp"
 #include "engine/physics_world.hpp"
 #include "world_health.hpp"
@@ -24,13 +26,13 @@ const double kInertia = 0.4 * kMass * kRadius * kRadius;
 
 struct Rig {
   explicit Rig(double dt, btVector3 gravity = btVector3(0, 0, 0))
-      : sphere(kRadius), world(InteractionSpec{}, SolverSpec{dt, 10}, gravity) {}
-  btRigidBody* addSphere(const btVector3& at, const btVector3& v, int id) {
+      : sphere(kRadius), world(InteractionSpec{}, SolverSpec{dt, 10}, toEigen(gravity)) {}
+  Body* addSphere(const btVector3& at, const btVector3& v, int id) {
     btTransform t;
     t.setIdentity();
     t.setOrigin(at);
-    btRigidBody* b = world.addDynamic(&sphere, kMass, btVector3(kInertia, kInertia, kInertia), t,
-                                      BodyInfo{nullptr, Material::Ribbon, kSphereTag, id, kRadius});
+    Body* b = addDynamic(world, &sphere, kMass, btVector3(kInertia, kInertia, kInertia), t,
+                         BodyInfo{nullptr, Material::Ribbon, kSphereTag, id, kRadius});
     b->setLinearVelocity(v);
     return b;
   }
@@ -40,7 +42,7 @@ struct Rig {
     btTransform t;
     t.setIdentity();
     t.setOrigin(btVector3(0, 0, -0.01));
-    world.addStatic(&floor, t, BodyInfo{nullptr, Material::Steel, kFloorTag});
+    addStatic(world, &floor, t, BodyInfo{nullptr, Material::Steel, kFloorTag});
   }
   // Shapes first: they must outlive the world's bodies.
   btSphereShape sphere;
@@ -65,7 +67,7 @@ TEST_P(TimeSteps, FreeFallToTroughBottom) {
   // (not driven), with bar 0 at 45 deg, so none crosses the vertical line in 0.15 s.
   const double z0 = ms.troughRadius() + 0.001 + kRadius;
   const double v0 = 2.5;
-  btRigidBody* s = rig.addSphere(btVector3(0, 0, z0), btVector3(0, 0, -v0), 0);
+  Body* s = rig.addSphere(btVector3(0, 0, z0), btVector3(0, 0, -v0), 0);
   std::vector<char> wanted = {1};
   double before = 0;
   bool hit = false;
@@ -83,7 +85,8 @@ TEST_P(TimeSteps, FreeFallToTroughBottom) {
   const double expected = std::sqrt(v0 * v0 + 2 * g * h);
   EXPECT_LE(before, expected + 1e-9);
   EXPECT_GE(before, expected - g * dt - 1e-9);
-  EXPECT_TRUE(testing::worldHealthy(rig.world, btVector3(-1, -1, -1), btVector3(1, 1, 1)));
+  EXPECT_TRUE(
+      testing::worldHealthy(rig.world, Eigen::Vector3d(-1, -1, -1), Eigen::Vector3d(1, 1, 1)));
 }
 
 // Rebound over approach speed for a sphere hitting steel (e = 0.4) with gravity off, so that
@@ -95,7 +98,7 @@ TEST_P(TimeSteps, SpherePlaneRestitution) {
   Rig rig(dt);
   rig.addSteelFloor();
   for (double vin : {0.5, 2.5, 4.0}) {
-    btRigidBody* s = rig.addSphere(btVector3(0, 0, kRadius + 2e-4), btVector3(0, 0, -vin), 0);
+    Body* s = rig.addSphere(btVector3(0, 0, kRadius + 2e-4), btVector3(0, 0, -vin), 0);
     for (int n = 0; n < static_cast<int>(2e-3 / dt); ++n) rig.world.step();
     EXPECT_NEAR(s->getLinearVelocity().z() / vin, 0.4, 1e-3) << "v_in " << vin << " dt " << dt;
     EXPECT_NEAR(s->getLinearVelocity().x(), 0.0, 1e-9);
@@ -107,8 +110,8 @@ TEST_P(TimeSteps, SpherePlaneRestitution) {
 TEST_P(TimeSteps, SphereSphereRestitution) {
   const double dt = GetParam();
   Rig rig(dt);
-  btRigidBody* a = rig.addSphere(btVector3(-kRadius - 1e-4, 0, 0), btVector3(1, 0, 0), 0);
-  btRigidBody* b = rig.addSphere(btVector3(kRadius + 1e-4, 0, 0), btVector3(-1, 0, 0), 1);
+  Body* a = rig.addSphere(btVector3(-kRadius - 1e-4, 0, 0), btVector3(1, 0, 0), 0);
+  Body* b = rig.addSphere(btVector3(kRadius + 1e-4, 0, 0), btVector3(-1, 0, 0), 1);
   for (int n = 0; n < static_cast<int>(2e-3 / dt); ++n) rig.world.step();
   EXPECT_NEAR(a->getLinearVelocity().x(), -0.3, 1e-3);
   EXPECT_NEAR(b->getLinearVelocity().x(), 0.3, 1e-3);
@@ -129,16 +132,15 @@ TEST_P(TimeSteps, SphereStruckByMovingBarLeavesAtOnePlusEBarSpeed) {
   btTransform t;
   t.setIdentity();
   t.setOrigin(btVector3(0, -0.01 - kRadius - 2e-4, 0));
-  btRigidBody* k =
-      rig.world.addKinematic(&bar, t, BodyInfo{nullptr, Material::Steel, mill_tag::bar, 0});
-  btRigidBody* s = rig.addSphere(btVector3(0, 0, 0), btVector3(0, 0, 0), 0);
+  Body* k = addKinematic(rig.world, &bar, t, BodyInfo{nullptr, Material::Steel, mill_tag::bar, 0});
+  Body* s = rig.addSphere(btVector3(0, 0, 0), btVector3(0, 0, 0), 0);
   const double V = 0.92;  // m/s, the bars' speed at 50 rpm
   double time = 0;
   for (int n = 0; n < static_cast<int>(3e-3 / dt); ++n) {
     time += dt;
     btTransform next = t;
     next.setOrigin(t.getOrigin() + btVector3(0, V * time, 0));
-    PhysicsWorld::setKinematicPose(k, next);
+    setKinematicPose(k, next);
     rig.world.step();
   }
   EXPECT_NEAR(s->getLinearVelocity().y() / V, 1.4, 2e-3);
@@ -154,7 +156,7 @@ TEST(ContactLaws, RotatingMillBarStrike) {
   ms.initial_phase_deg = 80.0;  // bar 0 at 80 deg, moving counter-clockwise towards 90 deg
   Mill mill(ms, rig.world, 0.0);
   const double a = 90.0 * M_PI / 180.0;
-  btRigidBody* s = rig.addSphere(
+  Body* s = rig.addSphere(
       btVector3(0, ms.bar_centre_radius * std::cos(a), ms.bar_centre_radius * std::sin(a)),
       btVector3(0, 0, 0), 0);
   std::vector<char> wanted = {1};
@@ -194,7 +196,7 @@ TEST(ContactLaws, CoefficientsArePerMaterialPair) {
   rig.addSphere(btVector3(2 * kRadius - 1e-5, 0, kRadius - 1e-5), btVector3(0, 0, 0), 1);
   rig.world.step();
   int steel = 0, ribbon = 0;
-  auto* d = rig.world.bullet().getDispatcher();
+  auto* d = bulletWorld(rig.world).getDispatcher();
   for (int m = 0; m < d->getNumManifolds(); ++m) {
     const btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
     const bool rr = bodyInfo(pm->getBody0()).material == Material::Ribbon &&

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/body_state.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/contact_probe.hpp"
 #include "engine/physics_world.hpp"
 #include "engine/prescribed_motion.hpp"
@@ -20,19 +21,20 @@ constexpr double kMass = 4000.0 * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;  
 constexpr BodyTag kSphere = 1, kPlate = 2, kOther = 3;
 
 struct Rig {
-  explicit Rig(double dt) : world(InteractionSpec{}, SolverSpec{dt, 10}, btVector3(0, 0, -9.81)) {
+  explicit Rig(double dt)
+      : world(InteractionSpec{}, SolverSpec{dt, 10}, Eigen::Vector3d(0, 0, -9.81)) {
     plate.setMargin(1e-5);
   }
   // A static steel plate with its top face at z = 0, tagged `tag`, index `index`, centred at x.
   void addPlate(BodyTag tag, int index, double x) {
     btTransform t(btQuaternion::getIdentity(), btVector3(x, 0, -0.005));
-    world.addStatic(&plate, t, BodyInfo{nullptr, Material::Steel, tag, index});
+    addStatic(world, &plate, t, BodyInfo{nullptr, Material::Steel, tag, index});
   }
   void addSphere(double x, double y) {
     btTransform t(btQuaternion::getIdentity(), btVector3(x, y, kR));
     const double I = 0.4 * kMass * kR * kR;
-    world.addDynamic(&sphere, kMass, btVector3(I, I, I), t,
-                     BodyInfo{nullptr, Material::Ribbon, kSphere, 0, kR});
+    addDynamic(world, &sphere, kMass, btVector3(I, I, I), t,
+               BodyInfo{nullptr, Material::Ribbon, kSphere, 0, kR});
   }
   btSphereShape sphere{kR};
   btBoxShape plate{btVector3(0.01, 0.01, 0.005)};
@@ -86,8 +88,8 @@ TEST(PrescribedMotion, KinematicVelocityFollowsThePath) {
   const double dt = 1e-4, omega = 5.0, v = 0.3;
   PhysicsWorld world(InteractionSpec{}, SolverSpec{dt, 10});
   btCapsuleShapeX bar(0.01, 0.1);
-  btRigidBody* body = world.addKinematic(&bar, btTransform::getIdentity(),
-                                         BodyInfo{nullptr, Material::Steel, kOther, 0});
+  Body* body = addKinematic(world, &bar, btTransform::getIdentity(),
+                            BodyInfo{nullptr, Material::Steel, kOther, 0});
   // Slides along y at v while turning about x at omega.
   PrescribedMotion m(body, [&](double t) {
     Eigen::Isometry3d p(Eigen::AngleAxisd(omega * t, Eigen::Vector3d::UnitX()));
@@ -104,7 +106,7 @@ TEST(PrescribedMotion, KinematicVelocityFollowsThePath) {
     EXPECT_NEAR(body->getLinearVelocity().y(), v, 1e-9) << k;
     EXPECT_NEAR(body->getAngularVelocity().x(), omega, 1e-6) << k;
   }
-  btRigidBody* notKinematic = nullptr;
+  Body* notKinematic = nullptr;
   EXPECT_THROW(PrescribedMotion(notKinematic, [](double) { return Eigen::Isometry3d(); }),
                std::invalid_argument);
 }
@@ -113,24 +115,24 @@ TEST(PrescribedMotion, KinematicVelocityFollowsThePath) {
 // each wanted sphere's contact with the plate under it, at its lowest point, at rest.
 TEST(ContactProbe, EigenBodiesAndStrongestContacts) {
   PhysicsWorld world(InteractionSpec{}, SolverSpec{1e-4, 10});
-  btCollisionShape* plate = world.boxShape(Eigen::Vector3d(0.01, 0.01, 0.005), 1e-5);
-  btCollisionShape* sphere = world.sphereShape(kR);
+  Shape* plate = world.boxShape(Eigen::Vector3d(0.01, 0.01, 0.005), 1e-5);
+  Shape* sphere = world.sphereShape(kR);
   world.addStatic(plate, Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.005)),
                   BodyInfo{nullptr, Material::Steel, kPlate, 7});
   const double I = 0.4 * kMass * kR * kR;
   Eigen::Isometry3d pose(Eigen::Translation3d(0.002, 0, kR));
   pose.rotate(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
-  const btRigidBody* a = world.addDynamic(sphere, kMass, Eigen::Vector3d::Constant(I), pose,
-                                          BodyInfo{nullptr, Material::Ribbon, kSphere, 0, kR});
+  const Body* a = world.addDynamic(sphere, kMass, Eigen::Vector3d::Constant(I), pose,
+                                   BodyInfo{nullptr, Material::Ribbon, kSphere, 0, kR});
   const Eigen::Quaterniond q(pose.linear());
   btTransform t;
   t.setOrigin(btVector3(0.002, 0, kR));
   t.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
   EXPECT_TRUE(a->getCenterOfMassTransform() == t);
-  btRigidBody* moving = world.addDynamic(sphere, kMass, Eigen::Vector3d::Constant(I),
-                                         Eigen::Isometry3d(Eigen::Translation3d(0.008, 0, 0.005)),
-                                         BodyInfo{nullptr, Material::Ribbon, kOther, 0, kR},
-                                         Eigen::Vector3d(1, 2, 3));
+  Body* moving = world.addDynamic(sphere, kMass, Eigen::Vector3d::Constant(I),
+                                  Eigen::Isometry3d(Eigen::Translation3d(0.008, 0, 0.005)),
+                                  BodyInfo{nullptr, Material::Ribbon, kOther, 0, kR},
+                                  Eigen::Vector3d(1, 2, 3));
   EXPECT_EQ(bodyState(moving).velocity, Eigen::Vector3d(1, 2, 3));
   setBodyVelocity(moving, Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 4));
   EXPECT_EQ(bodyState(moving).velocity, Eigen::Vector3d::Zero());

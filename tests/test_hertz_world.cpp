@@ -30,6 +30,8 @@
 
 #include "hertz_closed_form.hpp"
 
+#include "engine/bullet/convert.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/contact_probe.hpp"
 #include "engine/materials.hpp"
@@ -88,10 +90,10 @@ SolverSpec hertzSolver(double dt, int threads = 1) {
 struct Rig {
   Rig(const InteractionSpec& table, double dt, const btVector3& gravity = btVector3(0, 0, 0),
       int threads = 1)
-      : world(table, hertzSolver(dt, threads), gravity) {}
+      : world(table, hertzSolver(dt, threads), toEigen(gravity)) {}
 
-  btRigidBody* sphere(double radius, double density, const Vector3d& at, const Vector3d& v,
-                      int index, const Vector3d& w = Vector3d::Zero()) {
+  Body* sphere(double radius, double density, const Vector3d& at, const Vector3d& v, int index,
+               const Vector3d& w = Vector3d::Zero()) {
     const double m = sphereMass(radius, density);
     const double inertia = 0.4 * m * radius * radius;
     return world.addDynamic(world.sphereShape(radius), m, Vector3d::Constant(inertia), placed(at),
@@ -99,7 +101,7 @@ struct Rig {
   }
   // A static steel slab whose top face is the plane z = 0 (10 cm square, 1 cm thick, its edges
   // rounded by 0.1 mm far from every contact).
-  btRigidBody* floor() {
+  Body* floor() {
     return world.addStatic(world.boxShape(Vector3d(0.05, 0.05, 0.005), 1e-4),
                            placed(Vector3d(0, 0, -0.005)),
                            BodyInfo{nullptr, Material::Steel, kWallTag, 0});
@@ -108,15 +110,15 @@ struct Rig {
   PhysicsWorld world;
 };
 
-Vector3d velocity(const btRigidBody* b) {
+Vector3d velocity(const Body* b) {
   const btVector3& v = b->getLinearVelocity();
   return Vector3d(v.x(), v.y(), v.z());
 }
-Vector3d spin(const btRigidBody* b) {
+Vector3d spin(const Body* b) {
   const btVector3& w = b->getAngularVelocity();
   return Vector3d(w.x(), w.y(), w.z());
 }
-Vector3d centre(const btRigidBody* b) {
+Vector3d centre(const Body* b) {
   const btVector3& p = b->getCenterOfMassPosition();
   return Vector3d(p.x(), p.y(), p.z());
 }
@@ -172,7 +174,8 @@ Record runContact(PhysicsWorld& world, ContactProbe& probe, Overlap overlap, int
 
 // Every dynamic body finite and within 10 cm of the origin (no scene here reaches 1 cm).
 ::testing::AssertionResult healthy(const PhysicsWorld& world) {
-  return testing::worldHealthy(world, btVector3(-0.1, -0.1, -0.1), btVector3(0.1, 0.1, 0.1));
+  return testing::worldHealthy(world, Eigen::Vector3d(-0.1, -0.1, -0.1),
+                               Eigen::Vector3d(0.1, 0.1, 0.1));
 }
 
 TEST(HertzWorld, TwoIdenticalSpheresMeetAsHertzSays) {
@@ -193,8 +196,8 @@ TEST(HertzWorld, TwoIdenticalSpheresMeetAsHertzSays) {
     const double dt = h.duration / n;
     Rig rig(table, dt);
     const double gap = 2 * kRadiusA + 1e-6;
-    btRigidBody* a = rig.sphere(kRadiusA, kRhoA, Vector3d(0, 0, 0.5 * gap), Vector3d(0, 0, -v), 0);
-    btRigidBody* b = rig.sphere(kRadiusA, kRhoA, Vector3d(0, 0, -0.5 * gap), Vector3d(0, 0, v), 1);
+    Body* a = rig.sphere(kRadiusA, kRhoA, Vector3d(0, 0, 0.5 * gap), Vector3d(0, 0, -v), 0);
+    Body* b = rig.sphere(kRadiusA, kRhoA, Vector3d(0, 0, -0.5 * gap), Vector3d(0, 0, v), 1);
     ContactProbe probe(kSphereTag, {kSphereTag}, 2);
     const Record r = runContact(
         rig.world, probe, [&] { return 2 * kRadiusA - (centre(a) - centre(b)).norm(); }, 10 * n);
@@ -227,9 +230,9 @@ TEST(HertzWorld, UnequalSpheresUseTheEffectiveRadiusAndMass) {
   for (int n : kStepsPerContact) {
     const double dt = h.duration / n;
     Rig rig(table, dt);
-    btRigidBody* a = rig.sphere(kRadiusA, kRhoA, Vector3d::Zero(), Vector3d::Zero(), 0);
-    btRigidBody* b = rig.sphere(kRadiusB, kRhoB, Vector3d(0, 0, kRadiusA + kRadiusB + 1e-6),
-                                Vector3d(0, 0, -v), 1);
+    Body* a = rig.sphere(kRadiusA, kRhoA, Vector3d::Zero(), Vector3d::Zero(), 0);
+    Body* b = rig.sphere(kRadiusB, kRhoB, Vector3d(0, 0, kRadiusA + kRadiusB + 1e-6),
+                         Vector3d(0, 0, -v), 1);
     ContactProbe probe(kSphereTag, {kSphereTag}, 2);
     const Record r = runContact(
         rig.world, probe, [&] { return kRadiusA + kRadiusB - (centre(a) - centre(b)).norm(); },
@@ -295,8 +298,7 @@ TEST(HertzWorld, ASphereReboundsFromAStaticWallAtTheRestitution) {
     for (int n : kStepsPerContact) {
       Rig rig(table, h.duration / n);
       rig.floor();
-      btRigidBody* s =
-          rig.sphere(kRadiusA, kRhoA, Vector3d(0, 0, kRadiusA + 1e-6), Vector3d(0, 0, -v), 0);
+      Body* s = rig.sphere(kRadiusA, kRhoA, Vector3d(0, 0, kRadiusA + 1e-6), Vector3d(0, 0, -v), 0);
       ContactProbe probe(kSphereTag, {kWallTag}, 1);
       const Record r = runContact(
           rig.world, probe, [&] { return kRadiusA - centre(s).z(); }, 10 * n);
@@ -396,7 +398,7 @@ TEST(HertzWorld, ObliqueImpactsOnAWallFollowTheSlidingRelationsAndTheStickingCur
       const std::string at = std::to_string(deg) + " deg, " + std::to_string(n) + " steps";
       Rig rig(table, h.duration / n);
       rig.floor();
-      btRigidBody* s =
+      Body* s =
           rig.sphere(kRadiusA, kRhoA, Vector3d(0, 0, kRadiusA + 1e-7), Vector3d(vt, 0, -vn), 0);
       ContactProbe probe(kSphereTag, {kWallTag}, 1);
       const Record r = runContact(
@@ -452,8 +454,8 @@ TEST(HertzWorld, ARollingSphereDeceleratesAtTheModelsRateAndStops) {
     const double dt = 2 * kPi / wt / perPeriod;
     Rig rig(table, dt, btVector3(0, 0, -g));
     rig.floor();
-    btRigidBody* s = rig.sphere(kRadiusA, kRhoA, Vector3d(0, 0, kRadiusA - d0), Vector3d(v0, 0, 0),
-                                0, Vector3d(0, v0 / kRadiusA, 0));
+    Body* s = rig.sphere(kRadiusA, kRhoA, Vector3d(0, 0, kRadiusA - d0), Vector3d(v0, 0, 0), 0,
+                         Vector3d(0, v0 / kRadiusA, 0));
     const long steps = static_cast<long>(1.5 * tStop / dt);
     double vHalf = -1, xStop = 0, vLate = 0;
     bool stopped = false;
@@ -480,16 +482,16 @@ TEST(HertzWorld, ARollingSphereDeceleratesAtTheModelsRateAndStops) {
 // A steel kinematic body moving at V along `dir` strikes a ribbon sphere at rest (no gravity,
 // no friction), moved by setKinematicPose to its end-of-step pose before each step. Returns the
 // sphere's velocity after the contact.
-Vector3d struckBy(btCollisionShape* (*make)(PhysicsWorld&), double halfThickness, double rStar,
+Vector3d struckBy(Shape* (*make)(PhysicsWorld&), double halfThickness, double rStar,
                   const Vector3d& dir, double V, double e, int n, bool* ended) {
   const InteractionSpec table = pairTable(Material::Ribbon, Material::Steel, e, 0.0, 0.0);
   const HertzMindlinLaw law = HertzMindlinLaw::between(Material::Ribbon, Material::Steel, table);
   const Hertz h = hertz(law.e_star, rStar, sphereMass(kRadiusA, kRhoA), V);
   Rig rig(table, h.duration / n);
-  btRigidBody* s = rig.sphere(kRadiusA, kRhoA, Vector3d::Zero(), Vector3d::Zero(), 0);
+  Body* s = rig.sphere(kRadiusA, kRhoA, Vector3d::Zero(), Vector3d::Zero(), 0);
   const Vector3d start = -(halfThickness + kRadiusA + 1e-6) * dir;  // 1 um clear
-  btRigidBody* k = rig.world.addKinematic(make(rig.world), placed(start),
-                                          BodyInfo{nullptr, Material::Steel, kPusherTag, 0});
+  Body* k = rig.world.addKinematic(make(rig.world), placed(start),
+                                   BodyInfo{nullptr, Material::Steel, kPusherTag, 0});
   ContactProbe probe(kSphereTag, {kPusherTag}, 1);
   int step = 0;
   const double dt = rig.world.timeStep();
@@ -555,7 +557,7 @@ std::vector<double> runPile(int threads, int steps, int* contactSteps, int perRo
                                : Vector3d(0, sign * (kPileHalf + 0.5 * t), 6e-3);
     rig.world.addStatic(rig.world.boxShape(half, 1e-4), placed(at), steel);
   }
-  std::vector<btRigidBody*> spheres;
+  std::vector<Body*> spheres;
   for (int layer = 0; layer < layers; ++layer) {
     const double pitch = layer == 0 ? 2 * kRadiusA - 1e-6 : 2 * kRadiusA + 5e-5;
     const double z = layer == 0 ? kRadiusA - 1e-6 : kRadiusA + layer * (2 * kRadiusA + 1e-4);
@@ -577,13 +579,13 @@ std::vector<double> runPile(int threads, int steps, int* contactSteps, int perRo
     if (rig.world.contactEnergy() > 0) ++*contactSteps;
     if (k % 50 == 49) {
       EXPECT_TRUE(testing::worldHealthy(
-          rig.world, btVector3(-kPileHalf, -kPileHalf, 0) - btVector3(0.01, 0.01, 0.01),
-          btVector3(kPileHalf, kPileHalf, 0.02)))
+          rig.world, Eigen::Vector3d(-kPileHalf, -kPileHalf, 0) - Eigen::Vector3d(0.01, 0.01, 0.01),
+          Eigen::Vector3d(kPileHalf, kPileHalf, 0.02)))
           << "step " << k << ", " << threads << " threads";
     }
   }
   std::vector<double> state;
-  for (const btRigidBody* b : spheres) {
+  for (const Body* b : spheres) {
     const btTransform& x = b->getWorldTransform();
     const btQuaternion q = x.getRotation();
     for (double c :
@@ -643,12 +645,12 @@ TEST(HertzWorld, AnAabbSkinChangesNoContact) {
   auto bounce = [](double skin) {
     SolverSpec s = hertzSolver(1e-6);
     s.aabb_skin = skin;
-    PhysicsWorld world(InteractionSpec{}, s, btVector3(0, 0, -9.81));
+    PhysicsWorld world(InteractionSpec{}, s, Eigen::Vector3d(0, 0, -9.81));
     world.addStatic(world.boxShape(Vector3d(0.05, 0.05, 0.005), 1e-4),
                     placed(Vector3d(0, 0, -0.005)),
                     BodyInfo{nullptr, Material::Steel, kWallTag, 0});
     const double m = sphereMass(kRadiusA, kRhoA);
-    btRigidBody* b = world.addDynamic(
+    Body* b = world.addDynamic(
         world.sphereShape(kRadiusA), m, Vector3d::Constant(0.4 * m * kRadiusA * kRadiusA),
         placed(Vector3d(0, 0, kRadiusA + 2e-3)),
         BodyInfo{nullptr, Material::Ribbon, kSphereTag, 0, kRadiusA}, Vector3d(0.05, 0, -0.3));

@@ -5,6 +5,7 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -21,10 +22,10 @@ Spinner spin(bool series, const btVector3& inertia, const btVector3& w, int step
   SolverSpec solver{dt, 10};
   solver.swept_aabbs = false;
   solver.series_integration = series;
-  PhysicsWorld world(InteractionSpec{}, solver, btVector3(0, 0, 0));
+  PhysicsWorld world(InteractionSpec{}, solver, Eigen::Vector3d(0, 0, 0));
   btSphereShape shape(0.9e-3);
-  btRigidBody* body = world.addDynamic(&shape, 1.2e-5, inertia, btTransform::getIdentity(),
-                                       BodyInfo{nullptr, Material::Ribbon, 1, 0});
+  Body* body = addDynamic(world, &shape, 1.2e-5, inertia, btTransform::getIdentity(),
+                          BodyInfo{nullptr, Material::Ribbon, 1, 0});
   body->setLinearVelocity(btVector3(0.3, -1.2, 2.0));
   body->setAngularVelocity(w);
   for (int i = 0; i < steps; ++i) world.step();

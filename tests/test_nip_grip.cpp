@@ -110,7 +110,7 @@ Nip pass(ContactModel model, double friction, double dt = 3.46e-6, double floorS
   solver.time_step = dt;
   solver.threads = 1;
   solver.broadphase_half_extent = 0.1;
-  PhysicsWorld world(table, solver, btVector3(0, 0, -9.81));
+  PhysicsWorld world(table, solver, Eigen::Vector3d(0, 0, -9.81));
 
   BodyInfo steel;
   steel.material = Material::Steel;
@@ -122,16 +122,15 @@ Nip pass(ContactModel model, double friction, double dt = 3.46e-6, double floorS
     // 2 g: light enough that its period on the spring (2 pi sqrt(m / k), 2 ms at 2e4 N/m) is a
     // fifth of the squeeze's ~10 ms, so the squeeze stays quasi-static.
     const double floorMass = 2e-3;
-    btRigidBody* floor =
-        world.addDynamic(world.boxShape(Vector3d(0.08, 0.03, 0.005), 1e-4), floorMass,
-                         Vector3d::Constant(1e-6), placed(Vector3d(0, 0, -0.005)), steel);
+    Body* floor = world.addDynamic(world.boxShape(Vector3d(0.08, 0.03, 0.005), 1e-4), floorMass,
+                                   Vector3d::Constant(1e-6), placed(Vector3d(0, 0, -0.005)), steel);
     mount = std::make_unique<SpringMount>(world, floor, SpringMountSpec{2, floorStiffness, 1.0});
   } else {
     world.addStatic(world.boxShape(Vector3d(0.08, 0.03, 0.005), 1e-4),
                     placed(Vector3d(0, 0, -0.005)), floorInfo);
   }
   const double m = kRho * 4.0 / 3.0 * kPi * kR * kR * kR;
-  btRigidBody* sphere =
+  Body* sphere =
       world.addDynamic(world.sphereShape(kR), m, Vector3d::Constant(0.4 * m * kR * kR),
                        placed(Vector3d(0, 0, kR)), BodyInfo{&table, Material::Ribbon, 1, 0, kR});
 
@@ -145,12 +144,12 @@ Nip pass(ContactModel model, double friction, double dt = 3.46e-6, double floorS
   Eigen::Isometry3d barPose = Eigen::Isometry3d::Identity();
   // capsuleShape's axis is the body's y: the bar lies across x, as in the mill.
   barPose.translation() = Vector3d(barX(0), 0, zc);
-  btRigidBody* bar = world.addKinematic(world.capsuleShape(kBarRadius, 0.04), barPose, steel);
+  Body* bar = world.addKinematic(world.capsuleShape(kBarRadius, 0.04), barPose, steel);
 
   std::unique_ptr<SoftCapsuleContacts> soft;
   if (model == ContactModel::Hertz) {
-    soft = std::make_unique<SoftCapsuleContacts>(world, std::vector<btRigidBody*>{bar},
-                                                 Material::Steel, [&](int, double t) {
+    soft = std::make_unique<SoftCapsuleContacts>(world, std::vector<Body*>{bar}, Material::Steel,
+                                                 [&](int, double t) {
                                                    CapsuleState c;
                                                    c.a = Vector3d(barX(t), -0.02, zc);
                                                    c.b = Vector3d(barX(t), 0.02, zc);
@@ -297,11 +296,11 @@ TEST(SpringMount, OscillatesAtItsPeriodAndRefusesBadInput) {
   solver.time_step = period / 1000;
   solver.threads = 1;
   InteractionSpec table;
-  PhysicsWorld world(table, solver, btVector3(0, 0, -9.81));
+  PhysicsWorld world(table, solver, Eigen::Vector3d(0, 0, -9.81));
   BodyInfo steel;
   steel.material = Material::Steel;
-  btRigidBody* body = world.addDynamic(world.sphereShape(1e-3), m, Vector3d::Constant(1e-9),
-                                       placed(Vector3d(0, 0, 0)), steel);
+  Body* body = world.addDynamic(world.sphereShape(1e-3), m, Vector3d::Constant(1e-9),
+                                placed(Vector3d(0, 0, 0)), steel);
   SpringMount mount(world, body, SpringMountSpec{2, k, 0.0});
   EXPECT_NEAR(mount.period(), period, 1e-12);
   // Displaced by u0 in one step (the spring is relaxed during it), then released at rest.
@@ -315,7 +314,7 @@ TEST(SpringMount, OscillatesAtItsPeriodAndRefusesBadInput) {
   EXPECT_NEAR(mount.displacement(), start, 1e-3 * start);
   EXPECT_NEAR(mount.storedEnergy(), energy, 1e-2 * energy);  // at the same phase: the same
 
-  btRigidBody* fixed = world.addStatic(world.sphereShape(1e-3), placed(Vector3d(1, 0, 0)), steel);
+  Body* fixed = world.addStatic(world.sphereShape(1e-3), placed(Vector3d(1, 0, 0)), steel);
   EXPECT_THROW(SpringMount(world, fixed, SpringMountSpec{2, k, 0}), std::invalid_argument);
   EXPECT_THROW(SpringMount(world, body, SpringMountSpec{3, k, 0}), std::invalid_argument);
   EXPECT_THROW(SpringMount(world, body, SpringMountSpec{2, 0, 0}), std::invalid_argument);

@@ -10,6 +10,7 @@
 
 #include "clumped_mill/clumped_mill_report.hpp"
 #include "clumped_mill/clumped_mill_snapshot.hpp"
+#include "engine/body_state.hpp"
 #include "renderer.hpp"
 #include "scene_outputs.hpp"
 
@@ -226,10 +227,9 @@ TEST(ClumpedMillSnapshot, RebuildsSkippedIdleTimeExactly) {
   EXPECT_NEAR(before.bars[0].a.y(), 0.175 * std::cos(a), 1e-12);
   EXPECT_NEAR(before.bars[0].a.z(), 0.175 * std::sin(a), 1e-12);
   // The live sphere centres are the body's pose applied to the template.
-  const btTransform& x = scene.live()[0].body->getCenterOfMassTransform();
   const Eigen::Vector3d c0 = scene.clump().bodyFrameCentres()[0];
-  const btVector3 p = x * btVector3(c0.x(), c0.y(), c0.z());
-  EXPECT_NEAR((now.spheres[0].centre - Eigen::Vector3d(p.x(), p.y(), p.z())).norm(), 0.0, 1e-15);
+  const Eigen::Vector3d p = bodyState(scene.live()[0].body).pointAt(c0);
+  EXPECT_NEAR((now.spheres[0].centre - p).norm(), 0.0, 1e-15);
 }
 
 int filesIn(const std::filesystem::path& dir, const std::string& ext) {

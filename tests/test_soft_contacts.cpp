@@ -9,6 +9,7 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
+#include "engine/bullet/world.hpp"
 #include "engine/materials.hpp"
 #include "engine/physics_world.hpp"
 #include "engine/soft_contacts.hpp"
@@ -36,20 +37,20 @@ Impact impact(double v, double dt, double restitution, double friction = 0.5,
   contact.pair(Material::Ribbon, Material::Steel).rolling_friction = 0;
   SolverSpec solver;
   solver.time_step = dt;
-  PhysicsWorld world(contact, solver, btVector3(0, 0, 0));
+  PhysicsWorld world(contact, solver, Eigen::Vector3d(0, 0, 0));
   btCapsuleShapeX capsule(kBar, 0.02);
   btSphereShape sphere(kR);
   BodyInfo steel;
   steel.material = Material::Steel;
-  btRigidBody* bar = world.addKinematic(&capsule, btTransform::getIdentity(), steel);
+  Body* bar = addKinematic(world, &capsule, btTransform::getIdentity(), steel);
   BodyInfo ribbon;
   ribbon.material = Material::Ribbon;
   const double m = kRho * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
   const double I = 0.4 * m * kR * kR;
   // Starts 2 um clear of the bar's top, moving down.
-  btRigidBody* s = world.addDynamic(
-      &sphere, m, btVector3(I, I, I),
-      btTransform(btQuaternion::getIdentity(), btVector3(0, 0, kBar + kR + 2e-6)), ribbon);
+  Body* s = addDynamic(world, &sphere, m, btVector3(I, I, I),
+                       btTransform(btQuaternion::getIdentity(), btVector3(0, 0, kBar + kR + 2e-6)),
+                       ribbon);
   s->setLinearVelocity(btVector3(tangential.x(), tangential.y(), -v));
   SoftCapsuleContacts soft(world, {bar}, Material::Steel, [](int, double) {
     CapsuleState c;

@@ -6,6 +6,7 @@
 #include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 #include "engine/world_health.hpp"
 
@@ -17,9 +18,8 @@ TEST(WorldHealth, FindsTheNonFiniteOrEscapedBody) {
   btSphereShape s(1e-3);
   const Eigen::AlignedBox3d box(Eigen::Vector3d::Constant(-0.1), Eigen::Vector3d::Constant(0.1));
   btTransform far(btQuaternion::getIdentity(), btVector3(0.5, 0, 0));
-  world.addStatic(&s, far, BodyInfo{nullptr, Material::Steel, 7, 0});  // outside, but static
-  btRigidBody* a =
-      world.addDynamic(&s, 1e-5, btVector3(1e-12, 1e-12, 1e-12), btTransform::getIdentity(),
+  addStatic(world, &s, far, BodyInfo{nullptr, Material::Steel, 7, 0});  // outside, but static
+  Body* a = addDynamic(world, &s, 1e-5, btVector3(1e-12, 1e-12, 1e-12), btTransform::getIdentity(),
                        BodyInfo{nullptr, Material::Ribbon, 3, 11});
   EXPECT_FALSE(findUnhealthyBody(world, box).has_value());
 
@@ -45,9 +45,9 @@ TEST(EnergyAudit, FreeFallBalancesAndInjectedEnergyTrips) {
   PhysicsWorld world(InteractionSpec{}, SolverSpec{1e-4, 10});
   btSphereShape s(1e-3);
   const double m = 1e-5;
-  btRigidBody* a = world.addDynamic(&s, m, btVector3(4e-12, 4e-12, 4e-12),
-                                    btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 0.1)),
-                                    BodyInfo{nullptr, Material::Ribbon, 3, 0});
+  Body* a = addDynamic(world, &s, m, btVector3(4e-12, 4e-12, 4e-12),
+                       btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 0.1)),
+                       BodyInfo{nullptr, Material::Ribbon, 3, 0});
   a->setLinearVelocity(btVector3(0.3, 0, -1.0));
   a->setAngularVelocity(btVector3(0, 50, 0));
   EnergyAudit audit;

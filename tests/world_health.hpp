@@ -1,7 +1,6 @@
 // Test fixture helper: fail on NaN or escaped bodies, through the engine's own health check.
 #pragma once
 
-#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
 #include "engine/physics_world.hpp"
@@ -10,10 +9,9 @@
 namespace rm::testing {
 
 // Every dynamic body of the world has a finite state and lies inside the box [lo, hi].
-inline ::testing::AssertionResult worldHealthy(const PhysicsWorld& world, const btVector3& lo,
-                                               const btVector3& hi) {
-  const Eigen::AlignedBox3d box(Eigen::Vector3d(lo.x(), lo.y(), lo.z()),
-                                Eigen::Vector3d(hi.x(), hi.y(), hi.z()));
+inline ::testing::AssertionResult worldHealthy(const PhysicsWorld& world, const Eigen::Vector3d& lo,
+                                               const Eigen::Vector3d& hi) {
+  const Eigen::AlignedBox3d box(lo, hi);
   const auto fault = findUnhealthyBody(world, box);
   if (!fault) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure()

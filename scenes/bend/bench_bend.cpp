@@ -9,7 +9,6 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
-#include <btBulletDynamicsCommon.h>
 
 #include "bend/bend.hpp"
 #include "engine/bonded_ribbon.hpp"
@@ -79,24 +78,23 @@ void BM_BulletCeilingA_Steps(benchmark::State& state) {
     solver.broadphase_half_extent = 0.1;
     solver.swept_aabbs = false;  // as the bend test
     auto world = std::make_unique<rm::PhysicsWorld>(contact, solver);
-    btStaticPlaneShape floorShape(btVector3(0, 0, 1), 0);
     rm::BodyInfo steel;
-    world->addStatic(&floorShape, btTransform::getIdentity(), steel);
-    btSphereShape sphere(ribbon.sphere_radius);
+    world->addStatic(world->planeShape(Eigen::Vector3d(0, 0, 1), 0), Eigen::Isometry3d::Identity(),
+                     steel);
+    rm::Shape* sphere = world->sphereShape(ribbon.sphere_radius);
     rm::BodyInfo info;
     info.material = rm::Material::Ribbon;
     info.tag = rm::kBondedSphereTag;
     info.rolling_radius = ribbon.sphere_radius;
     const double m = ribbon.sphereMass();
     const double I = 0.4 * m * ribbon.sphere_radius * ribbon.sphere_radius;
-    std::vector<btRigidBody*> bodies;
+    std::vector<rm::Body*> bodies;
     const int nw = ribbon.spheresWide();
     const auto centres = ribbon.centres();
     for (const Eigen::Vector3d& c : centres) {  // ribbon frame: x across, z along
       bodies.push_back(world->addDynamic(
-          &sphere, m, btVector3(I, I, I),
-          btTransform(btQuaternion::getIdentity(), btVector3(c.z(), c.x(), ribbon.sphere_radius)),
-          info));
+          sphere, m, Eigen::Vector3d(I, I, I),
+          Eigen::Isometry3d(Eigen::Translation3d(c.z(), c.x(), ribbon.sphere_radius)), info));
     }
     for (int i = 0; i < static_cast<int>(bodies.size()); ++i) {
       if ((i + 1) % nw != 0) world->setPairCollides(bodies[i], bodies[i + 1], false);

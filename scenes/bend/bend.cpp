@@ -42,7 +42,7 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
 
   // Supports: capsules along y (a capsule is a segment plus a radius, so contacts with
   // spheres are exact; a cylinder shape would carry Bullet's 4 cm default margin).
-  btCollisionShape* supportShape = world_->capsuleShape(R, across);
+  Shape* supportShape = world_->capsuleShape(R, across);
   BodyInfo steel;
   steel.material = Material::Steel;
   steel.tag = kSupportTag;
@@ -68,8 +68,8 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   // sphere surface under it. Bullet rounds a box's edges by its margin; a 2 um margin keeps
   // the face flat to that (the default 4 cm margin is larger than the blade).
   const double t2 = 0.5 * spec.blade.thickness;
-  btCollisionShape* bladeShape = world_->boxShape(
-      Eigen::Vector3d(t2, 0.5 * across, 0.5 * spec.blade.height), std::min(2e-6, 0.5 * t2));
+  Shape* bladeShape = world_->boxShape(Eigen::Vector3d(t2, 0.5 * across, 0.5 * spec.blade.height),
+                                       std::min(2e-6, 0.5 * t2));
   double top = -1e9;
   for (const Eigen::Vector3d& c : ribbonSpec.centres()) {
     const double dx = std::max(0.0, std::fabs(c.z()) - t2);

@@ -75,8 +75,8 @@ class BendTestScene : public SceneState {
   double dt_ = 0;
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<BondedRibbon> ribbon_;
-  btRigidBody* blade_ = nullptr;
-  btRigidBody* supports_[2] = {nullptr, nullptr};
+  Body* blade_ = nullptr;
+  Body* supports_[2] = {nullptr, nullptr};
   ContactProbe bladeProbe_{kBladeTag, {kBondedSphereTag}, 1};
   ContactProbe supportProbe_{kSupportTag, {kBondedSphereTag}, 2};
   double bladeStartZ_ = 0;  // m, blade face z at t = 0

@@ -83,7 +83,7 @@ void ClumpedMillScene::releaseDueRibbons() {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // the body (principal) frame
     pose.linear() = r.orientation * clump_->ribbonFromBody();
     pose.translation() = r.centre + r.orientation * mp.centre;
-    btRigidBody* body = world_->addDynamic(
+    Body* body = world_->addDynamic(
         clump_->shape(), mp.mass, mp.principal_moments, pose,
         BodyInfo{nullptr, Material::Ribbon, kClumpTag, r.index, clump_->spec().sphere_radius},
         r.velocity);

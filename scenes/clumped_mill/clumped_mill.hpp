@@ -55,7 +55,7 @@ class ClumpedMillScene : public SceneState {
   // Live ribbons: (ribbon id, body).
   struct Live {
     int id;
-    btRigidBody* body;
+    Body* body;
   };
   const std::vector<Live>& live() const { return live_; }
 

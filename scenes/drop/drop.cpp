@@ -6,8 +6,6 @@
 #include <numbers>
 #include <stdexcept>
 
-#include <btBulletDynamicsCommon.h>
-
 #include "engine/body_state.hpp"
 #include "engine/world_health.hpp"
 #include "pipeline/shearable.hpp"
@@ -33,11 +31,6 @@ DropTestScene::DropTestScene(const DropTestSpec& spec)
   }
   checkBondBackend(spec.solver.contact_model, bondSpec_.backend);
   dt_ = spec.contactTimeStep();
-  // The floor: a box whose top face is z = 0. Bullet rounds a box's edges by its margin;
-  // a small margin keeps the face flat to that.
-  baseShape_ = std::make_unique<btBoxShape>(
-      btVector3(spec.base.half_width, spec.base.half_width, 0.5 * spec.base.thickness));
-  baseShape_->setMargin(spec.base.margin);
   startRibbon();
 }
 
@@ -58,10 +51,13 @@ void DropTestScene::startRibbon() {
   steel.material = Material::Steel;
   steel.tag = kDropBaseTag;
   steel.index = 0;
+  // The floor: a box whose top face is z = 0. Bullet rounds a box's edges by its margin;
+  // a small margin keeps the face flat to that.
+  Shape* base = world_->boxShape(
+      Eigen::Vector3d(spec_.base.half_width, spec_.base.half_width, 0.5 * spec_.base.thickness),
+      spec_.base.margin);
   world_->addStatic(
-      baseShape_.get(),
-      btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -0.5 * spec_.base.thickness)),
-      steel);
+      base, Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.5 * spec_.base.thickness)), steel);
 
   Eigen::Isometry3d pose = spec_.ribbonOrientation();
   double lowest = 1e9;

@@ -32,8 +32,6 @@
 #include "run/run_record.hpp"
 #include "run/scene_state.hpp"
 
-class btBoxShape;
-
 namespace rm {
 
 // Tag of the base (physics_world.hpp); the ribbon's spheres carry kBondedSphereTag.
@@ -107,7 +105,6 @@ class DropTestScene : public SceneState {
   BondSpec bondSpec_;      // resolved
   double dt_ = 0;
   int threads_ = 0;
-  std::unique_ptr<btBoxShape> baseShape_;
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<BondedRibbon> ribbon_;
   ContactProbe baseProbe_{kDropBaseTag, {kBondedSphereTag}, 1};

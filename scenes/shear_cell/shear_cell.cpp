@@ -27,7 +27,7 @@ ShearCellScene::ShearCellScene(const ShearCellSpec& spec) : spec_(spec) {
   // Nothing moves more than micrometres a step.
   solver.swept_aabbs = false;
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver,
-                                          btVector3(0, 0, -9.81 / spec.mass_scale));
+                                          Eigen::Vector3d(0, 0, -9.81 / spec.mass_scale));
 
   // The pieces, laid flat along the median circle from angle 0, a gap between neighbours.
   const double r = spec.sphereRadius();

@@ -6,6 +6,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -71,7 +72,7 @@ AnnularCellRig::AnnularCellRig(PhysicsWorld& world, const AnnularCellGeometry& g
   steel.material = Material::Steel;
   steel.tag = baseTag;
   steel.index = 0;
-  base_ = world.addKinematic(baseShape_.get(), btTransform::getIdentity(), steel);
+  base_ = addKinematic(world, baseShape_.get(), btTransform::getIdentity(), steel);
 
   // Lid: plate segments between the walls (less the clearance) and ridges below, in the lid
   // frame whose origin is the plate's underside at the axis.
@@ -94,8 +95,8 @@ AnnularCellRig::AnnularCellRig(PhysicsWorld& world, const AnnularCellGeometry& g
   // Inertia is irrelevant (no rotation); a plate's, to keep Bullet's numbers sane.
   const double I = 0.5 * lidMass * (ri * ri + ro * ro) / 2;
   steel.tag = lidTag;
-  lid_ = world.addDynamic(
-      lidShape_.get(), lidMass, btVector3(I, I, 2 * I),
+  lid_ = addDynamic(
+      world, lidShape_.get(), lidMass, btVector3(I, I, 2 * I),
       btTransform(btQuaternion::getIdentity(), btVector3(0, 0, lidRidgeTipZ + lidTipOffset_)),
       steel);
   lid_->setLinearFactor(btVector3(0, 0, 1));
@@ -133,7 +134,7 @@ bool AnnularCellRig::stopLid() const {
 
 double AnnularCellRig::baseTorqueZ(double dt) const {
   const btCollisionDispatcher* d =
-      static_cast<const btCollisionDispatcher*>(world_.bullet().getDispatcher());
+      static_cast<const btCollisionDispatcher*>(bulletWorld(world_).getDispatcher());
   double torque = 0;
   const int n = d->getNumManifolds();
   for (int m = 0; m < n; ++m) {
@@ -163,7 +164,7 @@ std::vector<double> AnnularCellRig::ridgeAngles() const {
   return a;
 }
 
-void retireBody(PhysicsWorld& world, btRigidBody* body) {
+void retireBody(PhysicsWorld& world, Body* body) {
   world.freeze(body);
 }
 

@@ -24,9 +24,9 @@
 
 #include <Eigen/Dense>
 
+#include "engine/body.hpp"
 #include "engine/body_tag.hpp"
 
-class btRigidBody;
 class btCompoundShape;
 class btBoxShape;
 
@@ -64,8 +64,8 @@ class AnnularCellRig {
   AnnularCellRig(const AnnularCellRig&) = delete;
   AnnularCellRig& operator=(const AnnularCellRig&) = delete;
 
-  btRigidBody* base() const { return base_; }
-  btRigidBody* lid() const { return lid_; }
+  Body* base() const { return base_; }
+  Body* lid() const { return lid_; }
   const AnnularCellGeometry& geometry() const { return geometry_; }
   double lidMass() const { return lidMass_; }
 
@@ -92,14 +92,14 @@ class AnnularCellRig {
   double lidTipOffset_ = 0;  // m, lid ridge tip height below the lid body's origin
   std::vector<std::unique_ptr<btBoxShape>> boxes_;
   std::unique_ptr<btCompoundShape> baseShape_, lidShape_;
-  btRigidBody* base_ = nullptr;
-  btRigidBody* lid_ = nullptr;
+  Body* base_ = nullptr;
+  Body* lid_ = nullptr;
 };
 
 // Takes bodies out of the simulation (sieved away) without destroying them: they are removed
 // from Bullet's world, so nothing touches them and they no longer move, but their owner
 // (a BondedRibbon) still holds and later destroys them. Bonds still joining them to each other
 // act on frozen states and change nothing.
-void retireBody(PhysicsWorld& world, btRigidBody* body);
+void retireBody(PhysicsWorld& world, Body* body);
 
 }  // namespace rm

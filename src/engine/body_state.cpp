@@ -1,12 +1,12 @@
 #include "engine/body_state.hpp"
 
-#include <btBulletDynamicsCommon.h>
+#include "engine/bullet/world.hpp"
 
-#include "engine/bullet_convert.hpp"
+#include "engine/bullet/convert.hpp"
 
 namespace rm {
 
-BodyState bodyState(const btRigidBody* body) {
+BodyState bodyState(const Body* body) {
   BodyState s;
   s.pose = toEigen(body->getCenterOfMassTransform());
   s.velocity = toEigen(body->getLinearVelocity());
@@ -14,7 +14,7 @@ BodyState bodyState(const btRigidBody* body) {
   return s;
 }
 
-void setBodyVelocity(btRigidBody* body, const Eigen::Vector3d& velocity,
+void setBodyVelocity(Body* body, const Eigen::Vector3d& velocity,
                      const Eigen::Vector3d& angularVelocity) {
   body->setLinearVelocity(toBullet(velocity));
   body->setAngularVelocity(toBullet(angularVelocity));

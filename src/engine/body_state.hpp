@@ -4,7 +4,7 @@
 
 #include <Eigen/Geometry>
 
-class btRigidBody;
+#include "engine/body.hpp"
 
 namespace rm {
 
@@ -20,9 +20,9 @@ struct BodyState {
   }
 };
 
-BodyState bodyState(const btRigidBody* body);
+BodyState bodyState(const Body* body);
 // Sets a dynamic body's centre-of-mass and angular velocities.
-void setBodyVelocity(btRigidBody* body, const Eigen::Vector3d& velocity,
+void setBodyVelocity(Body* body, const Eigen::Vector3d& velocity,
                      const Eigen::Vector3d& angularVelocity = Eigen::Vector3d::Zero());
 
 }  // namespace rm

@@ -13,7 +13,8 @@
 #include "core/config.hpp"
 #include "core/random.hpp"
 #include "engine/bond_kernel.hpp"
-#include "engine/bullet_convert.hpp"
+#include "engine/bullet/convert.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -218,7 +219,7 @@ BondNetwork::BondNetwork(PhysicsWorld& world, const BondSpec& spec, std::uint64_
 BondNetwork::~BondNetwork() {
   for (int i = 0; i < size(); ++i) {
     Bond& b = bonds_[i];
-    if (b.constraint) world_.bullet().removeConstraint(b.constraint.get());
+    if (b.constraint) bulletWorld(world_).removeConstraint(b.constraint.get());
     if (kernel_ && kernel_->alive(i)) world_.setPairCollides(b.a, b.b, true);
   }
 }
@@ -227,7 +228,7 @@ bool BondNetwork::alive(int i) const {
   return kernel_ ? kernel_->alive(i) : bonds_[i].constraint != nullptr;
 }
 
-int BondNetwork::add(btRigidBody* a, int idA, double ra, btRigidBody* b, int idB, double rb) {
+int BondNetwork::add(Body* a, int idA, double ra, Body* b, int idB, double rb) {
   const btVector3 xa = a->getCenterOfMassPosition();
   const btVector3 xb = b->getCenterOfMassPosition();
   const btVector3 d = xb - xa;
@@ -300,7 +301,7 @@ int BondNetwork::add(btRigidBody* a, int idA, double ra, btRigidBody* b, int idB
   // Bonded spheres do not collide: the bond carries their interaction (they are touching,
   // and a contact in parallel would make the bond rigid in compression and add friction
   // at the very point the shear spring acts). Collision returns when the bond breaks.
-  world_.bullet().addConstraint(c.get(), !spec_.bonded_spheres_collide);
+  bulletWorld(world_).addConstraint(c.get(), !spec_.bonded_spheres_collide);
   bond.constraint = std::move(c);
   bonds_.push_back(std::move(bond));
   ++live_;
@@ -373,7 +374,7 @@ void BondNetwork::breakBond(int i) {
   const BondLoad l = load(i);
   brokenEnergy_ += loadEnergy(b.section, l) -
                    (l.normal < 0 ? 0.5 * l.normal * l.normal / b.section.k_normal : 0.0);
-  world_.bullet().removeConstraint(b.constraint.get());
+  bulletWorld(world_).removeConstraint(b.constraint.get());
   b.constraint.reset();
   b.feedback.reset();
   --live_;

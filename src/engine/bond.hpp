@@ -28,7 +28,8 @@
 
 #include <Eigen/Dense>
 
-class btRigidBody;
+#include "engine/body.hpp"
+
 class btGeneric6DofSpring2Constraint;
 struct btJointFeedback;
 
@@ -173,7 +174,7 @@ class BondNetwork {
 
   // Bonds spheres a and b (ids chosen by the caller, e.g. sphere index in a ribbon) with
   // radii ra, rb at their current poses. Returns the bond index.
-  int add(btRigidBody* a, int idA, double ra, btRigidBody* b, int idB, double rb);
+  int add(Body* a, int idA, double ra, Body* b, int idB, double rb);
 
   // After each world step. Constraint backend: reads every live bond's force and moment,
   // breaks the ones that fail and records them at `time`. Kernel backend: the bonds already
@@ -206,8 +207,8 @@ class BondNetwork {
 
  private:
   struct Bond {
-    btRigidBody* a = nullptr;
-    btRigidBody* b = nullptr;
+    Body* a = nullptr;
+    Body* b = nullptr;
     int idA = -1, idB = -1;
     BondSection section;
     BondStrength strength;

@@ -6,7 +6,8 @@
 #include <btBulletDynamicsCommon.h>
 
 #include "engine/bond.hpp"
-#include "engine/bullet_convert.hpp"
+#include "engine/bullet/convert.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -44,7 +45,7 @@ BondKernel::~BondKernel() {
   if (postHook_ >= 0) world_.removeHook(postHook_);
 }
 
-int BondKernel::bodyIndex(btRigidBody* body) {
+int BondKernel::bodyIndex(Body* body) {
   // Bodies are few per kernel and added once; a linear search from the back finds a ribbon's
   // neighbours at once (bonds are made in grid order).
   for (int i = static_cast<int>(bodies_.size()) - 1; i >= 0; --i) {
@@ -75,9 +76,8 @@ int BondKernel::bodyIndex(btRigidBody* body) {
   return n - 1;
 }
 
-int BondKernel::add(btRigidBody* a, btRigidBody* b, const Eigen::Vector3d& midpoint,
-                    const Eigen::Vector3d& axis, const BondSection& section,
-                    const BondStrength& strength, double dampingRatio) {
+int BondKernel::add(Body* a, Body* b, const Eigen::Vector3d& midpoint, const Eigen::Vector3d& axis,
+                    const BondSection& section, const BondStrength& strength, double dampingRatio) {
   const int ia = bodyIndex(a), ib = bodyIndex(b);
   if (ia == ib) throw std::invalid_argument("a bond needs two bodies");
   const Eigen::Matrix3d Ra = toEigen(a->getCenterOfMassTransform().getBasis());

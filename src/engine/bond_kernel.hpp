@@ -55,7 +55,7 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
-class btRigidBody;
+#include "engine/body.hpp"
 
 namespace rm {
 
@@ -77,9 +77,8 @@ class BondKernel {
 
   // A bond between bodies a and b at their current poses, its frame at `midpoint` with x
   // along `axis`; damping ratio zeta of each axis's critical damping. Returns its index.
-  int add(btRigidBody* a, btRigidBody* b, const Eigen::Vector3d& midpoint,
-          const Eigen::Vector3d& axis, const BondSection& section, const BondStrength& strength,
-          double dampingRatio);
+  int add(Body* a, Body* b, const Eigen::Vector3d& midpoint, const Eigen::Vector3d& axis,
+          const BondSection& section, const BondStrength& strength, double dampingRatio);
 
   int size() const { return static_cast<int>(alive_.size()); }
   bool alive(int i) const { return alive_[i] != 0; }
@@ -100,7 +99,7 @@ class BondKernel {
   double brokenEnergy() const { return brokenEnergy_; }
 
  private:
-  int bodyIndex(btRigidBody* body);
+  int bodyIndex(Body* body);
   void gather();
   // The pass: loads of all live bonds from the state in x_, R_, v_, w_, stress check and
   // breakage (stamped `time`), forces and torques into force_, torque_.
@@ -128,7 +127,7 @@ class BondKernel {
   int preHook_ = -1, postHook_ = -1;
 
   // Bodies, and their state gathered at the start of each pass.
-  std::vector<btRigidBody*> bodies_;
+  std::vector<Body*> bodies_;
   Eigen::Matrix3Xd x_, v_, w_;            // m, m/s, rad/s
   std::vector<Eigen::Matrix3d> R_;        // body rotation
   Eigen::Matrix3Xd force_, torque_;       // N, N m accumulated in the pass

@@ -6,7 +6,8 @@
 
 #include <btBulletDynamicsCommon.h>
 
-#include "engine/bullet_convert.hpp"
+#include "engine/bullet/convert.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -32,8 +33,8 @@ BondedRibbon::BondedRibbon(PhysicsWorld& world, const RibbonSpec& spec, const Bo
     const Eigen::Vector3d offset = pose.linear() * c;
     const Eigen::Vector3d p = pose.translation() + offset;
     info.index = i++;
-    btRigidBody* s = world.addDynamic(shape_.get(), m, btVector3(I, I, I),
-                                      btTransform(btQuaternion::getIdentity(), toBullet(p)), info);
+    Body* s = addDynamic(world, shape_.get(), m, btVector3(I, I, I),
+                         btTransform(btQuaternion::getIdentity(), toBullet(p)), info);
     s->setLinearVelocity(toBullet(velocity + angularVelocity.cross(offset)));
     s->setAngularVelocity(toBullet(angularVelocity));
     spheres_.push_back(s);
@@ -54,7 +55,7 @@ BondedRibbon::BondedRibbon(PhysicsWorld& world, const RibbonSpec& spec, const Bo
 
 BondedRibbon::~BondedRibbon() {
   bonds_.reset();
-  for (btRigidBody* s : spheres_) world_.removeBody(s);
+  for (Body* s : spheres_) world_.removeBody(s);
 }
 
 Eigen::Vector3d BondedRibbon::position(int i) const {

@@ -11,11 +11,11 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
+#include "engine/body.hpp"
 #include "engine/body_tag.hpp"
 #include "engine/bond.hpp"
 #include "engine/ribbon.hpp"
 
-class btRigidBody;
 class btSphereShape;
 
 namespace rm {
@@ -43,7 +43,7 @@ class BondedRibbon {
   BondedRibbon& operator=(const BondedRibbon&) = delete;
 
   int sphereCount() const { return static_cast<int>(spheres_.size()); }
-  btRigidBody* sphere(int i) const { return spheres_[i]; }
+  Body* sphere(int i) const { return spheres_[i]; }
   // Sphere id of grid cell (along, across).
   int id(int along, int across) const { return along * spec_.spheresWide() + across; }
   Eigen::Vector3d position(int i) const;
@@ -56,7 +56,7 @@ class BondedRibbon {
   PhysicsWorld& world_;
   RibbonSpec spec_;
   std::unique_ptr<btSphereShape> shape_;
-  std::vector<btRigidBody*> spheres_;
+  std::vector<Body*> spheres_;
   std::unique_ptr<BondNetwork> bonds_;
 };
 

@@ -5,6 +5,8 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "engine/bullet/world.hpp"
+
 namespace rm {
 
 MassProperties sphereUnionMassProperties(const std::vector<Eigen::Vector3d>& centres,
@@ -65,5 +67,9 @@ ClumpTemplate::ClumpTemplate(const RibbonSpec& spec) : spec_(spec) {
 }
 
 ClumpTemplate::~ClumpTemplate() = default;
+
+Shape* ClumpTemplate::shape() const {
+  return shapeHandle(compound_.get());
+}
 
 }  // namespace rm

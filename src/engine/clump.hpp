@@ -11,6 +11,7 @@
 
 #include <Eigen/Dense>
 
+#include "engine/body.hpp"
 #include "engine/ribbon.hpp"
 
 class btCompoundShape;
@@ -40,7 +41,7 @@ class ClumpTemplate {
   ClumpTemplate(const ClumpTemplate&) = delete;
   ClumpTemplate& operator=(const ClumpTemplate&) = delete;
 
-  btCompoundShape* shape() const { return compound_.get(); }
+  Shape* shape() const;  // the compound of the clump's spheres
   const MassProperties& massProperties() const { return props_; }
   const RibbonSpec& spec() const { return spec_; }
   // Sphere centres in the body (principal) frame, the frame Bullet's body uses.

@@ -1,4 +1,4 @@
-#include "engine/clump_collision.hpp"
+#include "engine/bullet/clump_collision.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <BulletCollision/CollisionDispatch/btCollisionCreateFunc.h>
 #include <btBulletDynamicsCommon.h>
 
-#include "engine/trough_shape.hpp"
+#include "engine/bullet/trough_shape.hpp"
 
 namespace rm {
 namespace {

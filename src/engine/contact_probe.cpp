@@ -5,7 +5,8 @@
 
 #include <btBulletDynamicsCommon.h>
 
-#include "engine/bullet_convert.hpp"
+#include "engine/bullet/convert.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -24,7 +25,7 @@ void ContactProbe::measure(const PhysicsWorld& world) {
   std::fill(readings_.begin(), readings_.end(), ContactReading());
   const double dt = world.timeStep();
   // Bullet's dispatcher has no const access to its manifolds; this only reads them.
-  btDispatcher* dispatcher = const_cast<btDispatcher*>(world.bullet().getDispatcher());
+  btDispatcher* dispatcher = const_cast<btDispatcher*>(bulletWorld(world).getDispatcher());
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
     const btPersistentManifold* man = dispatcher->getManifoldByIndexInternal(m);
     const BodyInfo& i0 = bodyInfo(man->getBody0());
@@ -92,7 +93,7 @@ std::vector<StrongestContact> strongestContacts(const PhysicsWorld& world, BodyT
     }
     slot->impulse = cp.getAppliedImpulse();
   };
-  const btDispatcher* dispatcher = world.bullet().getDispatcher();
+  const btDispatcher* dispatcher = bulletWorld(world).getDispatcher();
   const int n = dispatcher->getNumManifolds();
   for (int m = 0; m < n; ++m) {
     const btPersistentManifold* manifold =

@@ -6,7 +6,8 @@
 
 #include <btBulletDynamicsCommon.h>
 
-#include "engine/bullet_convert.hpp"
+#include "engine/bullet/convert.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {

@@ -6,8 +6,9 @@
 #include <btBulletDynamicsCommon.h>
 
 #include "core/config.hpp"
+#include "engine/bullet/trough_shape.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
-#include "engine/trough_shape.hpp"
 
 namespace rm {
 
@@ -71,7 +72,7 @@ Mill::Mill(const MillSpec& spec, PhysicsWorld& world, double startTime)
   identity.setIdentity();
   BodyInfo troughInfo{nullptr, Material::Steel, mill_tag::trough};
   troughInfo.backing_stiffness = backing;
-  world.addStatic(trough.get(), identity, troughInfo);
+  addStatic(world, trough.get(), identity, troughInfo);
   shapes_.push_back(std::move(trough));
 
   // Side walls: y = +-R, from the axis plane up to z = R, plus a chute of the same walls above
@@ -85,7 +86,7 @@ Mill::Mill(const MillSpec& spec, PhysicsWorld& world, double startTime)
     btTransform t;
     t.setIdentity();
     t.setOrigin(btVector3(0, s * (R + 0.5 * wall), 0.5 * sideHeight));
-    world.addStatic(side.get(), t, BodyInfo{nullptr, Material::Steel, mill_tag::side_wall, s > 0});
+    addStatic(world, side.get(), t, BodyInfo{nullptr, Material::Steel, mill_tag::side_wall, s > 0});
   }
   shapes_.push_back(std::move(side));
 
@@ -96,7 +97,7 @@ Mill::Mill(const MillSpec& spec, PhysicsWorld& world, double startTime)
     btTransform t;
     t.setIdentity();
     t.setOrigin(btVector3(s * (0.5 * L + 0.5 * wall), 0, 0.5 * R));
-    world.addStatic(end.get(), t, BodyInfo{nullptr, Material::Steel, mill_tag::end_wall, s > 0});
+    addStatic(world, end.get(), t, BodyInfo{nullptr, Material::Steel, mill_tag::end_wall, s > 0});
   }
   shapes_.push_back(std::move(end));
 
@@ -108,7 +109,7 @@ Mill::Mill(const MillSpec& spec, PhysicsWorld& world, double startTime)
     btTransform t;
     t.setIdentity();
     bars_.push_back(
-        world.addKinematic(bar.get(), t, BodyInfo{nullptr, Material::Steel, mill_tag::bar, i}));
+        addKinematic(world, bar.get(), t, BodyInfo{nullptr, Material::Steel, mill_tag::bar, i}));
   }
   shapes_.push_back(std::move(bar));
   for (int i = 0; i < spec.bar_count; ++i) {

@@ -15,10 +15,10 @@
 
 #include <Eigen/Dense>
 
+#include "engine/body.hpp"
 #include "engine/body_tag.hpp"
 #include "engine/prescribed_motion.hpp"
 
-class btRigidBody;
 class btCollisionShape;
 
 namespace rm {
@@ -100,13 +100,13 @@ class Mill {
   // t - dt (at construction and after a jump in time).
   void placeBars(double t, double dt);
   const MillSpec& spec() const { return spec_; }
-  const std::vector<btRigidBody*>& bars() const { return bars_; }
+  const std::vector<Body*>& bars() const { return bars_; }
 
  private:
   MillSpec spec_;
   PhysicsWorld& world_;
   std::vector<std::unique_ptr<btCollisionShape>> shapes_;
-  std::vector<btRigidBody*> bars_;
+  std::vector<Body*> bars_;
   std::vector<PrescribedMotion> barMotions_;
 };
 

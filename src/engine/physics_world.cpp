@@ -1,9 +1,10 @@
 #include "engine/physics_world.hpp"
 
-#include "engine/bullet_convert.hpp"
-#include "engine/clump_collision.hpp"
+#include "engine/bullet/clump_collision.hpp"
+#include "engine/bullet/convert.hpp"
+#include "engine/bullet/trough_shape.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/hertz_contacts.hpp"
-#include "engine/trough_shape.hpp"
 
 #include <algorithm>
 
@@ -150,6 +151,20 @@ class DynamicsWorld : public btDiscreteDynamicsWorld {
 
 }  // namespace
 
+struct PhysicsWorld::PairFilter : btOverlapFilterCallback {
+  using Key = std::pair<const void*, const void*>;  // smaller address first
+  struct KeyHash {
+    std::size_t operator()(const Key& k) const {
+      const auto a = reinterpret_cast<std::uintptr_t>(k.first);
+      const auto b = reinterpret_cast<std::uintptr_t>(k.second);
+      return std::hash<std::uintptr_t>()(a * 0x9E3779B97F4A7C15ull ^ b);
+    }
+  };
+  std::unordered_set<Key, KeyHash> excluded;
+  static Key key(const void* a, const void* b) { return a < b ? Key(a, b) : Key(b, a); }
+  bool needBroadphaseCollision(btBroadphaseProxy* p0, btBroadphaseProxy* p1) const override;
+};
+
 bool PhysicsWorld::PairFilter::needBroadphaseCollision(btBroadphaseProxy* p0,
                                                        btBroadphaseProxy* p1) const {
   const bool groups = (p0->m_collisionFilterGroup & p1->m_collisionFilterMask) != 0 &&
@@ -161,10 +176,13 @@ bool PhysicsWorld::PairFilter::needBroadphaseCollision(btBroadphaseProxy* p0,
 const BodyInfo& bodyInfo(const btCollisionObject* object) {
   return *static_cast<const BodyInfo*>(object->getUserPointer());
 }
+const BodyInfo& bodyInfo(const Body* body) {
+  return bodyInfo(static_cast<const btCollisionObject*>(body));
+}
 
 PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec& solver,
-                           const btVector3& gravity)
-    : interactions_(interactions), solver_(solver) {
+                           const Eigen::Vector3d& gravity)
+    : interactions_(interactions), solver_(solver), pairFilter_(std::make_unique<PairFilter>()) {
   if (!(solver.time_step > 0)) throw std::invalid_argument("time step must be positive");
   if (solver.threads < 0) throw std::invalid_argument("threads must be >= 0 (0: every core)");
   // 0: OpenMP's default team, every core unless OMP_NUM_THREADS says otherwise (the campaign
@@ -189,8 +207,8 @@ PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec
                                            solver.swept_aabbs, solver.series_integration);
   // Without the prediction the swept AABB would be the current one twice.
   if (!solver.swept_aabbs) world_->getDispatchInfo().m_useContinuous = false;
-  broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(&pairFilter_);
-  world_->setGravity(gravity);
+  broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(pairFilter_.get());
+  world_->setGravity(toBullet(gravity));
   world_->getSolverInfo().m_numIterations = solver.iterations;
   tuneForMillimetreBodies(*world_);
   // Process-wide hooks (Bullet has no per-world ones); they are stateless and look up the pair
@@ -212,8 +230,8 @@ PhysicsWorld::~PhysicsWorld() {
   }
 }
 
-btRigidBody* PhysicsWorld::add(btCollisionShape* shape, double mass, const btVector3& inertia,
-                               const btTransform& pose, const BodyInfo& info, bool kinematic) {
+Body* PhysicsWorld::add(btCollisionShape* shape, double mass, const btVector3& inertia,
+                        const btTransform& pose, const BodyInfo& info, bool kinematic) {
   infos_.push_back(info);
   infos_.back().interactions = &interactions_;
   // Only kinematic bodies get a motion state (it is how their poses are prescribed). Dynamic
@@ -226,7 +244,7 @@ btRigidBody* PhysicsWorld::add(btCollisionShape* shape, double mass, const btVec
   // The per-body coefficients are unused (the pair table decides) but Bullet only adds
   // rolling-friction rows when a body's own coefficient is non-zero.
   ci.m_rollingFriction = 1.0;
-  auto body = std::make_unique<btRigidBody>(ci);
+  auto body = std::make_unique<Body>(ci);
   body->setUserPointer(&infos_.back());
   // Sleeping thresholds are absolute speeds (0.8 m/s default): a sphere sliding at 0.5 m/s
   // was put to sleep and stopped dead. Nothing in our scenes may sleep.
@@ -241,7 +259,7 @@ btRigidBody* PhysicsWorld::add(btCollisionShape* shape, double mass, const btVec
   if (kinematic) {
     body->setCollisionFlags(body->getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
   }
-  btRigidBody* raw = body.get();
+  Body* raw = body.get();
   world_->addRigidBody(raw);
   bodyListsStale_ = true;
   bodies_.push_back(std::move(body));
@@ -249,21 +267,41 @@ btRigidBody* PhysicsWorld::add(btCollisionShape* shape, double mass, const btVec
   return raw;
 }
 
-btRigidBody* PhysicsWorld::addStatic(btCollisionShape* shape, const btTransform& pose,
-                                     const BodyInfo& info) {
-  return add(shape, 0.0, btVector3(0, 0, 0), pose, info, false);
+// The Bullet-typed calls (engine/bullet/world.hpp), through the world's private parts.
+struct BulletAccess {
+  static Body* add(PhysicsWorld& world, btCollisionShape* shape, double mass,
+                   const btVector3& inertia, const btTransform& pose, const BodyInfo& info,
+                   bool kinematic) {
+    return world.add(shape, mass, inertia, pose, info, kinematic);
+  }
+  static btDiscreteDynamicsWorld& bullet(const PhysicsWorld& world) { return *world.world_; }
+};
+
+btDiscreteDynamicsWorld& bulletWorld(PhysicsWorld& world) {
+  return BulletAccess::bullet(world);
+}
+const btDiscreteDynamicsWorld& bulletWorld(const PhysicsWorld& world) {
+  return BulletAccess::bullet(world);
 }
 
-btRigidBody* PhysicsWorld::addKinematic(btCollisionShape* shape, const btTransform& pose,
-                                        const BodyInfo& info) {
-  return add(shape, 0.0, btVector3(0, 0, 0), pose, info, true);
+Body* addStatic(PhysicsWorld& world, btCollisionShape* shape, const btTransform& pose,
+                const BodyInfo& info) {
+  return BulletAccess::add(world, shape, 0.0, btVector3(0, 0, 0), pose, info, false);
 }
 
-btRigidBody* PhysicsWorld::addDynamic(btCollisionShape* shape, double mass,
-                                      const btVector3& principalInertia, const btTransform& pose,
-                                      const BodyInfo& info) {
+Body* addKinematic(PhysicsWorld& world, btCollisionShape* shape, const btTransform& pose,
+                   const BodyInfo& info) {
+  return BulletAccess::add(world, shape, 0.0, btVector3(0, 0, 0), pose, info, true);
+}
+
+Body* addDynamic(PhysicsWorld& world, btCollisionShape* shape, double mass,
+                 const btVector3& principalInertia, const btTransform& pose, const BodyInfo& info) {
   if (!(mass > 0)) throw std::invalid_argument("dynamic body needs a positive mass");
-  return add(shape, mass, principalInertia, pose, info, false);
+  return BulletAccess::add(world, shape, mass, principalInertia, pose, info, false);
+}
+
+void setKinematicPose(Body* body, const btTransform& pose) {
+  body->getMotionState()->setWorldTransform(pose);
 }
 
 namespace {
@@ -278,63 +316,71 @@ btTransform bulletPose(const Eigen::Isometry3d& pose) {
 }
 }  // namespace
 
-btRigidBody* PhysicsWorld::addStatic(btCollisionShape* shape, const Eigen::Isometry3d& pose,
-                                     const BodyInfo& info) {
-  return addStatic(shape, bulletPose(pose), info);
+Body* PhysicsWorld::addStatic(Shape* shape, const Eigen::Isometry3d& pose, const BodyInfo& info) {
+  return rm::addStatic(*this, bulletShape(shape), bulletPose(pose), info);
 }
 
-btRigidBody* PhysicsWorld::addKinematic(btCollisionShape* shape, const Eigen::Isometry3d& pose,
-                                        const BodyInfo& info) {
-  return addKinematic(shape, bulletPose(pose), info);
+Body* PhysicsWorld::addKinematic(Shape* shape, const Eigen::Isometry3d& pose,
+                                 const BodyInfo& info) {
+  return rm::addKinematic(*this, bulletShape(shape), bulletPose(pose), info);
 }
 
-btRigidBody* PhysicsWorld::addDynamic(btCollisionShape* shape, double mass,
-                                      const Eigen::Vector3d& principalInertia,
-                                      const Eigen::Isometry3d& pose, const BodyInfo& info,
-                                      const Eigen::Vector3d& velocity,
-                                      const Eigen::Vector3d& angularVelocity) {
-  btRigidBody* body = addDynamic(shape, mass, toBullet(principalInertia), bulletPose(pose), info);
+Body* PhysicsWorld::addDynamic(Shape* shape, double mass, const Eigen::Vector3d& principalInertia,
+                               const Eigen::Isometry3d& pose, const BodyInfo& info,
+                               const Eigen::Vector3d& velocity,
+                               const Eigen::Vector3d& angularVelocity) {
+  Body* body = rm::addDynamic(*this, bulletShape(shape), mass, toBullet(principalInertia),
+                              bulletPose(pose), info);
   body->setLinearVelocity(toBullet(velocity));
   body->setAngularVelocity(toBullet(angularVelocity));
   return body;
 }
 
-void PhysicsWorld::setKinematicPose(btRigidBody* body, const Eigen::Isometry3d& pose) {
-  setKinematicPose(body, bulletPose(pose));
+void PhysicsWorld::setKinematicPose(Body* body, const Eigen::Isometry3d& pose) {
+  rm::setKinematicPose(body, bulletPose(pose));
 }
 
-btCollisionShape* PhysicsWorld::sphereShape(double radius) {
+Shape* PhysicsWorld::sphereShape(double radius) {
   shapes_.push_back(std::make_unique<btSphereShape>(radius));
-  return shapes_.back().get();
+  return shapeHandle(shapes_.back().get());
 }
 
-btCollisionShape* PhysicsWorld::capsuleShape(double radius, double height) {
+Shape* PhysicsWorld::capsuleShape(double radius, double height) {
   shapes_.push_back(std::make_unique<btCapsuleShape>(radius, height));
-  return shapes_.back().get();
+  return shapeHandle(shapes_.back().get());
 }
 
-btCollisionShape* PhysicsWorld::boxShape(const Eigen::Vector3d& half, double margin) {
+Shape* PhysicsWorld::boxShape(const Eigen::Vector3d& half, double margin) {
   auto box = std::make_unique<btBoxShape>(toBullet(half));
   box->setMargin(margin);
   shapes_.push_back(std::move(box));
-  return shapes_.back().get();
+  return shapeHandle(shapes_.back().get());
 }
 
-void PhysicsWorld::freeze(btRigidBody* body) {
+Shape* PhysicsWorld::planeShape(const Eigen::Vector3d& normal, double offset) {
+  shapes_.push_back(std::make_unique<btStaticPlaneShape>(toBullet(normal), offset));
+  return shapeHandle(shapes_.back().get());
+}
+
+bool PhysicsWorld::frozen(const Body* body) const {
+  return frozen_.count(body) != 0;
+}
+
+void PhysicsWorld::freeze(Body* body) {
   if (frozen_.count(body) != 0) return;
   world_->removeRigidBody(body);
   frozen_.insert(body);
   bodyListsStale_ = true;
 }
 
-void PhysicsWorld::removeBody(btRigidBody* body) {
+void PhysicsWorld::removeBody(Body* body) {
   auto it = std::find_if(bodies_.begin(), bodies_.end(),
                          [body](const auto& b) { return b.get() == body; });
   if (it == bodies_.end()) throw std::logic_error("removeBody: not a body of this world");
   if (frozen_.erase(body) == 0) world_->removeRigidBody(body);
   bodyListsStale_ = true;
-  if (!pairFilter_.excluded.empty()) {
-    std::erase_if(pairFilter_.excluded,
+  if (!pairFilter_->excluded.empty()) {
+    std::erase_if(pairFilter_->excluded,
                   [body](const PairFilter::Key& k) { return k.first == body || k.second == body; });
   }
   btMotionState* motion = body->getMotionState();
@@ -342,10 +388,6 @@ void PhysicsWorld::removeBody(btRigidBody* body) {
   if (motion != nullptr) {
     std::erase_if(motionStates_, [motion](const auto& m) { return m.get() == motion; });
   }
-}
-
-void PhysicsWorld::setKinematicPose(btRigidBody* body, const btTransform& pose) {
-  body->getMotionState()->setWorldTransform(pose);
 }
 
 void PhysicsWorld::step() {
@@ -494,20 +536,20 @@ void PhysicsWorld::removeHook(int id) {
   std::erase_if(postHooks_, [id](const Hook& h) { return h.id == id; });
 }
 
-void PhysicsWorld::setPairCollides(const btCollisionObject* a, const btCollisionObject* b,
-                                   bool collides) {
-  const PairFilter::Key k = PairFilter::key(a, b);
-  btBroadphaseProxy* pa = const_cast<btCollisionObject*>(a)->getBroadphaseHandle();
-  btBroadphaseProxy* pb = const_cast<btCollisionObject*>(b)->getBroadphaseHandle();
+void PhysicsWorld::setPairCollides(const Body* a, const Body* b, bool collides) {
+  const PairFilter::Key k = PairFilter::key(static_cast<const btCollisionObject*>(a),
+                                            static_cast<const btCollisionObject*>(b));
+  btBroadphaseProxy* pa = const_cast<Body*>(a)->getBroadphaseHandle();
+  btBroadphaseProxy* pb = const_cast<Body*>(b)->getBroadphaseHandle();
   btOverlappingPairCache* cache = broadphase_->getOverlappingPairCache();
   if (!collides) {
-    if (!pairFilter_.excluded.insert(k).second) return;
+    if (!pairFilter_->excluded.insert(k).second) return;
     // The broadphase only offers a pair when its AABBs start to overlap; one already in the
     // cache (bodies created touching) is removed here, with its contact manifold.
     if (pa != nullptr && pb != nullptr) cache->removeOverlappingPair(pa, pb, dispatcher_.get());
     return;
   }
-  if (pairFilter_.excluded.erase(k) == 0) return;
+  if (pairFilter_->excluded.erase(k) == 0) return;
   // Nor does it offer again a pair that already overlaps: add it now if the AABBs overlap
   // (the broadphase removes it as usual once they separate).
   if (pa != nullptr && pb != nullptr &&
@@ -516,8 +558,9 @@ void PhysicsWorld::setPairCollides(const btCollisionObject* a, const btCollision
   }
 }
 
-bool PhysicsWorld::pairCollides(const btCollisionObject* a, const btCollisionObject* b) const {
-  return !pairFilter_.excluded.contains(PairFilter::key(a, b));
+bool PhysicsWorld::pairCollides(const Body* a, const Body* b) const {
+  return !pairFilter_->excluded.contains(PairFilter::key(static_cast<const btCollisionObject*>(a),
+                                                         static_cast<const btCollisionObject*>(b)));
 }
 
 }  // namespace rm

@@ -4,13 +4,13 @@
 
 #include <btBulletDynamicsCommon.h>
 
-#include "engine/bullet_convert.hpp"
+#include "engine/bullet/convert.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
 
-PrescribedMotion::PrescribedMotion(btRigidBody* body, Path path)
-    : body_(body), path_(std::move(path)) {
+PrescribedMotion::PrescribedMotion(Body* body, Path path) : body_(body), path_(std::move(path)) {
   if (body_ == nullptr || !body_->isKinematicObject()) {
     throw std::invalid_argument("PrescribedMotion: the body must be kinematic");
   }
@@ -21,11 +21,11 @@ void PrescribedMotion::place(double t, double dt) {
   const btTransform now = toBulletTransform(path_(t));
   body_->setWorldTransform(now);
   body_->setInterpolationWorldTransform(toBulletTransform(path_(t - dt)));
-  PhysicsWorld::setKinematicPose(body_, now);
+  rm::setKinematicPose(body_, now);
 }
 
 void PrescribedMotion::drive(double t) {
-  PhysicsWorld::setKinematicPose(body_, toBulletTransform(path_(t)));
+  rm::setKinematicPose(body_, toBulletTransform(path_(t)));
 }
 
 }  // namespace rm

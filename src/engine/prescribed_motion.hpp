@@ -12,14 +12,14 @@
 
 #include <Eigen/Geometry>
 
-class btRigidBody;
+#include "engine/body.hpp"
 
 namespace rm {
 
 class PrescribedMotion {
  public:
   using Path = std::function<Eigen::Isometry3d(double t)>;  // pose at time t (s), SI
-  PrescribedMotion(btRigidBody* body, Path path);
+  PrescribedMotion(Body* body, Path path);
 
   // Puts the body at path(t), moving as it did over [t - dt, t]: for the first step, or after
   // the scene jumps over idle time.
@@ -27,11 +27,11 @@ class PrescribedMotion {
   // Before the world's step from time t.
   void drive(double t);
 
-  btRigidBody* body() const { return body_; }
+  Body* body() const { return body_; }
   Eigen::Isometry3d pose(double t) const { return path_(t); }
 
  private:
-  btRigidBody* body_;
+  Body* body_;
   Path path_;
 };
 

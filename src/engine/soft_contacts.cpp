@@ -7,14 +7,14 @@
 
 #include <btBulletDynamicsCommon.h>
 
-#include "engine/bullet_convert.hpp"
+#include "engine/bullet/convert.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
 
-SoftCapsuleContacts::SoftCapsuleContacts(PhysicsWorld& world,
-                                         std::vector<btRigidBody*> capsuleBodies,
+SoftCapsuleContacts::SoftCapsuleContacts(PhysicsWorld& world, std::vector<Body*> capsuleBodies,
                                          Material capsuleMaterial, CapsulePath capsules)
     : world_(world),
       capsuleBodies_(std::move(capsuleBodies)),
@@ -30,7 +30,7 @@ SoftCapsuleContacts::~SoftCapsuleContacts() {
   world_.removeHook(hook_);
 }
 
-void SoftCapsuleContacts::addSphere(btRigidBody* sphere, double radius, Material material) {
+void SoftCapsuleContacts::addSphere(Body* sphere, double radius, Material material) {
   int law = -1;
   for (std::size_t k = 0; k < lawMaterial_.size(); ++k) {
     if (lawMaterial_[k] == material) law = static_cast<int>(k);
@@ -51,10 +51,10 @@ void SoftCapsuleContacts::addSphere(btRigidBody* sphere, double radius, Material
   law_.push_back(law);
   histories_.push_back(0);
   maxRadius_ = std::max(maxRadius_, radius);
-  for (btRigidBody* c : capsuleBodies_) world_.setPairCollides(sphere, c, false);
+  for (Body* c : capsuleBodies_) world_.setPairCollides(sphere, c, false);
 }
 
-void SoftCapsuleContacts::removeSphere(btRigidBody* sphere) {
+void SoftCapsuleContacts::removeSphere(Body* sphere) {
   const auto it = std::find(spheres_.begin(), spheres_.end(), sphere);
   if (it == spheres_.end()) return;
   const std::size_t i = static_cast<std::size_t>(it - spheres_.begin());

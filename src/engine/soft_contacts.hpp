@@ -26,10 +26,9 @@
 
 #include <Eigen/Dense>
 
+#include "engine/body.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/materials.hpp"
-
-class btRigidBody;
 
 namespace rm {
 
@@ -61,16 +60,16 @@ class SoftCapsuleContacts {
   // filtered from the spheres) and materials are given here; the contact law is the
   // sphere material's pair with the capsule material in `interactions`.
   using CapsulePath = std::function<CapsuleState(int i, double t)>;
-  SoftCapsuleContacts(PhysicsWorld& world, std::vector<btRigidBody*> capsuleBodies,
+  SoftCapsuleContacts(PhysicsWorld& world, std::vector<Body*> capsuleBodies,
                       Material capsuleMaterial, CapsulePath capsules);
   ~SoftCapsuleContacts();
   SoftCapsuleContacts(const SoftCapsuleContacts&) = delete;
   SoftCapsuleContacts& operator=(const SoftCapsuleContacts&) = delete;
 
   // A sphere that meets the capsules through this law from now on.
-  void addSphere(btRigidBody* sphere, double radius, Material material);
+  void addSphere(Body* sphere, double radius, Material material);
   // Stops computing a sphere's contacts (e.g. it left the world); it stays filtered.
-  void removeSphere(btRigidBody* sphere);
+  void removeSphere(Body* sphere);
 
   const std::vector<SoftContactReading>& readings() const { return readings_; }
   // J, the work the moving capsules have done on the spheres since construction: per contact
@@ -85,11 +84,11 @@ class SoftCapsuleContacts {
   void beforeStep(double dt);
 
   PhysicsWorld& world_;
-  std::vector<btRigidBody*> capsuleBodies_;
+  std::vector<Body*> capsuleBodies_;
   Material capsuleMaterial_;
   CapsulePath capsules_;
   int hook_ = -1;
-  std::vector<btRigidBody*> spheres_;
+  std::vector<Body*> spheres_;
   std::vector<double> radius_, mass_;
   std::vector<int> law_;        // index into laws_, per sphere
   std::vector<int> histories_;  // per sphere: its entries in history_ (most have none)

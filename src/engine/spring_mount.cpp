@@ -6,11 +6,12 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
 
-SpringMount::SpringMount(PhysicsWorld& world, btRigidBody* body, const SpringMountSpec& spec)
+SpringMount::SpringMount(PhysicsWorld& world, Body* body, const SpringMountSpec& spec)
     : world_(world), body_(body), spec_(spec) {
   if (body == nullptr || body->isStaticOrKinematicObject() || body->getInvMass() <= 0) {
     throw std::invalid_argument("SpringMount: the body must be a dynamic body of finite mass");

@@ -11,7 +11,7 @@
 
 #include <Eigen/Dense>
 
-class btRigidBody;
+#include "engine/body.hpp"
 
 namespace rm {
 
@@ -27,7 +27,7 @@ class SpringMount {
  public:
   // Throws std::invalid_argument for a static or kinematic body, an axis outside 0-2, a
   // stiffness that is not positive or a damping ratio outside [0, 2].
-  SpringMount(PhysicsWorld& world, btRigidBody* body, const SpringMountSpec& spec);
+  SpringMount(PhysicsWorld& world, Body* body, const SpringMountSpec& spec);
   ~SpringMount();
   SpringMount(const SpringMount&) = delete;
   SpringMount& operator=(const SpringMount&) = delete;
@@ -41,7 +41,7 @@ class SpringMount {
 
  private:
   PhysicsWorld& world_;
-  btRigidBody* body_;
+  Body* body_;
   SpringMountSpec spec_;
   double rest_ = 0;     // m, the body's coordinate along the axis when mounted
   double damping_ = 0;  // N s/m

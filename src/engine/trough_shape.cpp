@@ -1,4 +1,4 @@
-#include "engine/trough_shape.hpp"
+#include "engine/bullet/trough_shape.hpp"
 
 #include <cmath>
 

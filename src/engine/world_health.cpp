@@ -5,14 +5,15 @@
 
 #include <btBulletDynamicsCommon.h>
 
-#include "engine/bullet_convert.hpp"
+#include "engine/bullet/convert.hpp"
+#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
 
 std::optional<BodyFault> findUnhealthyBody(const PhysicsWorld& world,
                                            const Eigen::AlignedBox3d& box) {
-  const auto& objects = world.bullet().getCollisionObjectArray();
+  const auto& objects = bulletWorld(world).getCollisionObjectArray();
   for (int i = 0; i < objects.size(); ++i) {
     const btRigidBody* body = btRigidBody::upcast(objects[i]);
     if (body == nullptr || body->isStaticOrKinematicObject()) continue;
@@ -57,21 +58,21 @@ bool audited(const btRigidBody* body) {
 
 }  // namespace
 
-double mechanicalEnergy(const btRigidBody* body) {
+double mechanicalEnergy(const Body* body) {
   if (!audited(body)) return 0;
   return kinetic(body, body->getLinearVelocity(), body->getAngularVelocity()) + potential(body);
 }
 
 double mechanicalEnergy(const PhysicsWorld& world) {
-  const auto& objects = world.bullet().getCollisionObjectArray();
+  const auto& objects = bulletWorld(world).getCollisionObjectArray();
   double e = 0;
-  for (int i = 0; i < objects.size(); ++i) e += mechanicalEnergy(btRigidBody::upcast(objects[i]));
+  for (int i = 0; i < objects.size(); ++i) e += mechanicalEnergy(asBody(objects[i]));
   return e;
 }
 
 ContactWork kinematicContactWork(const PhysicsWorld& world) {
   ContactWork w;
-  btDispatcher* dispatcher = const_cast<btDispatcher*>(world.bullet().getDispatcher());
+  btDispatcher* dispatcher = const_cast<btDispatcher*>(bulletWorld(world).getDispatcher());
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
     const btPersistentManifold* man = dispatcher->getManifoldByIndexInternal(m);
     const btRigidBody* b0 = btRigidBody::upcast(man->getBody0());
@@ -101,9 +102,9 @@ ContactWork kinematicContactWork(const PhysicsWorld& world) {
 void EnergyAudit::beforeStep(const PhysicsWorld& world) {
   before_.clear();
   potential_ = 0;
-  const auto& objects = world.bullet().getCollisionObjectArray();
+  const auto& objects = bulletWorld(world).getCollisionObjectArray();
   for (int i = 0; i < objects.size(); ++i) {
-    const btRigidBody* body = btRigidBody::upcast(objects[i]);
+    const Body* body = asBody(objects[i]);
     if (!audited(body)) continue;
     before_.push_back(
         {body, toEigen(body->getLinearVelocity()), toEigen(body->getAngularVelocity())});

@@ -19,9 +19,8 @@
 #include <Eigen/Dense>
 #include <Eigen/Geometry>
 
+#include "engine/body.hpp"
 #include "engine/body_tag.hpp"
-
-class btRigidBody;
 
 namespace rm {
 
@@ -42,7 +41,7 @@ std::optional<BodyFault> findUnhealthyBody(const PhysicsWorld& world,
 // J: kinetic energy (1/2 m v^2 + 1/2 w.I w) and gravitational potential (-m g.x, the body's
 // own gravity) of a dynamic body, or of every dynamic body in the world. Static, kinematic
 // and frozen (removed) bodies count nothing.
-double mechanicalEnergy(const btRigidBody* body);
+double mechanicalEnergy(const Body* body);
 double mechanicalEnergy(const PhysicsWorld& world);
 
 // The work Bullet's rigid contacts with kinematic bodies did on dynamic ones in the step just
@@ -113,7 +112,7 @@ class EnergyAudit {
 
  private:
   struct Before {
-    const btRigidBody* body;
+    const Body* body;
     Eigen::Vector3d v, w;
   };
   double tolerance_;
