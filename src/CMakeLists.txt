@@ -4,7 +4,7 @@
 #   run        run plumbing: atomic output, progress and interrupts, the scene CLI, campaigns,
 #              child processes                                                  (core)
 #   engine     everything behind the Bullet boundary: the world, materials, bodies, contacts,
-#              bonds, the mill's geometry and the feeder                         (core)
+#              bonds, the mill's geometry and the feeder         (core; Bullet PRIVATE)
 #   pipeline   the paper's prediction pipeline (sieving, shear sequences, residence time)
 #                                                                                (core, run)
 #   chain      the prediction simulated end to end: scene runs as child processes, then the
@@ -62,10 +62,11 @@ add_library(ribbonmill_engine STATIC
   engine/trough_shape.cpp
   engine/world_health.cpp
 )
-# Bullet is still PUBLIC for the tests that reach into it through engine/bullet/ (the debt list
-# of tests/test_layers.sh); no public engine header includes it (Body and Shape are our handles).
-target_link_libraries(ribbonmill_engine PUBLIC ribbonmill_core Bullet::Bullet
-  PRIVATE OpenMP::OpenMP_CXX)
+# Bullet is PRIVATE: no public engine header includes it (bodies and shapes are our handles,
+# engine/body.hpp), so nothing above the engine compiles with Bullet's headers. The tests that
+# still reach into it through engine/bullet/ link it themselves (tests/CMakeLists.txt).
+target_link_libraries(ribbonmill_engine PUBLIC ribbonmill_core
+  PRIVATE Bullet::Bullet OpenMP::OpenMP_CXX)
 
 add_library(ribbonmill_pipeline STATIC
   pipeline/fines_fit.cpp
