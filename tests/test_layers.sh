@@ -54,7 +54,7 @@ done | grep . && fail=1
 # count as Bullet.
 debt="tests/test_bar_sweep.cpp tests/test_bond.cpp tests/test_bond_threads.cpp tests/test_clump.cpp
 tests/test_contact_laws.cpp tests/test_contact_probe.cpp tests/test_hertz_world.cpp
-tests/test_integration.cpp tests/test_soft_contacts.cpp tests/test_world_health.cpp"
+tests/test_integration.cpp tests/test_world_health.cpp"
 bullet=$(git grep -l '#include \(<\(bt\|Bullet\|LinearMath\)\|"engine/bullet/\)' | grep -v '^src/engine/')
 for f in $bullet; do
   case " $(echo $debt) " in *" $f "*) ;; *) no "$f includes Bullet outside src/engine/" ;; esac

@@ -6,10 +6,9 @@
 #include <numbers>
 #include <vector>
 
-#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
-#include "engine/bullet/world.hpp"
+#include "engine/body_state.hpp"
 #include "engine/materials.hpp"
 #include "engine/physics_world.hpp"
 #include "engine/soft_contacts.hpp"
@@ -38,20 +37,21 @@ Impact impact(double v, double dt, double restitution, double friction = 0.5,
   SolverSpec solver;
   solver.time_step = dt;
   PhysicsWorld world(contact, solver, Eigen::Vector3d(0, 0, 0));
-  btCapsuleShapeX capsule(kBar, 0.02);
-  btSphereShape sphere(kR);
   BodyInfo steel;
   steel.material = Material::Steel;
-  Body* bar = addKinematic(world, &capsule, btTransform::getIdentity(), steel);
+  // The capsule turned from y onto x, as the soft contact's segment below.
+  Body* bar = world.addKinematic(
+      world.capsuleShape(kBar, 0.02),
+      Eigen::Isometry3d(Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitZ())),
+      steel);
   BodyInfo ribbon;
   ribbon.material = Material::Ribbon;
   const double m = kRho * 4.0 / 3.0 * std::numbers::pi * kR * kR * kR;
   const double I = 0.4 * m * kR * kR;
   // Starts 2 um clear of the bar's top, moving down.
-  Body* s = addDynamic(world, &sphere, m, btVector3(I, I, I),
-                       btTransform(btQuaternion::getIdentity(), btVector3(0, 0, kBar + kR + 2e-6)),
-                       ribbon);
-  s->setLinearVelocity(btVector3(tangential.x(), tangential.y(), -v));
+  Body* s = world.addDynamic(world.sphereShape(kR), m, Eigen::Vector3d(I, I, I),
+                             Eigen::Isometry3d(Eigen::Translation3d(0, 0, kBar + kR + 2e-6)),
+                             ribbon, Eigen::Vector3d(tangential.x(), tangential.y(), -v));
   SoftCapsuleContacts soft(world, {bar}, Material::Steel, [](int, double) {
     CapsuleState c;
     c.a = Eigen::Vector3d(-0.01, 0, 0);
@@ -69,13 +69,13 @@ Impact impact(double v, double dt, double restitution, double friction = 0.5,
       started = true;
       ++out.steps;
       out.peak = std::max(out.peak, r.normal_force);
-    } else if (started && s->getCenterOfMassPosition().z() > kBar + kR) {
+    } else if (started && bodyState(s).pose.translation().z() > kBar + kR) {
       break;  // clear of the bar (the damping's pull can outlast the push)
     }
   }
   out.duration = out.steps * dt;
-  out.rebound = s->getLinearVelocity().z();
-  out.tangential = s->getLinearVelocity().x();
+  out.rebound = bodyState(s).velocity.z();
+  out.tangential = bodyState(s).velocity.x();
   return out;
 }
 
