@@ -108,6 +108,25 @@ def main(src, work):
     check("| every step | all | 40 ± 30 | 1110 ± 2.2e+03 |" in p.stdout,
           f"table8_ensemble.py: every-step row: {p.stdout}")
     check("| paper Table 8 | | | 26.8 |" in p.stdout, f"table8_ensemble.py: paper row: {p.stdout}")
+    # Figs 12-14 as the band over two runs' bar series (and an unfinished run left out).
+    for seed, status in ((1, "finished"), (2, "finished"), (3, "interrupted")):
+        run = os.path.join(camp, "runs", "bonded_A_50mm_50rpm__seed%d" % seed)
+        os.makedirs(run)
+        with open(os.path.join(run, "summary.json"), "w") as f:
+            json.dump({"status": status, "sphere_radius_m": 0.9e-3}, f)
+        with open(os.path.join(run, "bar_series.csv"), "w") as f:
+            f.write("time_s,bar,max_force_N,contacts_at_max,stress_at_max_Pa,mean_force_N\n")
+            for i in range(50):
+                for bar in range(4):
+                    force = seed * (i % 7) if bar == i % 4 else 0
+                    f.write(f"{(i + 1) * 1e-3:.6f},{bar},{force},{1 if force else 0},"
+                            f"{force / 3.24e-6},0\n")
+    bars = os.path.join(work, "table8_bars.png")
+    p = subprocess.run([sys.executable, os.path.join(src, "scenes", "bonded_mill",
+                                                     "table8_ensemble.py"), camp, "--bars", bars],
+                       capture_output=True, text=True)
+    check(p.returncode == 0 and os.path.isfile(bars) and os.path.getsize(bars) > 5000,
+          f"table8_ensemble.py --bars: {p.returncode} {p.stderr}")
 
     if failures:
         print("\n".join(failures), file=sys.stderr)

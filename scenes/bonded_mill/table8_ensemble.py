@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Table 8 over an ensemble: a bonded_mill campaign's table beside the paper's.
 
-Usage: table8_ensemble.py CAMPAIGN_DIR [--png FILE] [--kind all|impacts|sweeps]
+Usage: table8_ensemble.py CAMPAIGN_DIR [--png FILE] [--kind all|impacts|sweeps] [--bars FILE]
 
 Reads CAMPAIGN_DIR/campaign_table.csv (campaign --scene bonded_mill --seeds 1-N ...), where
 every summary field is the mean over the finished runs of a case with the half width of its
@@ -9,10 +9,17 @@ every summary field is the mean over the finished runs of a case with the half w
 stress, mean average stress, t_shear, strain) for every save interval the scene reports
 (every step, 1, 5 and 10 ms) and kind, as mean +- half width, with the paper's row; with
 --png, a figure of the same (one panel per column, log scale, the paper as a black bar).
+With --bars, Figs 12-14 as the ensemble's band: per case, from every finished run's
+bar_series.csv (one row per bar and 1 ms), the largest force, contact area (c d_p^2) and
+stress over the bars in each interval, as the median over runs and the band between their
+10th and 90th percentiles, against the time since the first release.
 """
 import argparse
 import csv
+import glob
+import json
 import math
+import os
 import sys
 
 INTERVALS = [("every_step", "every step"), ("every_1ms", "1 ms"), ("every_5ms", "5 ms"),
@@ -33,11 +40,88 @@ def cell(row, key):
     return "%.4g ± %.2g" % (m, h) if not math.isnan(h) else "%.4g" % m
 
 
+def bar_series(run):
+    """{time: (largest force N, its contact area m^2, largest stress Pa)} over the bars."""
+    with open(os.path.join(run, "summary.json")) as f:
+        summary = json.load(f)
+    if summary.get("status") != "finished":
+        return None
+    d = 2 * summary["sphere_radius_m"]
+    out = {}
+    with open(os.path.join(run, "bar_series.csv"), newline="") as f:
+        for row in csv.DictReader(f):
+            t = round(float(row["time_s"]), 6)
+            force, area, stress = out.get(t, (0.0, 0.0, 0.0))
+            if float(row["max_force_N"]) > force:
+                force, area = float(row["max_force_N"]), int(row["contacts_at_max"]) * d * d
+            out[t] = (force, area, max(stress, float(row["stress_at_max_Pa"])))
+    return out
+
+
+def percentile(xs, q):
+    xs = sorted(xs)
+    k = (len(xs) - 1) * q
+    lo, hi = math.floor(k), math.ceil(k)
+    return xs[lo] + (xs[hi] - xs[lo]) * (k - lo)
+
+
+def plot_bars(campaign, rows, png):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    cases = [r["case"] for r in rows]
+    panels = [("largest bar force (N)", 0, 1.0), ("its contact area (mm^2)", 1, 1e6),
+              ("largest bar stress (kPa)", 2, 1e-3)]
+    fig, axes = plt.subplots(len(panels), len(cases), figsize=(4.5 * len(cases), 9),
+                             squeeze=False, sharex="col")
+    for c, case in enumerate(cases):
+        series = [s for s in (bar_series(r) for r in
+                              sorted(glob.glob(os.path.join(campaign, "runs", case + "__*"))))
+                  if s]
+        times = sorted(set().union(*[s.keys() for s in series])) if series else []
+        for p, (label, k, scale) in enumerate(panels):
+            ax = axes[p][c]
+            med, low, high, ts = [], [], [], []
+            for t in times:
+                xs = [s[t][k] * scale for s in series if t in s]
+                if len(xs) < 2:
+                    continue
+                ts.append(t)
+                med.append(percentile(xs, 0.5))
+                low.append(percentile(xs, 0.1))
+                high.append(percentile(xs, 0.9))
+            if ts:
+                ax.fill_between(ts, low, high, alpha=0.35, step="mid",
+                                label="10-90 %% of %d runs" % len(series))
+                ax.plot(ts, med, lw=0.8, label="median")
+            if k == 2:
+                row = rows[c]
+                paper = number(row, "paper.max_stress_kPa")
+                if not math.isnan(paper):
+                    ax.axhline(paper, color="k", lw=1.5, label="paper Table 8 max")
+                ax.set_xlabel("time since the first release (s)")
+            # Linear near zero, logarithmic above: a nip event (80 N, 25.8 MPa) and the
+            # sweeps' few newtons on one axis.
+            if k != 1:
+                ax.set_yscale("symlog", linthresh=1 if k == 0 else 10)
+                ax.set_ylim(bottom=0)
+            ax.set_ylabel(label)
+            if p == 0:
+                ax.set_title(case.replace("bonded_", ""))
+            ax.grid(True, alpha=0.3)
+            ax.legend(fontsize=7, loc="upper right")
+    fig.suptitle("Figs 12-14 over the ensemble: per 1 ms, the largest over the bars")
+    fig.tight_layout()
+    fig.savefig(png, dpi=100)
+    print("table8_ensemble: wrote %s" % png)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("campaign")
     ap.add_argument("--png")
     ap.add_argument("--kind", default="all", choices=["all", "impacts", "sweeps"])
+    ap.add_argument("--bars", help="Figs 12-14 as the ensemble's band, from the runs' bar_series.csv")
     a = ap.parse_args()
     with open(a.campaign + "/campaign_table.csv", newline="") as f:
         rows = list(csv.DictReader(f))
@@ -97,6 +181,10 @@ def main():
         fig.tight_layout(rect=(0, 0.07, 1, 1))
         fig.savefig(a.png, dpi=110)
         print("\ntable8_ensemble: wrote %s" % a.png)
+
+
+    if a.bars:
+        plot_bars(a.campaign, rows, a.bars)
 
 
 if __name__ == "__main__":
