@@ -20,4 +20,20 @@ void setBodyVelocity(Body* body, const Eigen::Vector3d& velocity,
   body->setAngularVelocity(toBullet(angularVelocity));
 }
 
+void setBodyPose(Body* body, const Eigen::Isometry3d& pose) {
+  const Eigen::Quaterniond q(pose.linear());
+  btTransform t;
+  t.setOrigin(toBullet(Eigen::Vector3d(pose.translation())));
+  t.setRotation(btQuaternion(q.x(), q.y(), q.z(), q.w()));
+  body->setCenterOfMassTransform(t);
+}
+
+void applyBodyForce(Body* body, const Eigen::Vector3d& force) {
+  body->applyCentralForce(toBullet(force));
+}
+
+void applyBodyTorque(Body* body, const Eigen::Vector3d& torque) {
+  body->applyTorque(toBullet(torque));
+}
+
 }  // namespace rm

@@ -1,5 +1,5 @@
 // A body's state in SI and Eigen, for code above the engine that must not touch Bullet (the
-// renderer's snapshots, outputs).
+// renderer's snapshots, outputs, the tests), and the few ways to set it from outside the world.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -24,5 +24,14 @@ BodyState bodyState(const Body* body);
 // Sets a dynamic body's centre-of-mass and angular velocities.
 void setBodyVelocity(Body* body, const Eigen::Vector3d& velocity,
                      const Eigen::Vector3d& angularVelocity = Eigen::Vector3d::Zero());
+// Moves a dynamic body's centre-of-mass frame to `pose` at once (a jump, not a motion: its
+// velocities are kept); the rotation is taken as the pose's quaternion, as PhysicsWorld's
+// addDynamic takes it.
+void setBodyPose(Body* body, const Eigen::Isometry3d& pose);
+// Adds a force (N, world frame, at the centre of mass) or a torque (N m, world frame) to a
+// dynamic body for the next step: it acts in that step as a pre-step hook's does
+// (PhysicsWorld::addPreStepHook) and is cleared after it.
+void applyBodyForce(Body* body, const Eigen::Vector3d& force);
+void applyBodyTorque(Body* body, const Eigen::Vector3d& torque);
 
 }  // namespace rm

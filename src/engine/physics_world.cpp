@@ -563,4 +563,19 @@ bool PhysicsWorld::pairCollides(const Body* a, const Body* b) const {
                                                          static_cast<const btCollisionObject*>(b)));
 }
 
+int PhysicsWorld::contactPoints(const Body* a, const Body* b) const {
+  const btCollisionObject* oa = a;
+  const btCollisionObject* ob = b;
+  int n = 0;
+  // Bullet's dispatcher has no const access to its manifolds; this only reads them.
+  btDispatcher* dispatcher = const_cast<btDispatcher*>(world_->getDispatcher());
+  for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher->getManifoldByIndexInternal(m);
+    const btCollisionObject* b0 = manifold->getBody0();
+    const btCollisionObject* b1 = manifold->getBody1();
+    if ((b0 == oa && b1 == ob) || (b0 == ob && b1 == oa)) n += manifold->getNumContacts();
+  }
+  return n;
+}
+
 }  // namespace rm

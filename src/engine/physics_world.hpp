@@ -119,6 +119,10 @@ class PhysicsWorld {
   // turned on again, the pair enters the cache at once if the two AABBs overlap.
   void setPairCollides(const Body* a, const Body* b, bool collides);
   bool pairCollides(const Body* a, const Body* b) const;
+  // The contact points between two bodies that the last step's collision detection kept:
+  // where they touch or nearly do (within the contact-breaking distance, physics_world.cpp),
+  // whether or not a force acts there. 0: the pair is apart, or filtered (setPairCollides).
+  int contactPoints(const Body* a, const Body* b) const;
 
   double time() const { return time_; }  // s, simulated time: steps taken * timeStep()
   double timeStep() const { return solver_.time_step; }
