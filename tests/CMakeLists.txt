@@ -126,7 +126,6 @@ target_link_libraries(test_chain_contract PRIVATE ribbonmill_chain)
 
 # The tests that still reach into the engine's Bullet side (engine/bullet/, the debt list of
 # test_layers.sh): they build bodies from Bullet's shapes and poses or check Bullet's numbers.
-foreach(t test_bar_sweep test_bond test_bond_threads test_clump test_contact_laws
-    test_contact_probe test_hertz_world test_integration test_world_health)
+foreach(t test_clump test_contact_laws test_contact_probe)
   target_link_libraries(${t} PRIVATE Bullet::Bullet)
 endforeach()

@@ -23,13 +23,12 @@
 #include <numbers>
 #include <vector>
 
-#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
 #include "common/formula_bond.hpp"
+#include "engine/body_state.hpp"
 #include "engine/bond.hpp"
 #include "engine/bonded_ribbon.hpp"
-#include "engine/bullet/world.hpp"
 #include "engine/materials.hpp"
 #include "engine/physics_world.hpp"
 #include "engine/soft_contacts.hpp"
@@ -75,15 +74,15 @@ Sweep sweep(double ramp, double approach, ContactModel model = ContactModel::Rig
   PhysicsWorld world(contact, solver, Eigen::Vector3d(0, 0, -9.81));
   const double r = plate.sphere_radius, dt = solver.time_step;
 
-  btBoxShape floorShape(btVector3(0.3, 0.1, 0.01));
   BodyInfo steel;
   steel.material = Material::Steel;
   BodyInfo floorInfo = steel;
   floorInfo.backing_stiffness = floorBacking;
-  addStatic(world, &floorShape, btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -0.01)),
-            floorInfo);
-  btCapsuleShape barShape(kBarRadius, 0.04);  // along y
-  Body* bar = addKinematic(world, &barShape, btTransform::getIdentity(), steel);
+  // The floor's top face is z = 0; its margin is Bullet's default for a box, 4 cm.
+  world.addStatic(world.boxShape(Eigen::Vector3d(0.3, 0.1, 0.01), 0.04),
+                  Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.01)), floorInfo);
+  Body* bar = world.addKinematic(world.capsuleShape(kBarRadius, 0.04),  // along y
+                                 Eigen::Isometry3d::Identity(), steel);
 
   // Plate: ribbon frame (x across, y through, z along) to world (y, z, x); trailing row at
   // x = 0, resting on the floor.
@@ -137,8 +136,7 @@ Sweep sweep(double ramp, double approach, ContactModel model = ContactModel::Rig
     if (t > end - 0.04) {
       force.push_back(soft.readings()[0].normal_force);
       double vx = 0;
-      for (int i = 0; i < ribbon.sphereCount(); ++i)
-        vx += ribbon.sphere(i)->getLinearVelocity().x();
+      for (int i = 0; i < ribbon.sphereCount(); ++i) vx += bodyState(ribbon.sphere(i)).velocity.x();
       speedSum += vx / ribbon.sphereCount();
       ++speedN;
     }

@@ -10,12 +10,11 @@
 #include <tuple>
 #include <vector>
 
-#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
+#include "engine/body_state.hpp"
 #include "engine/bond.hpp"
 #include "engine/bonded_ribbon.hpp"
-#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 #include "world_health.hpp"
 
@@ -49,7 +48,6 @@ BondSpec formulaABond(BondBackend backend = BondBackend::Kernel) {
 struct Chain {
   InteractionSpec contact;
   std::unique_ptr<PhysicsWorld> world;
-  btSphereShape shape{kRadius};
   std::vector<Body*> spheres;
   std::unique_ptr<BondNetwork> bonds;
   double mass = 0, inertia = 0;
@@ -64,13 +62,14 @@ struct Chain {
     info.material = Material::Ribbon;
     info.tag = kBondedSphereTag;
     info.rolling_radius = kRadius;
+    Shape* shape = world->sphereShape(kRadius);
     for (int i = 0; i < n; ++i) {
-      btTransform pose(btQuaternion::getIdentity(), btVector3(2 * kRadius * i, 0, 0));
+      const Eigen::Isometry3d pose(Eigen::Translation3d(2 * kRadius * i, 0, 0));
       info.index = i;
       spheres.push_back(
           i == 0 && clamped
-              ? addStatic(*world, &shape, pose, info)
-              : addDynamic(*world, &shape, mass, btVector3(inertia, inertia, inertia), pose, info));
+              ? world->addStatic(shape, pose, info)
+              : world->addDynamic(shape, mass, Eigen::Vector3d::Constant(inertia), pose, info));
     }
     bonds = std::make_unique<BondNetwork>(*world, spec, seed);
     for (int i = 0; i + 1 < n; ++i) {
@@ -108,9 +107,19 @@ double staticResponse(Chain& c, const std::function<void(double)>& load,
   return sum / static_cast<double>(n);
 }
 
+Eigen::Vector3d centre(const Body* body) {
+  return bodyState(body).pose.translation();
+}
+
+// The body's ZYX Euler angle about `axis` (0: roll about x, 1: pitch about y, 2: yaw about z),
+// from its rotation matrix as Bullet's btMatrix3x3::getEulerZYX computes it, away from a pitch
+// of +-90 degrees (the loads here turn a sphere by a hundredth of a radian at most).
 double angleAbout(const Body* body, int axis) {
-  btScalar yaw, pitch, roll;
-  body->getCenterOfMassTransform().getBasis().getEulerZYX(yaw, pitch, roll);
+  const Eigen::Matrix3d r = bodyState(body).pose.linear();
+  const double pitch = -std::asin(r(2, 0));
+  const double c = std::cos(pitch);
+  const double roll = std::atan2(r(2, 1) / c, r(2, 2) / c);
+  const double yaw = std::atan2(r(1, 0) / c, r(0, 0) / c);
   return axis == 0 ? roll : (axis == 1 ? pitch : yaw);
 }
 
@@ -176,8 +185,8 @@ TEST_P(SingleBond, StiffnessesAndFeedback) {
     Chain c(2, true, dt, spec);
     const double F = 0.05;  // N
     const double u = staticResponse(
-        c, [&](double a) { c.spheres[1]->applyCentralForce(btVector3(F * a, 0, 0)); },
-        [&] { return c.spheres[1]->getCenterOfMassPosition().x() - 2 * kRadius; }, rampT, holdT);
+        c, [&](double a) { applyBodyForce(c.spheres[1], Eigen::Vector3d(F * a, 0, 0)); },
+        [&] { return centre(c.spheres[1]).x() - 2 * kRadius; }, rampT, holdT);
     EXPECT_NEAR(u, F / s.k_normal, tol * F / s.k_normal) << "axial, dt " << dt;
     EXPECT_NEAR(c.bonds->load(0).normal, F, 0.02 * F) << "feedback tension";
   }
@@ -185,8 +194,8 @@ TEST_P(SingleBond, StiffnessesAndFeedback) {
     Chain c(2, true, dt, spec);
     const double F = 0.01;
     const double w = staticResponse(
-        c, [&](double a) { c.spheres[1]->applyCentralForce(btVector3(0, 0, F * a)); },
-        [&] { return c.spheres[1]->getCenterOfMassPosition().z(); }, rampT, holdT);
+        c, [&](double a) { applyBodyForce(c.spheres[1], Eigen::Vector3d(0, 0, F * a)); },
+        [&] { return centre(c.spheres[1]).z(); }, rampT, holdT);
     const double expected = F / s.k_shear + F * kRadius * kRadius / s.k_bend;
     EXPECT_NEAR(w, expected, tol * expected) << "shear, dt " << dt;
     const BondLoad l = c.bonds->load(0);
@@ -197,7 +206,7 @@ TEST_P(SingleBond, StiffnessesAndFeedback) {
     Chain c(2, true, dt, spec);
     const double T = 2e-5;  // N m
     const double phi = staticResponse(
-        c, [&](double a) { c.spheres[1]->applyTorque(btVector3(T * a, 0, 0)); },
+        c, [&](double a) { applyBodyTorque(c.spheres[1], Eigen::Vector3d(T * a, 0, 0)); },
         [&] { return angleAbout(c.spheres[1], 0); }, rampT, holdT);
     EXPECT_NEAR(phi, T / s.k_twist, tol * T / s.k_twist) << "torsion, dt " << dt;
     EXPECT_NEAR(c.bonds->load(0).torsion, T, 0.02 * T);
@@ -206,7 +215,7 @@ TEST_P(SingleBond, StiffnessesAndFeedback) {
     Chain c(2, true, dt, spec);
     const double M = 2e-5;
     const double phi = staticResponse(
-        c, [&](double a) { c.spheres[1]->applyTorque(btVector3(0, M * a, 0)); },
+        c, [&](double a) { applyBodyTorque(c.spheres[1], Eigen::Vector3d(0, M * a, 0)); },
         [&] { return angleAbout(c.spheres[1], 1); }, rampT, holdT);
     EXPECT_NEAR(phi, M / s.k_bend, tol * M / s.k_bend) << "bending, dt " << dt;
     EXPECT_NEAR(c.bonds->load(0).bending, M, 0.02 * M);
@@ -245,10 +254,10 @@ TEST_P(ClampedChain, TipDeflectionMatchesDiscreteStatics) {
   // average over 4 more.
   double phi = 0;
   const double w = staticResponse(
-      c, [&](double a) { tip->applyCentralForce(btVector3(0, 0, P * a)); },
+      c, [&](double a) { applyBodyForce(tip, Eigen::Vector3d(0, 0, P * a)); },
       [&] {
         phi += angleAbout(tip, 1);
-        return tip->getCenterOfMassPosition().z();
+        return centre(tip).z();
       },
       35e-3, 35e-3);
   phi /= std::round(35e-3 / dt);
@@ -292,8 +301,8 @@ TEST_P(SubSteppedKernel, ClampedChainAndCantileverBreak) {
     const double wExact = P * sumD2 / s.k_bend + nBonds * P / s.k_shear;
     Body* tip = c.spheres.back();
     const double w = staticResponse(
-        c, [&](double a) { tip->applyCentralForce(btVector3(0, 0, P * a)); },
-        [&] { return tip->getCenterOfMassPosition().z(); }, 35e-3, 35e-3);
+        c, [&](double a) { applyBodyForce(tip, Eigen::Vector3d(0, 0, P * a)); },
+        [&] { return centre(tip).z(); }, 35e-3, 35e-3);
     EXPECT_NEAR(w, wExact, 0.02 * wExact) << "substeps " << n;
   }
   {
@@ -303,7 +312,7 @@ TEST_P(SubSteppedKernel, ClampedChainAndCantileverBreak) {
     const double rate = Pstar / 5e-3;
     double t = 0, Pbreak = -1;
     while (t < 10e-3 && c.bonds->liveCount() > 0) {
-      c.spheres[1]->applyCentralForce(btVector3(0, 0, rate * t));
+      applyBodyForce(c.spheres[1], Eigen::Vector3d(0, 0, rate * t));
       c.world->step();
       t += c.dt();
       if (c.bonds->checkBreakage(t) > 0) Pbreak = rate * (t - c.dt());
@@ -329,7 +338,7 @@ TEST_P(BondBreakage, TwoSphereCantileverBreaksAtPredictedLoad) {
     const double rate = Pstar / 5e-3;  // N/s: P* in 5 ms, ~100 periods of the pair
     double t = 0, Pbreak = -1;
     while (t < 10e-3 && c.bonds->liveCount() > 0) {
-      c.spheres[1]->applyCentralForce(btVector3(0, 0, rate * t));
+      applyBodyForce(c.spheres[1], Eigen::Vector3d(0, 0, rate * t));
       c.world->step();
       t += dt;
       if (c.bonds->checkBreakage(t) > 0) Pbreak = rate * (t - dt);
@@ -351,7 +360,7 @@ TEST_P(BondBreakage, AxialPullBreaksInTensionAndPushInCompression) {
     const double Fstar = 2.9e6 * std::numbers::pi * kRadius * kRadius;
     double t = 0;
     while (t < 10e-3 && c.bonds->liveCount() > 0) {
-      c.spheres[1]->applyCentralForce(btVector3(sign * Fstar * t / 5e-3, 0, 0));
+      applyBodyForce(c.spheres[1], Eigen::Vector3d(sign * Fstar * t / 5e-3, 0, 0));
       c.world->step();
       t += 2e-6;
       c.bonds->checkBreakage(t);
@@ -372,14 +381,14 @@ TEST_P(BondBreakage, SameSeedSameResult) {
     Chain c(8, true, 2e-6, spec, seed);
     for (int i = 0; i < c.bonds->size(); ++i) strengths->push_back(c.bonds->strength(i).tensile);
     for (int k = 0; k < 3000; ++k) {
-      c.spheres.back()->applyCentralForce(btVector3(0, 0.01, 0.02));
+      applyBodyForce(c.spheres.back(), Eigen::Vector3d(0, 0.01, 0.02));
       c.world->step();
       c.bonds->checkBreakage(k * 2e-6);
     }
-    return c.spheres.back()->getCenterOfMassPosition();
+    return centre(c.spheres.back());
   };
   std::vector<double> s1, s2, s3;
-  const btVector3 p1 = run(7, &s1), p2 = run(7, &s2);
+  const Eigen::Vector3d p1 = run(7, &s1), p2 = run(7, &s2);
   run(8, &s3);
   EXPECT_EQ(s1, s2);
   EXPECT_NE(s1, s3);
@@ -421,8 +430,8 @@ TEST_P(BondBreakage, FragmentsAreComponentsOverLiveBonds) {
   EXPECT_EQ(n, 1);
   // Pull the last sphere away hard: its bond breaks, two fragments.
   for (int k = 0; k < 2000 && c.bonds->liveCount() == 4; ++k) {
-    c.spheres[4]->applyCentralForce(btVector3(20.0, 0, 0));
-    c.spheres[0]->applyCentralForce(btVector3(-20.0, 0, 0));
+    applyBodyForce(c.spheres[4], Eigen::Vector3d(20.0, 0, 0));
+    applyBodyForce(c.spheres[0], Eigen::Vector3d(-20.0, 0, 0));
     c.world->step();
     c.bonds->checkBreakage(k * 2e-6);
   }
@@ -441,33 +450,25 @@ TEST_P(BondBreakage, BrokenPairCollides) {
   BondSpec spec = formulaABond(GetParam());
   spec.tensile_strength = spec.shear_strength = spec.compressive_strength = 2.9e6;
   Chain c(2, false, 2e-6, spec);
-  auto manifolds = [&c] {
-    int n = 0;
-    btDispatcher* d = bulletWorld(*c.world).getDispatcher();
-    for (int m = 0; m < d->getNumManifolds(); ++m) {
-      if (d->getManifoldByIndexInternal(m)->getNumContacts() > 0) ++n;
-    }
-    return n;
-  };
+  // The pair's contact points the collision detection kept (the world holds nothing else).
+  auto points = [&c] { return c.world->contactPoints(c.spheres[0], c.spheres[1]); };
   const double Fstar = 2.9e6 * std::numbers::pi * kRadius * kRadius;
   double gap = 0;
   for (int k = 0; k < 5000; ++k) {
     const double F = 2.0 * Fstar * std::min(1.0, k / 2500.0);
-    c.spheres[0]->applyCentralForce(btVector3(F, 0, 0));
-    c.spheres[1]->applyCentralForce(btVector3(-F, 0, 0));
+    applyBodyForce(c.spheres[0], Eigen::Vector3d(F, 0, 0));
+    applyBodyForce(c.spheres[1], Eigen::Vector3d(-F, 0, 0));
     c.world->step();
     c.bonds->checkBreakage(c.world->time());
     if (c.bonds->liveCount() == 1) {
-      EXPECT_EQ(manifolds(), 0) << "bonded spheres in contact, step " << k;
+      EXPECT_EQ(points(), 0) << "bonded spheres in contact, step " << k;
     } else {
-      gap = (c.spheres[1]->getCenterOfMassPosition() - c.spheres[0]->getCenterOfMassPosition())
-                .length() -
-            2 * kRadius;
+      gap = (centre(c.spheres[1]) - centre(c.spheres[0])).norm() - 2 * kRadius;
     }
   }
   ASSERT_EQ(c.bonds->broken().size(), 1u);
   EXPECT_EQ(c.bonds->broken()[0].mode, BreakMode::Compression);
-  EXPECT_GT(manifolds(), 0);
+  EXPECT_GT(points(), 0);
   EXPECT_GT(gap, -0.01 * kRadius);
 }
 
@@ -536,13 +537,14 @@ TEST(BondStability, ClosedFormLimitSeparatesStableFromUnstable) {
     BondedRibbon ribbon(world, r, bond, Eigen::Isometry3d::Identity(), 1);
     // The ribbon frame's y (its thickness) is the grid's normal.
     for (int i = 0; i < ribbon.sphereCount(); ++i) {
-      ribbon.sphere(i)->setAngularVelocity(btVector3(0, 1, 0));
+      Body* s = ribbon.sphere(i);
+      setBodyVelocity(s, bodyState(s).velocity, Eigen::Vector3d(0, 1, 0));
     }
     double spin = 0;
     for (int k = 0; k < 1500; ++k) {
       world.step();
       for (int i = 0; i < ribbon.sphereCount(); ++i) {
-        const double w = ribbon.sphere(i)->getAngularVelocity().length();
+        const double w = bodyState(ribbon.sphere(i)).angular_velocity.norm();
         spin = std::isfinite(w) ? std::max(spin, w) : 1e300;
       }
       if (spin > 1e6) break;

@@ -9,12 +9,12 @@
 #include <memory>
 #include <vector>
 
-#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
+#include "engine/body_state.hpp"
 #include "engine/bond.hpp"
 #include "engine/bonded_ribbon.hpp"
-#include "engine/bullet/world.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -28,7 +28,7 @@ struct Trace {
   int bonds = 0;
 };
 
-void push(std::vector<double>* out, const btVector3& v) {
+void push(std::vector<double>* out, const Eigen::Vector3d& v) {
   out->insert(out->end(), {v.x(), v.y(), v.z()});
 }
 
@@ -56,7 +56,8 @@ Trace run(int threads, int substeps, int steps, int every, int along, int across
   EXPECT_EQ(nl * nw, along * across);
   for (int i = nl / 2 - 1; i <= nl / 2; ++i) {
     for (int j = 0; j < nw; ++j) {
-      ribbon.sphere(ribbon.id(i, j))->setLinearVelocity(btVector3(0, 1.0, 0.5));
+      Body* s = ribbon.sphere(ribbon.id(i, j));
+      setBodyVelocity(s, Eigen::Vector3d(0, 1.0, 0.5), bodyState(s).angular_velocity);
     }
   }
   Trace t;
@@ -64,19 +65,19 @@ Trace run(int threads, int substeps, int steps, int every, int along, int across
   for (int k = 0; k < steps; ++k) {
     const double f = 12.0 * std::min(1.0, k / 200.0);  // N
     for (int j = 0; j < nw; ++j) {
-      ribbon.sphere(ribbon.id(0, j))->applyCentralForce(btVector3(0, 0, -f));
-      ribbon.sphere(ribbon.id(nl - 1, j))->applyCentralForce(btVector3(0, 0, f));
+      applyBodyForce(ribbon.sphere(ribbon.id(0, j)), Eigen::Vector3d(0, 0, -f));
+      applyBodyForce(ribbon.sphere(ribbon.id(nl - 1, j)), Eigen::Vector3d(0, 0, f));
     }
     world.step();
     ribbon.bonds().checkBreakage(world.time());
     if ((k + 1) % every != 0) continue;
     for (int i = 0; i < ribbon.sphereCount(); ++i) {
-      const Body* s = ribbon.sphere(i);
-      push(&t.state, s->getCenterOfMassPosition());
-      const btQuaternion q = s->getOrientation();
+      const BodyState s = bodyState(ribbon.sphere(i));
+      push(&t.state, s.pose.translation());
+      const Eigen::Quaterniond q(s.pose.linear());
       t.state.insert(t.state.end(), {q.x(), q.y(), q.z(), q.w()});
-      push(&t.state, s->getLinearVelocity());
-      push(&t.state, s->getAngularVelocity());
+      push(&t.state, s.velocity);
+      push(&t.state, s.angular_velocity);
     }
     t.state.push_back(ribbon.bonds().storedEnergy());
     t.state.push_back(ribbon.bonds().brokenEnergy());

@@ -25,13 +25,11 @@
 #include <string>
 #include <vector>
 
-#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
 #include "hertz_closed_form.hpp"
 
-#include "engine/bullet/convert.hpp"
-#include "engine/bullet/world.hpp"
+#include "engine/body_state.hpp"
 #include "engine/contact_law.hpp"
 #include "engine/contact_probe.hpp"
 #include "engine/materials.hpp"
@@ -88,9 +86,9 @@ SolverSpec hertzSolver(double dt, int threads = 1) {
 
 // A Hertz world (gravity off unless given) and its bodies.
 struct Rig {
-  Rig(const InteractionSpec& table, double dt, const btVector3& gravity = btVector3(0, 0, 0),
+  Rig(const InteractionSpec& table, double dt, const Vector3d& gravity = Vector3d::Zero(),
       int threads = 1)
-      : world(table, hertzSolver(dt, threads), toEigen(gravity)) {}
+      : world(table, hertzSolver(dt, threads), gravity) {}
 
   Body* sphere(double radius, double density, const Vector3d& at, const Vector3d& v, int index,
                const Vector3d& w = Vector3d::Zero()) {
@@ -111,16 +109,13 @@ struct Rig {
 };
 
 Vector3d velocity(const Body* b) {
-  const btVector3& v = b->getLinearVelocity();
-  return Vector3d(v.x(), v.y(), v.z());
+  return bodyState(b).velocity;
 }
 Vector3d spin(const Body* b) {
-  const btVector3& w = b->getAngularVelocity();
-  return Vector3d(w.x(), w.y(), w.z());
+  return bodyState(b).angular_velocity;
 }
 Vector3d centre(const Body* b) {
-  const btVector3& p = b->getCenterOfMassPosition();
-  return Vector3d(p.x(), p.y(), p.z());
+  return bodyState(b).pose.translation();
 }
 
 using testing::Hertz;
@@ -452,7 +447,7 @@ TEST(HertzWorld, ARollingSphereDeceleratesAtTheModelsRateAndStops) {
   const double wt = std::sqrt(8 * law.g_star * std::sqrt(kRadiusA * d0) / (2.0 / 7.0 * m));
   for (int perPeriod : {10, 20, 40}) {
     const double dt = 2 * kPi / wt / perPeriod;
-    Rig rig(table, dt, btVector3(0, 0, -g));
+    Rig rig(table, dt, Vector3d(0, 0, -g));
     rig.floor();
     Body* s = rig.sphere(kRadiusA, kRhoA, Vector3d(0, 0, kRadiusA - d0), Vector3d(v0, 0, 0), 0,
                          Vector3d(0, v0 / kRadiusA, 0));
@@ -544,7 +539,7 @@ TEST(HertzWorld, ASphereStruckByAKinematicBodyLeavesAtOnePlusETimesItsSpeed) {
 std::vector<double> runPile(int threads, int steps, int* contactSteps, int perRow = 4,
                             int layers = 3) {
   const double kPileHalf = perRow * (kRadiusA + 2.5e-5);  // m, inner half width of the box
-  Rig rig(InteractionSpec{}, 2e-6, btVector3(0, 0, -9.81), threads);
+  Rig rig(InteractionSpec{}, 2e-6, Vector3d(0, 0, -9.81), threads);
   const double t = 1e-3;  // m, slab thickness
   const BodyInfo steel{nullptr, Material::Steel, kWallTag, 0};
   rig.floor();
@@ -586,11 +581,10 @@ std::vector<double> runPile(int threads, int steps, int* contactSteps, int perRo
   }
   std::vector<double> state;
   for (const Body* b : spheres) {
-    const btTransform& x = b->getWorldTransform();
-    const btQuaternion q = x.getRotation();
-    for (double c :
-         {double(x.getOrigin().x()), double(x.getOrigin().y()), double(x.getOrigin().z()),
-          double(q.x()), double(q.y()), double(q.z()), double(q.w())}) {
+    const Eigen::Isometry3d x = bodyState(b).pose;
+    const Eigen::Quaterniond q(x.linear());
+    for (double c : {x.translation().x(), x.translation().y(), x.translation().z(), q.x(), q.y(),
+                     q.z(), q.w()}) {
       state.push_back(c);
     }
     const Vector3d v = velocity(b), w = spin(b);
@@ -660,8 +654,8 @@ TEST(HertzWorld, AnAabbSkinChangesNoContact) {
       world.step();
       if (world.contactEnergy() > 0) ++contactSteps;
       if (k % 100 == 0) {
-        path.push_back(b->getWorldTransform().getOrigin().z());
-        path.push_back(b->getLinearVelocity().x());
+        path.push_back(centre(b).z());
+        path.push_back(velocity(b).x());
       }
     }
     path.push_back(contactSteps);

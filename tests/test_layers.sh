@@ -52,9 +52,7 @@ done | grep . && fail=1
 # Bullet only behind the engine's boundary.
 # The engine's private headers (src/engine/bullet/: Bullet's side of the world and its handles)
 # count as Bullet.
-debt="tests/test_bar_sweep.cpp tests/test_bond.cpp tests/test_bond_threads.cpp tests/test_clump.cpp
-tests/test_contact_laws.cpp tests/test_contact_probe.cpp tests/test_hertz_world.cpp
-tests/test_integration.cpp tests/test_world_health.cpp"
+debt="tests/test_clump.cpp tests/test_contact_laws.cpp tests/test_contact_probe.cpp"
 bullet=$(git grep -l '#include \(<\(bt\|Bullet\|LinearMath\)\|"engine/bullet/\)' | grep -v '^src/engine/')
 for f in $bullet; do
   case " $(echo $debt) " in *" $f "*) ;; *) no "$f includes Bullet outside src/engine/" ;; esac

@@ -3,10 +3,9 @@
 #include <cmath>
 #include <limits>
 
-#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
-#include "engine/bullet/world.hpp"
+#include "engine/body_state.hpp"
 #include "engine/physics_world.hpp"
 #include "engine/world_health.hpp"
 
@@ -15,23 +14,25 @@ namespace {
 
 TEST(WorldHealth, FindsTheNonFiniteOrEscapedBody) {
   PhysicsWorld world(InteractionSpec{}, SolverSpec{1e-4, 10});
-  btSphereShape s(1e-3);
+  Shape* s = world.sphereShape(1e-3);
   const Eigen::AlignedBox3d box(Eigen::Vector3d::Constant(-0.1), Eigen::Vector3d::Constant(0.1));
-  btTransform far(btQuaternion::getIdentity(), btVector3(0.5, 0, 0));
-  addStatic(world, &s, far, BodyInfo{nullptr, Material::Steel, 7, 0});  // outside, but static
-  Body* a = addDynamic(world, &s, 1e-5, btVector3(1e-12, 1e-12, 1e-12), btTransform::getIdentity(),
+  world.addStatic(s, Eigen::Isometry3d(Eigen::Translation3d(0.5, 0, 0)),
+                  BodyInfo{nullptr, Material::Steel, 7, 0});  // outside, but static
+  Body* a =
+      world.addDynamic(s, 1e-5, Eigen::Vector3d::Constant(1e-12), Eigen::Isometry3d::Identity(),
                        BodyInfo{nullptr, Material::Ribbon, 3, 11});
   EXPECT_FALSE(findUnhealthyBody(world, box).has_value());
 
-  a->setAngularVelocity(btVector3(0, std::numeric_limits<double>::quiet_NaN(), 0));
+  setBodyVelocity(a, bodyState(a).velocity,
+                  Eigen::Vector3d(0, std::numeric_limits<double>::quiet_NaN(), 0));
   auto f = findUnhealthyBody(world, box);
   ASSERT_TRUE(f.has_value());
   EXPECT_FALSE(f->finite);
   EXPECT_EQ(f->tag, 3);
   EXPECT_EQ(f->index, 11);
 
-  a->setAngularVelocity(btVector3(0, 0, 0));
-  a->setCenterOfMassTransform(btTransform(btQuaternion::getIdentity(), btVector3(0, 0, -0.2)));
+  setBodyVelocity(a, bodyState(a).velocity, Eigen::Vector3d::Zero());
+  setBodyPose(a, Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.2)));
   f = findUnhealthyBody(world, box);
   ASSERT_TRUE(f.has_value());
   EXPECT_TRUE(f->finite);
@@ -43,13 +44,11 @@ TEST(WorldHealth, FindsTheNonFiniteOrEscapedBody) {
 // (here its speed doubled, as an unstable step would) is an excess that trips it.
 TEST(EnergyAudit, FreeFallBalancesAndInjectedEnergyTrips) {
   PhysicsWorld world(InteractionSpec{}, SolverSpec{1e-4, 10});
-  btSphereShape s(1e-3);
   const double m = 1e-5;
-  Body* a = addDynamic(world, &s, m, btVector3(4e-12, 4e-12, 4e-12),
-                       btTransform(btQuaternion::getIdentity(), btVector3(0, 0, 0.1)),
-                       BodyInfo{nullptr, Material::Ribbon, 3, 0});
-  a->setLinearVelocity(btVector3(0.3, 0, -1.0));
-  a->setAngularVelocity(btVector3(0, 50, 0));
+  Body* a = world.addDynamic(world.sphereShape(1e-3), m, Eigen::Vector3d::Constant(4e-12),
+                             Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.1)),
+                             BodyInfo{nullptr, Material::Ribbon, 3, 0},
+                             Eigen::Vector3d(0.3, 0, -1.0), Eigen::Vector3d(0, 50, 0));
   EnergyAudit audit;
   // Its energy, and as scale its kinetic energy and its potential above z = 0.
   audit.enter(mechanicalEnergy(world), 0.5 * m * 1.09 + 0.5 * 4e-12 * 2500 + m * 9.81 * 0.1);
@@ -65,7 +64,7 @@ TEST(EnergyAudit, FreeFallBalancesAndInjectedEnergyTrips) {
     EXPECT_NEAR(audit.excess(), first, 1e-9 * audit.scale()) << "step " << k;
   }
   EXPECT_LE(std::fabs(first), m * 9.81 * 1.0 * 1e-4);
-  a->setLinearVelocity(2 * a->getLinearVelocity());
+  setBodyVelocity(a, 2 * bodyState(a).velocity, bodyState(a).angular_velocity);
   audit.beforeStep(world);
   world.step();
   const auto excess = audit.afterStep(world, 0.0);
