@@ -63,8 +63,8 @@ add_library(ribbonmill_engine STATIC
   engine/world_health.cpp
 )
 # Bullet is PRIVATE: no public engine header includes it (bodies and shapes are our handles,
-# engine/body.hpp), so nothing above the engine compiles with Bullet's headers. The tests that
-# still reach into it through engine/bullet/ link it themselves (tests/CMakeLists.txt).
+# engine/body.hpp), so nothing above the engine compiles with Bullet's headers. The engine's own
+# tests, which reach into it through engine/bullet/, link it themselves (tests/engine_private/).
 target_link_libraries(ribbonmill_engine PUBLIC ribbonmill_core
   PRIVATE Bullet::Bullet OpenMP::OpenMP_CXX)
 

@@ -124,8 +124,6 @@ ribbonmill_test(test_process_pool unit test_process_pool.cpp)
 ribbonmill_test(test_chain_contract unit test_chain_contract.cpp)
 target_link_libraries(test_chain_contract PRIVATE ribbonmill_chain)
 
-# The tests that still reach into the engine's Bullet side (engine/bullet/, the debt list of
-# test_layers.sh): they build bodies from Bullet's shapes and poses or check Bullet's numbers.
-foreach(t test_clump test_contact_laws test_contact_probe)
-  target_link_libraries(${t} PRIVATE Bullet::Bullet)
-endforeach()
+# The engine's own tests: what can be checked only on its Bullet side (engine/bullet/), the one
+# test folder allowed to include Bullet (test_layers.sh).
+add_subdirectory(engine_private)

@@ -1,15 +1,16 @@
 // Contact laws of the Bullet adapter at millimetre scale: free fall, restitution (sphere-plane
-// and sphere-sphere) at three time steps, a sphere struck by a moving bar, and the per-pair
-// coefficient table. These re-measure the facts physics_world.cpp's thresholds rely on.
+// and sphere-sphere) at three time steps, a sphere struck by a moving bar and by the mill's
+// rotating bar. These re-measure the facts physics_world.cpp's thresholds rely on; that the pair
+// table sets each of Bullet's contact coefficients is the engine's own test
+// (tests/engine_private/test_contact_coefficients.cpp).
 #include <cmath>
 #include <memory>
+#include <numbers>
 
-#include <btBulletDynamicsCommon.h>
 #include <gtest/gtest.h>
 
 #include "clumped_mill/first_impact.hpp"
-#include "engine/bullet/convert.hpp"
-#include "engine/bullet/world.hpp"
+#include "engine/body_state.hpp"
 #include "engine/mill.hpp"
 #include "engine/physics_world.hpp"
 #include "world_health.hpp"
@@ -25,30 +26,26 @@ const double kMass = kDensity * 4.0 / 3.0 * M_PI * kRadius * kRadius * kRadius;
 const double kInertia = 0.4 * kMass * kRadius * kRadius;
 
 struct Rig {
-  explicit Rig(double dt, btVector3 gravity = btVector3(0, 0, 0))
-      : sphere(kRadius), world(InteractionSpec{}, SolverSpec{dt, 10}, toEigen(gravity)) {}
-  Body* addSphere(const btVector3& at, const btVector3& v, int id) {
-    btTransform t;
-    t.setIdentity();
-    t.setOrigin(at);
-    Body* b = addDynamic(world, &sphere, kMass, btVector3(kInertia, kInertia, kInertia), t,
-                         BodyInfo{nullptr, Material::Ribbon, kSphereTag, id, kRadius});
-    b->setLinearVelocity(v);
-    return b;
+  explicit Rig(double dt, const Eigen::Vector3d& gravity = Eigen::Vector3d::Zero())
+      : world(InteractionSpec{}, SolverSpec{dt, 10}, gravity), sphere(world.sphereShape(kRadius)) {}
+  Body* addSphere(const Eigen::Vector3d& at, const Eigen::Vector3d& v, int id) {
+    return world.addDynamic(sphere, kMass, Eigen::Vector3d::Constant(kInertia),
+                            Eigen::Isometry3d(Eigen::Translation3d(at)),
+                            BodyInfo{nullptr, Material::Ribbon, kSphereTag, id, kRadius}, v);
   }
   // A steel floor whose top face is the plane z = 0.
   void addSteelFloor() {
-    floor.setMargin(1e-4);
-    btTransform t;
-    t.setIdentity();
-    t.setOrigin(btVector3(0, 0, -0.01));
-    addStatic(world, &floor, t, BodyInfo{nullptr, Material::Steel, kFloorTag});
+    world.addStatic(world.boxShape(Eigen::Vector3d(0.05, 0.05, 0.01), 1e-4),
+                    Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.01)),
+                    BodyInfo{nullptr, Material::Steel, kFloorTag});
   }
-  // Shapes first: they must outlive the world's bodies.
-  btSphereShape sphere;
-  btBoxShape floor{btVector3(0.05, 0.05, 0.01)};
   PhysicsWorld world;
+  Shape* sphere;  // the world's
 };
+
+Eigen::Vector3d velocity(const Body* b) {
+  return bodyState(b).velocity;
+}
 
 class TimeSteps : public ::testing::TestWithParam<double> {};
 
@@ -59,7 +56,7 @@ class TimeSteps : public ::testing::TestWithParam<double> {};
 TEST_P(TimeSteps, FreeFallToTroughBottom) {
   const double dt = GetParam();
   const double g = 9.81;
-  Rig rig(dt, btVector3(0, 0, -g));
+  Rig rig(dt, Eigen::Vector3d(0, 0, -g));
   MillSpec ms;
   Mill mill(ms, rig.world, 0.0);
   // Keep the bars out of the way: sphere at x = 0, bars far from the vertical through y = 0.01?
@@ -67,12 +64,12 @@ TEST_P(TimeSteps, FreeFallToTroughBottom) {
   // (not driven), with bar 0 at 45 deg, so none crosses the vertical line in 0.15 s.
   const double z0 = ms.troughRadius() + 0.001 + kRadius;
   const double v0 = 2.5;
-  Body* s = rig.addSphere(btVector3(0, 0, z0), btVector3(0, 0, -v0), 0);
+  Body* s = rig.addSphere(Eigen::Vector3d(0, 0, z0), Eigen::Vector3d(0, 0, -v0), 0);
   std::vector<char> wanted = {1};
   double before = 0;
   bool hit = false;
   for (int n = 0; n < static_cast<int>(1.0 / dt) && !hit; ++n) {
-    before = s->getLinearVelocity().length();
+    before = velocity(s).norm();
     rig.world.step();
     const auto hits = scanRibbonContacts(rig.world, wanted);
     if (!hits.empty()) {
@@ -98,10 +95,10 @@ TEST_P(TimeSteps, SpherePlaneRestitution) {
   Rig rig(dt);
   rig.addSteelFloor();
   for (double vin : {0.5, 2.5, 4.0}) {
-    Body* s = rig.addSphere(btVector3(0, 0, kRadius + 2e-4), btVector3(0, 0, -vin), 0);
+    Body* s = rig.addSphere(Eigen::Vector3d(0, 0, kRadius + 2e-4), Eigen::Vector3d(0, 0, -vin), 0);
     for (int n = 0; n < static_cast<int>(2e-3 / dt); ++n) rig.world.step();
-    EXPECT_NEAR(s->getLinearVelocity().z() / vin, 0.4, 1e-3) << "v_in " << vin << " dt " << dt;
-    EXPECT_NEAR(s->getLinearVelocity().x(), 0.0, 1e-9);
+    EXPECT_NEAR(velocity(s).z() / vin, 0.4, 1e-3) << "v_in " << vin << " dt " << dt;
+    EXPECT_NEAR(velocity(s).x(), 0.0, 1e-9);
     rig.world.removeBody(s);
   }
 }
@@ -110,13 +107,13 @@ TEST_P(TimeSteps, SpherePlaneRestitution) {
 TEST_P(TimeSteps, SphereSphereRestitution) {
   const double dt = GetParam();
   Rig rig(dt);
-  Body* a = rig.addSphere(btVector3(-kRadius - 1e-4, 0, 0), btVector3(1, 0, 0), 0);
-  Body* b = rig.addSphere(btVector3(kRadius + 1e-4, 0, 0), btVector3(-1, 0, 0), 1);
+  Body* a = rig.addSphere(Eigen::Vector3d(-kRadius - 1e-4, 0, 0), Eigen::Vector3d(1, 0, 0), 0);
+  Body* b = rig.addSphere(Eigen::Vector3d(kRadius + 1e-4, 0, 0), Eigen::Vector3d(-1, 0, 0), 1);
   for (int n = 0; n < static_cast<int>(2e-3 / dt); ++n) rig.world.step();
-  EXPECT_NEAR(a->getLinearVelocity().x(), -0.3, 1e-3);
-  EXPECT_NEAR(b->getLinearVelocity().x(), 0.3, 1e-3);
+  EXPECT_NEAR(velocity(a).x(), -0.3, 1e-3);
+  EXPECT_NEAR(velocity(b).x(), 0.3, 1e-3);
   // Momentum is conserved to round-off.
-  EXPECT_NEAR(a->getLinearVelocity().x() + b->getLinearVelocity().x(), 0.0, 1e-12);
+  EXPECT_NEAR(velocity(a).x() + velocity(b).x(), 0.0, 1e-12);
 }
 
 INSTANTIATE_TEST_SUITE_P(Dt, TimeSteps, ::testing::Values(1e-4, 1e-5, 1e-6));
@@ -128,23 +125,23 @@ INSTANTIATE_TEST_SUITE_P(Dt, TimeSteps, ::testing::Values(1e-4, 1e-5, 1e-6));
 TEST_P(TimeSteps, SphereStruckByMovingBarLeavesAtOnePlusEBarSpeed) {
   const double dt = GetParam();
   Rig rig(dt);
-  btCapsuleShapeX bar(0.01, 0.1);
-  btTransform t;
-  t.setIdentity();
-  t.setOrigin(btVector3(0, -0.01 - kRadius - 2e-4, 0));
-  Body* k = addKinematic(rig.world, &bar, t, BodyInfo{nullptr, Material::Steel, mill_tag::bar, 0});
-  Body* s = rig.addSphere(btVector3(0, 0, 0), btVector3(0, 0, 0), 0);
+  // The bar along x: the world's capsule (along y) turned a quarter about z.
+  Eigen::Isometry3d t(Eigen::AngleAxisd(0.5 * std::numbers::pi, Eigen::Vector3d::UnitZ()));
+  t.translation() = Eigen::Vector3d(0, -0.01 - kRadius - 2e-4, 0);
+  Body* k = rig.world.addKinematic(rig.world.capsuleShape(0.01, 0.1), t,
+                                   BodyInfo{nullptr, Material::Steel, mill_tag::bar, 0});
+  Body* s = rig.addSphere(Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 0), 0);
   const double V = 0.92;  // m/s, the bars' speed at 50 rpm
   double time = 0;
   for (int n = 0; n < static_cast<int>(3e-3 / dt); ++n) {
     time += dt;
-    btTransform next = t;
-    next.setOrigin(t.getOrigin() + btVector3(0, V * time, 0));
-    setKinematicPose(k, next);
+    Eigen::Isometry3d next = t;
+    next.translation() = t.translation() + Eigen::Vector3d(0, V * time, 0);
+    PhysicsWorld::setKinematicPose(k, next);
     rig.world.step();
   }
-  EXPECT_NEAR(s->getLinearVelocity().y() / V, 1.4, 2e-3);
-  EXPECT_NEAR(s->getLinearVelocity().z(), 0.0, 1e-9);
+  EXPECT_NEAR(velocity(s).y() / V, 1.4, 2e-3);
+  EXPECT_NEAR(velocity(s).z(), 0.0, 1e-9);
 }
 
 // The mill's rotating bar gives a sphere resting in its path (gravity off) a normal speed of
@@ -157,12 +154,12 @@ TEST(ContactLaws, RotatingMillBarStrike) {
   Mill mill(ms, rig.world, 0.0);
   const double a = 90.0 * M_PI / 180.0;
   Body* s = rig.addSphere(
-      btVector3(0, ms.bar_centre_radius * std::cos(a), ms.bar_centre_radius * std::sin(a)),
-      btVector3(0, 0, 0), 0);
+      Eigen::Vector3d(0, ms.bar_centre_radius * std::cos(a), ms.bar_centre_radius * std::sin(a)),
+      Eigen::Vector3d(0, 0, 0), 0);
   std::vector<char> wanted = {1};
   double time = 0;
   bool struck = false;
-  btVector3 normal(0, 0, 0);
+  Eigen::Vector3d normal(0, 0, 0);
   double surfaceNormalSpeed = 0;
   for (int n = 0; n < 40000 && !struck; ++n) {
     mill.driveBars(time);
@@ -172,10 +169,10 @@ TEST(ContactLaws, RotatingMillBarStrike) {
     if (!hits.empty()) {
       struck = true;
       const Eigen::Vector2d c = ms.barCentre(0, time);
+      const Eigen::Vector3d p = bodyState(s).pose.translation();
       const Eigen::Vector3d n3 =
-          Eigen::Vector3d(0, -c.x(), -c.y()) +
-          Eigen::Vector3d(0, s->getCenterOfMassPosition().y(), s->getCenterOfMassPosition().z());
-      normal = btVector3(0, n3.y(), n3.z()).normalized();
+          Eigen::Vector3d(0, -c.x(), -c.y()) + Eigen::Vector3d(0, p.y(), p.z());
+      normal = Eigen::Vector3d(0, n3.y(), n3.z()).normalized();
       surfaceNormalSpeed = hits[0].partner_velocity.dot(Eigen::Vector3d(0, normal.y(), normal.z()));
     }
   }
@@ -185,32 +182,7 @@ TEST(ContactLaws, RotatingMillBarStrike) {
     rig.world.step();
     time += dt;
   }
-  EXPECT_NEAR(s->getLinearVelocity().dot(normal) / surfaceNormalSpeed, 1.4, 5e-3);
-}
-
-// The pair table, not Bullet's product rule, sets every contact's coefficients.
-TEST(ContactLaws, CoefficientsArePerMaterialPair) {
-  Rig rig(1e-5);
-  rig.addSteelFloor();
-  rig.addSphere(btVector3(0, 0, kRadius - 1e-5), btVector3(0, 0, 0), 0);
-  rig.addSphere(btVector3(2 * kRadius - 1e-5, 0, kRadius - 1e-5), btVector3(0, 0, 0), 1);
-  rig.world.step();
-  int steel = 0, ribbon = 0;
-  auto* d = bulletWorld(rig.world).getDispatcher();
-  for (int m = 0; m < d->getNumManifolds(); ++m) {
-    const btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
-    const bool rr = bodyInfo(pm->getBody0()).material == Material::Ribbon &&
-                    bodyInfo(pm->getBody1()).material == Material::Ribbon;
-    for (int c = 0; c < pm->getNumContacts(); ++c) {
-      const btManifoldPoint& cp = pm->getContactPoint(c);
-      EXPECT_DOUBLE_EQ(cp.m_combinedRestitution, rr ? 0.3 : 0.4);
-      EXPECT_DOUBLE_EQ(cp.m_combinedFriction, 0.5);
-      EXPECT_DOUBLE_EQ(cp.m_combinedRollingFriction, 0.01 * kRadius);
-      (rr ? ribbon : steel)++;
-    }
-  }
-  EXPECT_GE(steel, 2);
-  EXPECT_GE(ribbon, 1);
+  EXPECT_NEAR(velocity(s).dot(normal) / surfaceNormalSpeed, 1.4, 5e-3);
 }
 
 }  // namespace

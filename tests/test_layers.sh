@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
 # The layers at include level: each folder includes only the layers it builds on (the drawing in
-# src/CMakeLists.txt), and Bullet only inside src/engine/.
+# src/CMakeLists.txt), and Bullet only inside the engine: src/engine/ and the engine's own tests,
+# tests/engine_private/ (which include nothing above the engine).
 #   core -> run -> pipeline -> chain; core -> engine; scenes on engine, run and pipeline;
 #   render and the tools never on the engine or a scene; physics never on the renderer.
-# Files that still include Bullet from outside the engine are listed below, each a debt: a new
-# file including Bullet fails, and so does a listed file that no longer does (shorten the list).
 # Usage: test_layers.sh SOURCE_DIR
 src=$1
 source "$src/tests/shell_test_lib.sh"
@@ -40,6 +39,7 @@ out=$(
   layer_check 'scenes/*' "core run engine pipeline $scenes"
   layer_check 'render/*' "core run"
   layer_check 'tools/*' "core run pipeline chain"
+  layer_check 'tests/engine_private/*' "core engine"
 )
 [ -z "$out" ] || { echo "$out"; fail=1; }
 
@@ -49,16 +49,13 @@ for h in $(git ls-files 'render/*.hpp' | xargs -n1 basename); do
     while read -r f; do echo "FAIL $f includes the renderer's $h"; done
 done | grep . && fail=1
 
-# Bullet only behind the engine's boundary.
+# Bullet only behind the engine's boundary: in src/engine/ and the engine's own tests.
 # The engine's private headers (src/engine/bullet/: Bullet's side of the world and its handles)
 # count as Bullet.
-debt="tests/test_clump.cpp tests/test_contact_laws.cpp tests/test_contact_probe.cpp"
-bullet=$(git grep -l '#include \(<\(bt\|Bullet\|LinearMath\)\|"engine/bullet/\)' | grep -v '^src/engine/')
+engine="^(src/engine|tests/engine_private)/"
+bullet=$(git grep -l '#include \(<\(bt\|Bullet\|LinearMath\)\|"engine/bullet/\)' | grep -Ev "$engine")
 for f in $bullet; do
-  case " $(echo $debt) " in *" $f "*) ;; *) no "$f includes Bullet outside src/engine/" ;; esac
+  no "$f includes Bullet outside the engine (src/engine/, tests/engine_private/)"
 done
-for f in $debt; do
-  echo "$bullet" | grep -qx "$f" || no "$f no longer includes Bullet: take it off the list in test_layers.sh"
-done
-[ $fail -eq 0 ] && echo "layers: every include in its direction; Bullet outside the engine in $(echo $debt | wc -w) listed files"
+[ $fail -eq 0 ] && echo "layers: every include in its direction; Bullet only in src/engine/ and tests/engine_private/"
 exit $fail

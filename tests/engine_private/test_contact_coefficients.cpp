@@ -1,0 +1,69 @@
+// The Bullet adapter's contact coefficients (physics_world.cpp's combined-coefficient callbacks):
+// every contact point Bullet's narrowphase makes carries the pair table's restitution, friction
+// and rolling friction, read here from Bullet's own manifolds.
+#include <numbers>
+
+#include <btBulletDynamicsCommon.h>
+#include <gtest/gtest.h>
+
+#include "engine/bullet/world.hpp"
+#include "engine/physics_world.hpp"
+
+namespace rm {
+namespace {
+
+constexpr double kRadius = 0.9e-3;   // m, formula A sphere
+constexpr double kDensity = 4000.0;  // kg/m^3
+constexpr BodyTag kSphereTag = 1;    // this file's test bodies
+constexpr BodyTag kFloorTag = 2;
+const double kMass = kDensity * 4.0 / 3.0 * std::numbers::pi * kRadius * kRadius * kRadius;
+const double kInertia = 0.4 * kMass * kRadius * kRadius;
+
+// Ribbon spheres and a steel floor, as tests/test_contact_laws.cpp builds them.
+struct Rig {
+  explicit Rig(double dt)
+      : world(InteractionSpec{}, SolverSpec{dt, 10}, Eigen::Vector3d::Zero()),
+        sphere(world.sphereShape(kRadius)) {}
+  Body* addSphere(const Eigen::Vector3d& at, const Eigen::Vector3d& v, int id) {
+    return world.addDynamic(sphere, kMass, Eigen::Vector3d::Constant(kInertia),
+                            Eigen::Isometry3d(Eigen::Translation3d(at)),
+                            BodyInfo{nullptr, Material::Ribbon, kSphereTag, id, kRadius}, v);
+  }
+  // A steel floor whose top face is the plane z = 0.
+  void addSteelFloor() {
+    world.addStatic(world.boxShape(Eigen::Vector3d(0.05, 0.05, 0.01), 1e-4),
+                    Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.01)),
+                    BodyInfo{nullptr, Material::Steel, kFloorTag});
+  }
+  PhysicsWorld world;
+  Shape* sphere;  // the world's
+};
+
+// The pair table, not Bullet's product rule, sets every contact's coefficients.
+TEST(ContactLaws, CoefficientsArePerMaterialPair) {
+  Rig rig(1e-5);
+  rig.addSteelFloor();
+  rig.addSphere(Eigen::Vector3d(0, 0, kRadius - 1e-5), Eigen::Vector3d(0, 0, 0), 0);
+  rig.addSphere(Eigen::Vector3d(2 * kRadius - 1e-5, 0, kRadius - 1e-5), Eigen::Vector3d(0, 0, 0),
+                1);
+  rig.world.step();
+  int steel = 0, ribbon = 0;
+  auto* d = bulletWorld(rig.world).getDispatcher();
+  for (int m = 0; m < d->getNumManifolds(); ++m) {
+    const btPersistentManifold* pm = d->getManifoldByIndexInternal(m);
+    const bool rr = bodyInfo(pm->getBody0()).material == Material::Ribbon &&
+                    bodyInfo(pm->getBody1()).material == Material::Ribbon;
+    for (int c = 0; c < pm->getNumContacts(); ++c) {
+      const btManifoldPoint& cp = pm->getContactPoint(c);
+      EXPECT_DOUBLE_EQ(cp.m_combinedRestitution, rr ? 0.3 : 0.4);
+      EXPECT_DOUBLE_EQ(cp.m_combinedFriction, 0.5);
+      EXPECT_DOUBLE_EQ(cp.m_combinedRollingFriction, 0.01 * kRadius);
+      (rr ? ribbon : steel)++;
+    }
+  }
+  EXPECT_GE(steel, 2);
+  EXPECT_GE(ribbon, 1);
+}
+
+}  // namespace
+}  // namespace rm
