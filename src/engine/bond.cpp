@@ -61,6 +61,67 @@ double reduced(double invA, double invB) {
 
 }  // namespace
 
+double maxStrengthCov(StrengthDistribution d) {
+  return d == StrengthDistribution::Weibull ? 2.0 : 1.0;
+}
+
+const char* strengthDistributionName(StrengthDistribution d) {
+  return d == StrengthDistribution::Weibull ? "weibull" : "normal";
+}
+
+void checkStrengthDistribution(const BondSpec& spec, const std::string& prefix) {
+  const double c = spec.strength_cov;
+  const double cmax = maxStrengthCov(spec.strength_distribution);
+  if (!(c >= 0) || c > cmax) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%.6g", c);
+    throw std::invalid_argument(
+        prefix + ".strength_cov: " + buf + " is outside the range " + prefix +
+        ".strength_distribution " + strengthDistributionName(spec.strength_distribution) +
+        " allows (allowed: 0 to " + (cmax == 1.0 ? "1" : "2") +
+        "; normal 0 to 1, its factor being clipped at 0.05 of the mean; weibull 0 to 2)");
+  }
+}
+
+double weibullCov(double m) {
+  // CoV^2 = Gamma(1 + 2/m) / Gamma(1 + 1/m)^2 - 1, through log-gamma (large m: both near 1).
+  const double r = std::exp(std::lgamma(1.0 + 2.0 / m) - 2.0 * std::lgamma(1.0 + 1.0 / m));
+  return std::sqrt(std::max(0.0, r - 1.0));
+}
+
+double weibullModulusForCov(double cov) {
+  if (!(cov > 0) || cov > maxStrengthCov(StrengthDistribution::Weibull)) {
+    throw std::invalid_argument("Weibull strength CoV must be in (0, 2]");
+  }
+  // CoV(m) falls monotonically: CoV(0.5) = 2.24, CoV(1) = 1, m ~ 1.28 / CoV for small CoV.
+  double lo = std::log(0.5), hi = std::log(1e7);
+  for (int i = 0; i < 200 && hi - lo > 1e-13; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (weibullCov(std::exp(mid)) > cov ? lo : hi) = mid;
+  }
+  return std::exp(0.5 * (lo + hi));
+}
+
+double drawStrengthFactor(const BondSpec& spec, double weibullModulus, Rng& rng) {
+  if (!(spec.strength_cov > 0)) return 1.0;
+  if (spec.strength_distribution == StrengthDistribution::Weibull) {
+    // Inverse CDF of a Weibull of modulus m and mean 1: scale 1 / Gamma(1 + 1/m). u is kept
+    // off 0 (half the generator's resolution) so no bond gets a strength of exactly 0.
+    const double m = weibullModulus;
+    const double u = rng.uniform() + 0x1.0p-54;  // (0, 1)
+    return std::pow(-std::log(u), 1.0 / m) / std::exp(std::lgamma(1.0 + 1.0 / m));
+  }
+  // Truncated at +-3 sd and kept above 5 % of the mean.
+  const double z = std::clamp(standardNormal(rng), -3.0, 3.0);
+  return std::max(0.05, 1.0 + spec.strength_cov * z);
+}
+
+double drawStrengthFactor(const BondSpec& spec, Rng& rng) {
+  const bool weibull =
+      spec.strength_distribution == StrengthDistribution::Weibull && spec.strength_cov > 0;
+  return drawStrengthFactor(spec, weibull ? weibullModulusForCov(spec.strength_cov) : 0.0, rng);
+}
+
 void BondSpec::registerParams(ParamSet& p, const std::string& prefix) {
   p.choice(prefix + ".backend", &backend,
            {{"kernel", BondBackend::Kernel}, {"constraint", BondBackend::Constraint}},
@@ -80,8 +141,16 @@ void BondSpec::registerParams(ParamSet& p, const std::string& prefix) {
   p.real(prefix + ".shear_strength", &shear_strength, "Pa", "bond shear strength", 1.0, 1e12);
   p.real(prefix + ".compressive_strength", &compressive_strength, "Pa", "bond compressive strength",
          1.0, 1e12);
+  // The distribution before the CoV, so the CoV's check (run when it is read) sees it.
+  p.choice(prefix + ".strength_distribution", &strength_distribution,
+           {{"normal", StrengthDistribution::Normal}, {"weibull", StrengthDistribution::Weibull}},
+           "law of the bond strengths around their mean (the strength keys) when strength_cov > "
+           "0: normal (clipped at 0.05 of the mean) or weibull (modulus from strength_cov)");
   p.real(prefix + ".strength_cov", &strength_cov, "-",
-         "coefficient of variation of the bond strengths (normal, one draw per bond)", 0.0, 1.0);
+         "coefficient of variation of the bond strengths (one draw per bond; at most 1 for the "
+         "normal, 2 for the weibull)",
+         0.0, 2.0);
+  p.then([this, prefix] { checkStrengthDistribution(*this, prefix); });
   p.real(prefix + ".damping_ratio", &damping_ratio, "-",
          "viscous damping of each bond spring, fraction of the pair's critical damping", 0.0, 1.0);
   p.integer(prefix + ".substeps", &substeps, "-",
@@ -209,6 +278,10 @@ BondNetwork::BondNetwork(PhysicsWorld& world, const BondSpec& spec, std::uint64_
       !(spec.compressive_strength > 0)) {
     throw std::invalid_argument("bond modulus and strengths must be positive");
   }
+  checkStrengthDistribution(spec);
+  if (spec.strength_distribution == StrengthDistribution::Weibull && spec.strength_cov > 0) {
+    weibullModulus_ = weibullModulusForCov(spec.strength_cov);
+  }
   if (spec.backend == BondBackend::Kernel) {
     kernel_ = std::make_unique<BondKernel>(world, spec.substeps);
   } else if (spec.substeps != 1) {
@@ -243,14 +316,13 @@ int BondNetwork::add(Body* a, int idA, double ra, Body* b, int idB, double rb) {
   bond.idB = idB;
   bond.section = bondSection(spec_, std::min(ra, rb), length);
 
-  // Strengths: one normal draw per bond (in creation order, so a seed fixes them all),
-  // truncated at +-3 sd and kept above 5 % of the mean.
+  // Strengths: one draw per bond (in creation order, so a seed fixes them all), by
+  // spec_.strength_distribution (drawStrengthFactor).
   double factor = 1.0;
   if (spec_.strength_cov > 0) {
     Rng rng(drawState_);
     drawState_ = rng.next();
-    const double z = std::clamp(standardNormal(rng), -3.0, 3.0);
-    factor = std::max(0.05, 1.0 + spec_.strength_cov * z);
+    factor = drawStrengthFactor(spec_, weibullModulus_, rng);
   }
   bond.strength = {spec_.tensile_strength * factor, spec_.shear_strength * factor,
                    spec_.compressive_strength * factor};

@@ -37,9 +37,18 @@ namespace rm {
 
 class BondKernel;
 class ParamSet;
+class Rng;
 class PhysicsWorld;
 
 enum class BondBackend : int { Kernel, Constraint };
+
+// How each bond's strength factor (one draw per bond, scaling its three strengths) is drawn
+// around 1 when bond.strength_cov > 0.
+//   - Normal: 1 + cov z, z standard normal truncated at +-3, the factor kept above 0.05 (so
+//     above cov ~0.3 the realised CoV falls below the key's).
+//   - Weibull: (-ln u)^(1/m) / Gamma(1 + 1/m), u uniform in (0, 1): mean 1 and CoV exactly
+//     the key's, the modulus m following from it (weibullModulusForCov); no truncation.
+enum class StrengthDistribution : int { Normal, Weibull };
 
 struct BondSpec {
   BondBackend backend = BondBackend::Kernel;  // see above
@@ -49,9 +58,10 @@ struct BondSpec {
   double tensile_strength = 2.9e6;            // Pa
   double shear_strength = 2.9e6;              // Pa
   double compressive_strength = 2.9e6;        // Pa
-  double strength_cov = 0.0;    // -, coefficient of variation of a normal distribution of each
-                                // bond's strengths (one draw per bond scales all three), truncated
-                                // at +-3 sd and at 5 % of the mean; 0: every bond the same
+  double strength_cov = 0.0;  // -, coefficient of variation of each bond's strengths (one
+                              // draw per bond scales all three; strength_distribution gives
+                              // its law, the mean is the strength keys'); 0: every bond the same
+  StrengthDistribution strength_distribution = StrengthDistribution::Normal;  // see above
   double damping_ratio = 0.05;  // -, viscous damping of each spring as a fraction of the critical
                                 // damping of the two-sphere pair on that axis. Only to calm the
                                 // bond-scale rattle; the quasi-static bend test does not need it.
@@ -73,6 +83,25 @@ struct BondSpec {
   double shearModulus() const { return youngs_modulus / (2.0 * (1.0 + poisson_ratio)); }
   void registerParams(ParamSet& params, const std::string& prefix);
 };
+
+// The largest bond.strength_cov each distribution allows: normal 1 (its factor is clipped at
+// 0.05, so larger values mostly pile bonds at the clip), Weibull 2 (modulus m = 0.54).
+double maxStrengthCov(StrengthDistribution d);
+const char* strengthDistributionName(StrengthDistribution d);
+// Throws std::invalid_argument naming `<prefix>.strength_cov` and its allowed range when the
+// value is outside [0, maxStrengthCov] for the spec's distribution.
+void checkStrengthDistribution(const BondSpec& spec, const std::string& prefix = "bond");
+// The Weibull modulus m whose CoV sqrt(Gamma(1 + 2/m) / Gamma(1 + 1/m)^2 - 1) is `cov`
+// (0 < cov <= maxStrengthCov(Weibull)); the CoV falls monotonically with m, solved by bisection
+// on log m to 1e-13 relative.
+double weibullModulusForCov(double cov);
+// The CoV of a Weibull distribution of modulus m (the inverse of the above).
+double weibullCov(double m);
+// One bond's strength factor (mean 1, CoV spec.strength_cov by spec.strength_distribution)
+// from the generator: the draw BondNetwork::add makes. 1 without a draw when strength_cov is 0.
+double drawStrengthFactor(const BondSpec& spec, Rng& rng);
+// The same with the Weibull modulus already solved (ignored for the normal).
+double drawStrengthFactor(const BondSpec& spec, double weibullModulus, Rng& rng);
 
 // Section and stiffness of one bond.
 struct BondSection {
@@ -221,6 +250,7 @@ class BondNetwork {
   BondSpec spec_;
   std::unique_ptr<BondKernel> kernel_;  // kernel backend only
   std::uint64_t seed_;
+  double weibullModulus_ = 0;  // -, from spec_.strength_cov when the distribution is Weibull
   std::uint64_t drawState_;
   std::vector<Bond> bonds_;
   std::vector<BrokenBond> broken_;
