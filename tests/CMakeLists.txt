@@ -82,6 +82,10 @@ ribbonmill_test(test_shear_cell_paper validation test_shear_cell_paper.cpp)
 ribbonmill_test(test_bonded_mill_paper validation test_bonded_mill_paper.cpp)
 ribbonmill_test(test_bar_sweep validation test_bar_sweep.cpp)
 ribbonmill_test(test_bend_checks unit test_bend_checks.cpp)
+# The bond strengths' distribution and the spread fit's statistics (unit), and the spread fit
+# on one-row A strips against Table 5's CoV band (validation, ~40 s).
+ribbonmill_test(test_strength_spread unit test_strength_spread.cpp)
+ribbonmill_test(test_strength_spread_fit validation test_strength_spread_fit.cpp)
 # bend_test, calibrate and clumped_mill at the edges of their keys (sizes, geometry, no break,
 # calibrate's outputs), and drop_test/bonded_mill's size refusal through the shared ribbon code.
 add_test(NAME bend_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bend_inputs.sh

@@ -20,10 +20,18 @@ int main(int argc, char** argv) {
   cmd.name = "calibrate";
   cmd.description =
       "Searches the bond strength (for each modulus in a list) until the simulated three-point "
-      "bend breakage force is within a tolerance of the target (paper 3.3, Tables 6/7).";
+      "bend breakage force is within a tolerance of the target (paper 3.3, Tables 6/7); with "
+      "calibration.spread_distributions, also the bond-strength CoV whose ribbons scatter as "
+      "Table 5's.";
   cmd.seedKey = "run.seed";
   cmd.registerParams = [&spec](rm::ParamSet& p) { spec.registerParams(p); };
-  cmd.outputs = {"trials.csv", "calibrated_bond.yaml", "calibration.png"};
+  cmd.outputs = {"trials.csv",
+                 "calibrated_bond.yaml",
+                 "calibration.png",
+                 "spread.csv",
+                 "spread_peaks.csv",
+                 "calibrated_bond_normal.yaml",
+                 "calibrated_bond_weibull.yaml"};
   cmd.sphereCount = [&spec] {
     const rm::RibbonSpec ribbon = spec.bend.resolvedRibbon();
     const int rows =
@@ -39,6 +47,18 @@ int main(int argc, char** argv) {
     // bond: no calibrated_bond.yaml to include.
     if (r.chosen >= 0) {
       rm::writeFileAtomic(out / "calibrated_bond.yaml", rm::chosenBondYaml(spec, r));
+    }
+    // The spread fit: its trials and peaks, and each distribution's bond beside the best one
+    // in calibrated_bond.yaml.
+    if (!r.spread.empty()) {
+      rm::writeFileAtomic(out / "spread.csv", rm::spreadCsv(r));
+      rm::writeFileAtomic(out / "spread_peaks.csv", rm::spreadPeaksCsv(spec, r));
+      for (std::size_t k = 0; k < r.spread.size() && r.chosen >= 0; ++k) {
+        if (r.spread[k].chosen < 0) continue;
+        const std::string name = std::string("calibrated_bond_") +
+                                 rm::strengthDistributionName(r.spread[k].distribution) + ".yaml";
+        rm::writeFileAtomic(out / name, rm::chosenBondYaml(spec, r, static_cast<int>(k)));
+      }
     }
     rm::writeRunSummary(context, rm::calibrationSummaryJson(spec, r));
     std::vector<rm::CalibrationPoint> pts;
@@ -64,6 +84,7 @@ int main(int argc, char** argv) {
                   : t.within ? "  within"
                              : "");
     }
+    std::fputs(rm::spreadReport(spec, r).c_str(), stdout);
     if (r.unstable) {
       std::cerr << "calibrate: UNSTABLE: " << r.unstable_message << "\n";
       return rm::exit_code::kUnstable;
@@ -84,6 +105,13 @@ int main(int argc, char** argv) {
                    "%+.1f %%, is written to calibrated_bond.yaml marked so (status "
                    "finished_outside_tolerance)\n",
                    100 * spec.tolerance, t.trial, 100 * t.relative_error);
+      return rm::exit_code::kIncomplete;
+    }
+    if (!r.spread.empty() && !rm::spreadAccepted(r)) {
+      std::fprintf(stderr,
+                   "calibrate: no spread fit has its peak CoV within the sampling band and its "
+                   "mean within tolerance; the closest is written (status "
+                   "finished_outside_tolerance)\n");
       return rm::exit_code::kIncomplete;
     }
     return rm::exit_code::kOk;
