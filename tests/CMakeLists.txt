@@ -88,6 +88,7 @@ add_test(NAME bend_inputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bend_inp
   $<TARGET_FILE_DIR:clumped_mill> ${CMAKE_SOURCE_DIR})
 set_tests_properties(bend_inputs PROPERTIES LABELS unit TIMEOUT 300)
 ribbonmill_test(test_contact_law validation test_contact_law.cpp)
+ribbonmill_test(test_plastic_contact validation test_plastic_contact.cpp)
 # The run plumbing against a hostile user: --force and other executables' runs, racing runs,
 # keys given twice, YAML errors with their line, several --config, signals, campaign checks.
 add_test(NAME plumbing COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plumbing.sh

@@ -153,6 +153,12 @@ void BondedMillSpec::validateSetup() const {
         "mill.bar_trough_gap: must be > 0 (Eq. 2 divides by the gap; the paper's is 1 mm)");
   }
   checkBondBackend(solver.contact_model, bd.backend);
+  if (mill.troughStiffness() != 0 &&
+      contact.pair(Material::Ribbon, Material::Steel).yield_pressure > 0) {
+    throw std::invalid_argument(
+        "mill.trough_stiffness, contact.ribbon_steel.yield_pressure: a plastic contact on the "
+        "trough's backing is not modelled; set one of them to 0");
+  }
   const ReleaseDrawSpec& d = release.draws;
   if (release.tilt_deg - d.tilt_band_deg < 0 || release.tilt_deg + d.tilt_band_deg > 90) {
     throw std::invalid_argument(

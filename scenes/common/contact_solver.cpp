@@ -80,6 +80,20 @@ void registerBondedSolver(ParamSet& p, InteractionSpec& contact, SolverSpec& sol
                           const std::string& hertzText, const std::string& limits,
                           double maxTimeStep) {
   contact.registerParams(p, "contact");
+  // Thornton's yield pressure of the ribbon's pairs (contact_law.hpp). Unset (0), the paper's
+  // elastic Hertz-Mindlin law. The range's floor is far below any compact's strength
+  // (2.9-4.5 MPa for the paper's bonds) and its ceiling above Hertz's pressures at the
+  // scenes' speeds (a 1.8 mm A sphere struck at 2 m/s peaks at ~50 MPa), where the law is
+  // elastic again.
+  for (Material b : {Material::Ribbon, Material::Steel}) {
+    const std::string pair = std::string("ribbon_") + materialName(b);
+    p.real("contact." + pair + ".yield_pressure", &contact.pair(Material::Ribbon, b).yield_pressure,
+           "Pa",
+           "ribbon-" + std::string(materialName(b)) +
+               ": limiting contact pressure of Thornton's elastic-perfectly plastic contact "
+               "(0: elastic Hertz, the paper's law; needs contact.model hertz)",
+           0.0, 1e9);
+  }
   registerContactSolver(p, solver, hertzText);
   p.real("solver.time_step", &solver.time_step, "s",
          "fixed time step; 0 = automatic (solver.time_step_factor * the governing limit)", 0.0,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace rm {
 
@@ -19,6 +20,7 @@ HertzMindlinLaw HertzMindlinLaw::between(const MaterialSpec& a, const MaterialSp
   l.beta = -lne / std::sqrt(lne * lne + std::numbers::pi * std::numbers::pi);  // >= 0
   l.friction = pair.sliding_friction;
   l.rolling = pair.rolling_friction;
+  l.yield_pressure = pair.yield_pressure;
   return l;
 }
 
@@ -26,29 +28,118 @@ HertzMindlinLaw HertzMindlinLaw::between(Material a, Material b, const Interacti
   return between(materialProperties(a), materialProperties(b), pairs.pair(a, b));
 }
 
+YieldPoint yieldPoint(double eStar, double rStar, double yieldPressure) {
+  YieldPoint y;
+  if (!(yieldPressure > 0)) return y;
+  // Hertz's largest pressure is p_0 = 2 E* a / (pi R*) with a = sqrt(R* d): p_0 = p_y at
+  // a_y = pi R* p_y / (2 E*), d_y = a_y^2 / R*.
+  const double a = std::numbers::pi * rStar * yieldPressure / (2.0 * eStar);
+  y.overlap = a * a / rStar;
+  y.force = 4.0 / 3.0 * eStar * std::sqrt(rStar) * y.overlap * std::sqrt(y.overlap);
+  return y;
+}
+
+namespace {
+
+// The normal elastic-plastic state of a contact at overlap d: its force and the elastic curve
+// it is on (radius R, overlap from the curve's origin), advancing the history's d_m, F_m.
+struct NormalState {
+  double force = 0;    // N, elastic(-plastic) part of the normal force
+  double radius = 0;   // m, R of the curve F = 4/3 E* sqrt(R) d_e^1.5 (R* elastic, R_p after)
+  double overlap = 0;  // m, d_e, the overlap from that curve's origin
+  bool plastic = false;
+};
+
+NormalState plasticNormal(const HertzMindlinLaw& law, double rStar, double d, ContactHistory& h) {
+  NormalState s;
+  const YieldPoint y = yieldPoint(law.e_star, rStar, law.yield_pressure);
+  const double hertz = 4.0 / 3.0 * law.e_star;  // F = hertz sqrt(R) d^1.5
+  if (d >= h.max_overlap) {
+    // Loading: Hertz to d_y, then a force growing at the pressure p_y over the area pi R* d.
+    h.max_overlap = d;
+    s.radius = rStar;
+    s.overlap = d;
+    if (d <= y.overlap) {
+      s.force = hertz * std::sqrt(rStar) * d * std::sqrt(d);
+    } else {
+      s.force = y.force + std::numbers::pi * law.yield_pressure * rStar * (d - y.overlap);
+      s.plastic = true;
+    }
+    h.max_force = s.force;
+    return s;
+  }
+  if (h.max_overlap <= y.overlap) {
+    // Below the yield point the contact never left Hertz's curve.
+    s.radius = rStar;
+    s.overlap = d;
+    s.force = hertz * std::sqrt(rStar) * d * std::sqrt(d);
+    return s;
+  }
+  // Unloading (or reloading) on the dented surface's elastic curve through (d_m, F_m).
+  const double fm = h.max_force;
+  const double ap2 = (2.0 * fm + y.force) / (2.0 * std::numbers::pi * law.yield_pressure);  // a_p^2
+  s.radius = 4.0 * law.e_star * ap2 * std::sqrt(ap2) / (3.0 * fm);
+  const double dent = h.max_overlap - std::cbrt(std::pow(fm / (hertz * std::sqrt(s.radius)), 2));
+  s.overlap = std::max(0.0, d - dent);
+  s.force = hertz * std::sqrt(s.radius) * s.overlap * std::sqrt(s.overlap);
+  return s;
+}
+
+}  // namespace
+
 ContactForce hertzMindlin(const HertzMindlinLaw& law, const ContactPoint& c, Eigen::Vector3d& xi,
                           double dt) {
+  if (law.yield_pressure > 0) {
+    throw std::logic_error(
+        "hertzMindlin: a plastic law (yield_pressure > 0) needs the "
+        "contact's ContactHistory, not only its spring");
+  }
+  ContactHistory h;
+  h.xi = xi;
+  const ContactForce f = hertzMindlin(law, c, h, dt);
+  xi = h.xi;
+  return f;
+}
+
+ContactForce hertzMindlin(const HertzMindlinLaw& law, const ContactPoint& c, ContactHistory& h,
+                          double dt) {
   ContactForce out;
+  Eigen::Vector3d& xi = h.xi;
   if (!(c.overlap > 0)) {
-    xi.setZero();
+    h = ContactHistory();
     return out;
   }
   static const double kDamp = 2.0 * std::sqrt(5.0 / 6.0);
   const Eigen::Vector3d& n = c.normal;
   const bool backed = c.backing > 0;
+  if (backed && law.yield_pressure > 0) {
+    throw std::logic_error("hertzMindlin: a plastic contact on a backing is not modelled");
+  }
   // m: the Hertz contact's share of the overlap (all of it on a rigid backing).
   const double dh = backed ? hertzShareOfOverlap(4.0 / 3.0 * law.e_star * std::sqrt(c.r_star),
                                                  c.backing, c.overlap)
                            : c.overlap;
-  const double root = std::sqrt(c.r_star * dh);
-  const double sn = 2.0 * law.e_star * root;  // N/m, normal contact stiffness
-  const double st = 8.0 * law.g_star * root;  // N/m, tangential contact stiffness
+  // The elastic curve the contact is on: Hertz's (R*, d_h), or after a plastic contact
+  // yielded, the dented surface's (R_p, d - d_p). The contact radius a = sqrt(R d_e).
+  double radius = c.r_star, de = dh, elastic = 0;
+  if (law.yield_pressure > 0) {
+    const NormalState ns = plasticNormal(law, c.r_star, dh, h);
+    radius = ns.radius;
+    de = ns.overlap;
+    elastic = ns.force;
+    out.plastic = ns.plastic;
+  }
+  const double root = std::sqrt(radius * de);  // m, the contact radius a
+  const double sn = 2.0 * law.e_star * root;   // N/m, normal contact stiffness
+  const double st = 8.0 * law.g_star * root;   // N/m, tangential contact stiffness
   // N/m: what the damping sees, the contact and its backing in series.
   const double s = backed ? sn * c.backing / (sn + c.backing) : sn;
   const double vn = c.velocity.dot(n);  // > 0: separating
   const Eigen::Vector3d vt = c.velocity - vn * n;
 
-  const double elastic = 2.0 / 3.0 * sn * dh;  // N, = 4/3 E* sqrt(R*) d_h^1.5 = k_b d_b
+  // N: on an elastic curve 4/3 E* sqrt(R) d_e^1.5 (= k_b d_b on a backing); while yielding,
+  // the plastic law's own.
+  if (!out.plastic) elastic = 2.0 / 3.0 * sn * de;
   double fn = elastic - kDamp * law.beta * std::sqrt(s * c.m_star) * vn;
   if (law.limit_tension) fn = std::max(0.0, fn);
   const double press = std::max(0.0, fn);  // what friction and rolling see
@@ -72,6 +163,8 @@ ContactForce hertzMindlin(const HertzMindlinLaw& law, const ContactPoint& c, Eig
   }
   out.normal = fn;
   out.hertz_overlap = dh;
+  out.elastic_radius = radius;
+  out.elastic_overlap = de;
   // From the force, not d - d_h: that difference loses its digits when the backing is stiff.
   out.backing_deflection = backed ? elastic / c.backing : 0.0;
   out.tangential = ft;
@@ -88,10 +181,10 @@ ContactForce hertzMindlin(const HertzMindlinLaw& law, const ContactPoint& c, Eig
 double contactEnergy(const HertzMindlinLaw& law, const ContactPoint& c, const ContactForce& f,
                      const Eigen::Vector3d& xi) {
   if (!(c.overlap > 0)) return 0.0;
-  const double dh = f.hertz_overlap;
-  const double root = std::sqrt(c.r_star * dh);
+  const double de = f.elastic_overlap;
+  const double root = std::sqrt(f.elastic_radius * de);
   double energy =
-      8.0 / 15.0 * law.e_star * root * dh * dh + 0.5 * 8.0 * law.g_star * root * xi.squaredNorm();
+      8.0 / 15.0 * law.e_star * root * de * de + 0.5 * 8.0 * law.g_star * root * xi.squaredNorm();
   // F^2 / (2 k_b) = k_b d_b^2 / 2.
   if (c.backing > 0) energy += 0.5 * c.backing * f.backing_deflection * f.backing_deflection;
   return energy;

@@ -35,6 +35,24 @@
 //     d_b a state of every contact, and the mesh's own damping is not known);
 //   - the stored energy adds F^2 / (2 k_b).
 // backing = 0 is a rigid backing: the law above, to the bit.
+//
+// A plastic contact (HertzMindlinLaw::yield_pressure p_y > 0): Thornton's (1997) elastic -
+// perfectly plastic normal law in place of Hertz's elastic force. The contact is Hertz's until
+// its largest pressure, 2 E* a / (pi R*) with a the contact radius, reaches p_y, at
+//   d_y = R* (pi p_y / (2 E*))^2,  F_y = 4/3 E* sqrt(R*) d_y^1.5;
+// beyond, the pressure stays p_y where it would exceed it and the force grows linearly,
+//   F = F_y + pi p_y R* (d - d_y)                         (loading past d_y);
+// unloading from the largest overlap d_m (force F_m) is elastic on a flatter, dented surface,
+//   F = 4/3 E* sqrt(R_p) (d - d_p)^1.5,  R_p = 4 E* / (3 F_m) ((2 F_m + F_y) / (2 pi p_y))^1.5,
+//   d_p = d_m - (3 F_m / (4 E* sqrt(R_p)))^(2/3)          (the dent's depth),
+// and reloading runs back up that curve until d_m. The contact radius is a = sqrt(R* d) while
+// loading and sqrt(R_p (d - d_p)) after (the two meet at d_m), and Mindlin's and Tsuji's
+// stiffnesses take it: S_n = 2 E* a, S_t = 8 G* a, so below yield the law is the elastic one
+// above, to the bit. The work of the plastic flow is lost; the damping from the restitution
+// acts as well (at impacts below the yield speed the restitution is still e). The history
+// (d_m, F_m) lives in the contact's ContactHistory, with the tangential spring; a contact
+// that opens forgets its dent. A plastic contact on a backing is not modelled (refused by
+// the scenes that offer both).
 #pragma once
 
 #include <Eigen/Dense>
@@ -51,6 +69,9 @@ struct HertzMindlinLaw {
   double rolling = 0;   // -, rolling friction coefficient
   // true: F_n >= 0 (no pull at the end of a contact; the rebound exceeds e, see above).
   bool limit_tension = false;
+  // Pa: Thornton's limiting contact pressure (0: elastic, Hertz). The pair's
+  // ContactPairSpec::yield_pressure.
+  double yield_pressure = 0;
 
   // The law of the pair (a, b) from their materials and the pair's entry of `pairs`.
   static HertzMindlinLaw between(Material a, Material b, const InteractionSpec& pairs);
@@ -74,6 +95,14 @@ struct ContactPoint {
   double backing = 0;
 };
 
+// What a contact remembers from step to step: its tangential spring and, for a plastic law,
+// the largest overlap and force reached (zero when the contact is new).
+struct ContactHistory {
+  Eigen::Vector3d xi = Eigen::Vector3d::Zero();  // m, the tangential spring
+  double max_overlap = 0;                        // m, d_m of a plastic contact
+  double max_force = 0;                          // N, F_m, the elastic-plastic force at d_m
+};
+
 struct ContactForce {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();       // N, on A at the contact point
   double normal = 0;                                     // N, signed normal part (< 0: pull)
@@ -84,15 +113,33 @@ struct ContactForce {
   bool sliding = false;      // the tangential force is at the Coulomb limit
   double hertz_overlap = 0;  // m, the Hertz contact's share of the overlap (all of it unbacked)
   double backing_deflection = 0;  // m, the backing's share, F / k_b (0 unbacked)
+  // The elastic curve the contact is on: F = 4/3 E* sqrt(elastic_radius) elastic_overlap^1.5
+  // (R* and d_h for an elastic contact; R_p and d - d_p after a plastic one yielded).
+  double elastic_radius = 0;   // m
+  double elastic_overlap = 0;  // m
+  bool plastic = false;        // loading past the yield overlap this step
 };
 
 // The forces of one contact over the step dt (s) that starts now. `xi` (m) is the contact's
 // tangential spring, zero when the contact is new; it is advanced by this step's slip.
+// `history` holds the spring and the plastic law's largest overlap; both advance.
+ContactForce hertzMindlin(const HertzMindlinLaw& law, const ContactPoint& contact,
+                          ContactHistory& history, double dt);
+// The same keeping only the spring: for elastic laws (a plastic law needs the history above;
+// given one here it throws std::logic_error).
 ContactForce hertzMindlin(const HertzMindlinLaw& law, const ContactPoint& contact,
                           Eigen::Vector3d& xi, double dt);
 
+// Thornton's yield point of a contact: the overlap d_y (m) and force F_y (N) at which the
+// largest pressure of a Hertz contact of E* (Pa) and R* (m) reaches p_y (Pa).
+struct YieldPoint {
+  double overlap = 0, force = 0;
+};
+YieldPoint yieldPoint(double eStar, double rStar, double yieldPressure);
+
 // J: the elastic energy a contact holds after hertzMindlin gave `force` with the spring `xi`:
-// 8/15 E* sqrt(R*) d_h^(5/2) + 1/2 S_t |xi|^2, plus F^2 / (2 k_b) in a backing.
+// 8/15 E* sqrt(R) d^(5/2) on the elastic curve it is on (R*, d_h; R_p, d - d_p after
+// yielding) + 1/2 S_t |xi|^2, plus F^2 / (2 k_b) in a backing.
 double contactEnergy(const HertzMindlinLaw& law, const ContactPoint& contact,
                      const ContactForce& force, const Eigen::Vector3d& xi);
 

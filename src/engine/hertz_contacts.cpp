@@ -105,16 +105,18 @@ void HertzContacts::compute(const Point& p, double dt, Result& out) const {
   c.angular_velocity = wA - wB;
   c.backing = seriesBacking(ia.backing_stiffness, ib.backing_stiffness);
 
-  Eigen::Vector3d xi = Eigen::Vector3d::Zero();
+  ContactHistory h;
   if (const auto it = springs_.find(p.key); it != springs_.end()) {
-    xi = p.flip ? Eigen::Vector3d(-it->second) : it->second;
+    h = it->second;
+    if (p.flip) h.xi = -h.xi;
   }
-  const ContactForce f = hertzMindlin(law, c, xi, dt);
+  const ContactForce f = hertzMindlin(law, c, h, dt);
+  const Eigen::Vector3d& xi = h.xi;
   out.force = f.force;
   out.tangential = f.tangential;
   out.at = at;
   out.normal = f.normal;
-  out.xi = xi;
+  out.history = h;
   // Rolling: each body with a rolling radius takes R_i times the law's torque per radius, R_i
   // the distance from its centre to the contact point.
   out.torque_a = ia.rolling_radius > 0 ? Eigen::Vector3d(-(at - xa).norm() * f.rolling_per_radius)
@@ -199,7 +201,9 @@ void HertzContacts::apply(btDispatcher& dispatcher, double dt, int threads) {
       b->applyCentralForce(toBullet(-r.force));
       b->applyTorque(toBullet(-arm.cross(r.force) + r.torque_b));
     }
-    next_[p.key] = p.flip ? Eigen::Vector3d(-r.xi) : r.xi;
+    ContactHistory& kept = next_[p.key];
+    kept = r.history;
+    if (p.flip) kept.xi = -kept.xi;
     stored_ += r.energy;
   }
   springs_.swap(next_);

@@ -78,7 +78,7 @@ class HertzContacts {
     Eigen::Vector3d tangential;          // N, its part in the tangent plane
     Eigen::Vector3d at;                  // m, the contact point
     Eigen::Vector3d torque_a, torque_b;  // N m, rolling torques
-    Eigen::Vector3d xi;                  // m, the spring after the step (A's view)
+    ContactHistory history;              // the spring after the step (A's view), d_m, F_m
     double normal;                       // N, signed
     double energy;                       // J
   };
@@ -88,8 +88,8 @@ class HertzContacts {
   std::vector<HertzMindlinLaw> laws_;  // by InteractionSpec::slot
   std::vector<Point> points_;
   std::vector<Result> results_;
-  std::unordered_map<Key, Eigen::Vector3d, KeyHash> springs_, next_;  // m, by contact
-  double stored_ = 0;                                                 // J
+  std::unordered_map<Key, ContactHistory, KeyHash> springs_, next_;  // by contact
+  double stored_ = 0;                                                // J
 };
 
 }  // namespace rm

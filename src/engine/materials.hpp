@@ -31,6 +31,9 @@ struct ContactPairSpec {
   double restitution = 0.4;        // -, normal coefficient of restitution
   double sliding_friction = 0.5;   // -, Coulomb coefficient
   double rolling_friction = 0.01;  // -, EDEM-style: resisting torque = mu_r * R * F_n
+  // Pa: Thornton's limiting contact pressure of an elastic - perfectly plastic contact
+  // (contact_law.hpp); 0 = elastic (Hertz), the paper's law. Penalty contacts only.
+  double yield_pressure = 0;
 };
 
 // The contact law of every pair of materials (Table 3), a symmetric table: pair(a, b) and

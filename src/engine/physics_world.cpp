@@ -185,6 +185,18 @@ PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec
     : interactions_(interactions), solver_(solver), pairFilter_(std::make_unique<PairFilter>()) {
   if (!(solver.time_step > 0)) throw std::invalid_argument("time step must be positive");
   if (solver.threads < 0) throw std::invalid_argument("threads must be >= 0 (0: every core)");
+  // A plastic contact is a penalty law: Bullet's rigid impulses have no overlap to yield.
+  for (Material a : {Material::Ribbon, Material::Steel}) {
+    for (Material b : {Material::Ribbon, Material::Steel}) {
+      if (interactions.pair(a, b).yield_pressure > 0 &&
+          solver.contact_model != ContactModel::Hertz) {
+        throw std::invalid_argument(std::string("contact.") + materialName(a) + "_" +
+                                    materialName(b) +
+                                    ".yield_pressure needs contact.model hertz (rigid contacts "
+                                    "have no overlap to yield; 0 is elastic)");
+      }
+    }
+  }
   // 0: OpenMP's default team, every core unless OMP_NUM_THREADS says otherwise (the campaign
   // and the chain share the cores among the runs they start at once that way).
   threads_ = solver.threads > 0 ? solver.threads : std::max(1, omp_get_max_threads());

@@ -123,7 +123,7 @@ void SoftCapsuleContacts::beforeStep(double dt) {
       // The sphere's surface velocity over the capsule's at the contact point.
       contact.velocity = toEigen(body->getLinearVelocity()) + w.cross(arm) - surface;
       contact.angular_velocity = w - cap.angular_velocity;
-      const auto [entry, added] = history_.try_emplace(key, Eigen::Vector3d::Zero());
+      const auto [entry, added] = history_.try_emplace(key);
       if (added) ++histories_[i];
       const ContactForce f = hertzMindlin(laws_[law_[i]], contact, entry->second, dt);
       const Eigen::Vector3d& force = f.force;

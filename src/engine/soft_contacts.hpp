@@ -95,8 +95,9 @@ class SoftCapsuleContacts {
   double maxRadius_ = 0;        // m, of the spheres added
   std::vector<HertzMindlinLaw> laws_;
   std::vector<Material> lawMaterial_;
-  // Tangential displacement per (sphere index * capsules + capsule) in contact.
-  std::unordered_map<std::int64_t, Eigen::Vector3d> history_;
+  // Tangential spring (and a plastic law's largest overlap) per (sphere index * capsules +
+  // capsule) in contact.
+  std::unordered_map<std::int64_t, ContactHistory> history_;
   std::vector<SoftContactReading> readings_;
   std::vector<CapsuleState> state_;
   // Per capsule, this step: the box of sphere centres that can touch it (its segment's box
