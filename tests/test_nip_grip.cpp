@@ -84,6 +84,25 @@ double squeezeForce(double eStar, double k = std::numeric_limits<double>::infini
   return 0.5 * (lo + hi);
 }
 
+// N, the same squeeze on two plastic contacts (Thornton, contact_law.hpp) of limiting
+// pressure p_y: each overlap is Hertz's up to its yield point (d_y, F_y) and d_y + (N - F_y) /
+// (pi p_y R*) beyond, and the two share 2 r - g. Bisection as above.
+double plasticSqueezeForce(double eStar, double yieldPressure) {
+  const double interference = 2 * kR - kGap;
+  auto overlap = [&](double n, double rStar) {
+    const YieldPoint y = yieldPoint(eStar, rStar, yieldPressure);
+    if (n <= y.force) return std::pow(n / (4.0 / 3.0 * eStar * std::sqrt(rStar)), 2.0 / 3.0);
+    return y.overlap + (n - y.force) / (kPi * yieldPressure * rStar);
+  };
+  const double rBar = 1.0 / (1.0 / kR + 1.0 / kBarRadius), rFloor = kR;
+  double lo = 0, hi = squeezeForce(eStar);  // the elastic squeeze is the stiffer
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (overlap(mid, rBar) + overlap(mid, rFloor) < interference ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 struct Nip {
   double peak_force = 0;  // N, largest normal force of the bar on the sphere
   double end_x = 0;       // m, the sphere's x minus the bar axis's x at the end
@@ -99,10 +118,14 @@ struct Nip {
 // floorBacking > 0: the floor stays put, but its contacts have a massless backing of that
 // stiffness (N/m, BodyInfo::backing_stiffness, contact_law.hpp), as the mill's trough under
 // mill.trough_stiffness.
+// yieldPressure > 0: both contacts are Thornton's plastic ones (contact_law.hpp) at that p_y
+// (Pa), and `restitution` is the ribbon-steel pair's (Table 3: 0.4).
 Nip pass(ContactModel model, double friction, double dt = 3.46e-6, double floorStiffness = 0,
-         double floorBacking = 0) {
+         double floorBacking = 0, double yieldPressure = 0, double restitution = 0.4) {
   InteractionSpec table;  // Table 3, with the friction under test
   table.pair(Material::Ribbon, Material::Steel).sliding_friction = friction;
+  table.pair(Material::Ribbon, Material::Steel).yield_pressure = yieldPressure;
+  table.pair(Material::Ribbon, Material::Steel).restitution = restitution;
   SolverSpec solver;
   solver.contact_model = model;
   // By default the bonded mill's step for A (its pinch limit, 3.46 us), well under the contacts'
@@ -268,6 +291,27 @@ TEST(NipGrip, ABackedFloorSetsTheSqueezeForce) {
     EXPECT_NEAR(nip.peak_force, expected, 0.01 * expected) << "k_b " << k;
     const double drop = squeezeForce(eStar) - expected;
     EXPECT_NEAR(rigid.peak_force - nip.peak_force, drop, 0.25 * drop) << "k_b " << k;
+  }
+}
+
+// Plastic contacts (contact.ribbon_steel.yield_pressure): the gripping condition is the same
+// statics, so the sphere is still drawn in, but the squeeze is capped where the contact
+// pressure reaches p_y, at the two plastic contacts' series force. At 2.9 MPa (the A bonds'
+// strength) that is ~3 N, not the elastic 83 N. Without damping (restitution 1: the squeeze is
+// quasi-static and the closed form has none) the errors left are the rolling friction's 0.2 %
+// (above) and the peak's sampling (~1e-10 m of interference): held to 2 %.
+TEST(NipGrip, PlasticContactsCapTheSqueeze) {
+  const double eStar = ribbonSteel().e_star;
+  for (const double py : {2.9e6, 29e6}) {  // Pa
+    const double expected = plasticSqueezeForce(eStar, py);
+    const Nip nip = pass(ContactModel::Hertz, 0.5, 3.46e-6, 0, 0, py, 1.0);
+    std::printf(
+        "Hertz, mu 0.5, p_y %.1f MPa: peak bar force %.2f N (closed form %.2f N; elastic %.1f N), "
+        "sphere ends %.2f mm from the bar\n",
+        py * 1e-6, nip.peak_force, expected, squeezeForce(eStar), 1e3 * nip.end_x);
+    ASSERT_TRUE(nip.finite);
+    EXPECT_LT(nip.end_x, 0.0) << "p_y " << py << ": the sphere was pushed ahead, not drawn in";
+    EXPECT_NEAR(nip.peak_force, expected, 0.02 * expected) << "p_y " << py;
   }
 }
 
