@@ -162,8 +162,19 @@ TEST(PlasticContact, TheCurvesMeetWhereTheyShould) {
   EXPECT_NEAR(force(y.overlap * (1 - 1e-9), h), y.force, 1e-6 * y.force);
   EXPECT_NEAR(force(y.overlap * (1 + 1e-9), h), y.force, 1e-6 * y.force);
   const double dm = 100 * y.overlap;
-  const double fm = force(dm, h);
+  c.overlap = dm;
+  const ContactForce atTurn = hertzMindlin(law, c, h, 1e-7);
+  const double fm = atTurn.normal;
   EXPECT_NEAR(fm, y.force + kPi * kYield * kRadius * (dm - y.overlap), 1e-12 * fm);
+  // While yielding, the contact holds the energy of the curve it would unload on (the rest
+  // went into the flow), and its contact radius is the loading one, a^2 = R* d.
+  const double held = contactEnergy(law, c, atTurn, h.xi);
+  ContactHistory probe = h;
+  double released = 0;  // J, the work the unloading curve gives back from d_m to the dent
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) released += force(dm * (1 - (i + 0.5) / n), probe) * dm / n;
+  EXPECT_NEAR(held, released, 1e-6 * held);
+  EXPECT_NEAR(atTurn.elastic_radius * atTurn.elastic_overlap, kRadius * dm, 1e-9 * kRadius * dm);
   // Unloading: below the loading line, zero at and under the dent.
   const double half = force(0.9 * dm, h);
   EXPECT_GT(half, 0.0);

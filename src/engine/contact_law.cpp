@@ -50,6 +50,21 @@ struct NormalState {
   bool plastic = false;
 };
 
+// Thornton's unloading curve from (d_m, F_m) past the yield point: F = 4/3 E* sqrt(R_p)
+// (d - d_p)^1.5 through (d_m, F_m), with the contact radius a_p^2 = (2 F_m + F_y) / (2 pi p_y).
+struct UnloadingCurve {
+  double radius = 0;  // m, R_p
+  double dent = 0;    // m, d_p
+};
+UnloadingCurve unloadingCurve(const HertzMindlinLaw& law, const YieldPoint& y, double dm,
+                              double fm) {
+  UnloadingCurve u;
+  const double ap2 = (2.0 * fm + y.force) / (2.0 * std::numbers::pi * law.yield_pressure);
+  u.radius = 4.0 * law.e_star * ap2 * std::sqrt(ap2) / (3.0 * fm);
+  u.dent = dm - std::cbrt(std::pow(3.0 * fm / (4.0 * law.e_star * std::sqrt(u.radius)), 2));
+  return u;
+}
+
 NormalState plasticNormal(const HertzMindlinLaw& law, double rStar, double d, ContactHistory& h) {
   NormalState s;
   const YieldPoint y = yieldPoint(law.e_star, rStar, law.yield_pressure);
@@ -61,11 +76,17 @@ NormalState plasticNormal(const HertzMindlinLaw& law, double rStar, double d, Co
     s.overlap = d;
     if (d <= y.overlap) {
       s.force = hertz * std::sqrt(rStar) * d * std::sqrt(d);
-    } else {
-      s.force = y.force + std::numbers::pi * law.yield_pressure * rStar * (d - y.overlap);
-      s.plastic = true;
+      h.max_force = s.force;
+      return s;
     }
+    s.force = y.force + std::numbers::pi * law.yield_pressure * rStar * (d - y.overlap);
+    s.plastic = true;
     h.max_force = s.force;
+    // The elastic curve it would unload on from here: the energy it holds is that curve's
+    // (the rest went into the plastic flow); its contact radius is the loading one, a^2 = R* d.
+    const UnloadingCurve u = unloadingCurve(law, y, d, s.force);
+    s.radius = u.radius;
+    s.overlap = d - u.dent;
     return s;
   }
   if (h.max_overlap <= y.overlap) {
@@ -76,11 +97,9 @@ NormalState plasticNormal(const HertzMindlinLaw& law, double rStar, double d, Co
     return s;
   }
   // Unloading (or reloading) on the dented surface's elastic curve through (d_m, F_m).
-  const double fm = h.max_force;
-  const double ap2 = (2.0 * fm + y.force) / (2.0 * std::numbers::pi * law.yield_pressure);  // a_p^2
-  s.radius = 4.0 * law.e_star * ap2 * std::sqrt(ap2) / (3.0 * fm);
-  const double dent = h.max_overlap - std::cbrt(std::pow(fm / (hertz * std::sqrt(s.radius)), 2));
-  s.overlap = std::max(0.0, d - dent);
+  const UnloadingCurve u = unloadingCurve(law, y, h.max_overlap, h.max_force);
+  s.radius = u.radius;
+  s.overlap = std::max(0.0, d - u.dent);
   s.force = hertz * std::sqrt(s.radius) * s.overlap * std::sqrt(s.overlap);
   return s;
 }
