@@ -7,7 +7,8 @@
 // bar speed of 50 rpm (0.916 m/s), meets the plate's trailing row and pushes it. The bar's
 // contacts are the mill's Hertz-Mindlin law, the floor's Bullet's rigid ones (the mill under
 // contact.model rigid); the last test puts the floor on Hertz contacts, as the bonded mill's
-// default puts its trough, with and without the trough's backing (mill.trough_stiffness).
+// default puts its trough, with and without the trough's backing (mill.trough_stiffness); the
+// last with the ribbon-steel contacts plastic (contact.ribbon_steel.yield_pressure).
 //
 // Statics: a 1.8 mm sphere on the floor meets the bar 1 mm above it where the contact normal
 // points 68 deg below the horizontal, n = (0.375, -0.927). With the bar's friction T along the
@@ -56,9 +57,12 @@ struct Sweep {
 // model: the floor's contacts (Rigid: Bullet's solver; Hertz: the Hertz world's, as the bonded
 // mill's trough under its default contact.model hertz); floorBacking (N/m, Hertz only): the
 // floor's backing, as mill.trough_stiffness gives the trough (0 rigid).
+// yieldPressure (Pa, Hertz only): the ribbon-steel contacts' (bar and floor) plastic limit,
+// contact.ribbon_steel.yield_pressure (0 elastic).
 Sweep sweep(double ramp, double approach, ContactModel model = ContactModel::Rigid,
-            double floorBacking = 0) {
+            double floorBacking = 0, double yieldPressure = 0) {
   InteractionSpec contact;  // Table 3: ribbon-steel mu 0.5, floor and bar alike
+  contact.pair(Material::Ribbon, Material::Steel).yield_pressure = yieldPressure;
   SolverSpec solver;
   solver.contact_model = model;
   solver.threads = 1;
@@ -155,23 +159,28 @@ Sweep sweep(double ramp, double approach, ContactModel model = ContactModel::Rig
   out.contacts = soft.readings()[0].contacts;
   out.bonds_broken = static_cast<int>(ribbon.bonds().broken().size());
   std::printf(
-      "sweep ramp %.3f s approach %+.1f um, floor %s backed by %.3g N/m: steady force %.4g N "
-      "(spread %.2f), plate speed %.3f m/s, weight %.3g N, %d contacts, %d bonds broken\n",
+      "sweep ramp %.3f s approach %+.1f um, floor %s backed by %.3g N/m, yield %.3g Pa: steady "
+      "force %.4g N (spread %.2f), plate speed %.3f m/s, weight %.3g N, %d contacts, %d bonds "
+      "broken\n",
       ramp, 1e6 * approach, model == ContactModel::Hertz ? "hertz" : "rigid", floorBacking,
-      out.steady_force, out.force_spread, out.plate_speed, out.weight, out.contacts,
+      yieldPressure, out.steady_force, out.force_spread, out.plate_speed, out.weight, out.contacts,
       out.bonds_broken);
   return out;
 }
 
-// Hertz's normal force on one sphere at overlap d against the bar (soft_contacts.hpp).
-double hertzForce(double d) {
+// E* of a ribbon sphere on steel (Pa).
+double ribbonSteelModulus() {
   const MaterialSpec& a = materialProperties(Material::Ribbon);
   const MaterialSpec& b = materialProperties(Material::Steel);
-  const double e = 1.0 / ((1 - a.poisson_ratio * a.poisson_ratio) / a.youngsModulus() +
-                          (1 - b.poisson_ratio * b.poisson_ratio) / b.youngsModulus());
+  return 1.0 / ((1 - a.poisson_ratio * a.poisson_ratio) / a.youngsModulus() +
+                (1 - b.poisson_ratio * b.poisson_ratio) / b.youngsModulus());
+}
+
+// Hertz's normal force on one sphere at overlap d against the bar (soft_contacts.hpp).
+double hertzForce(double d) {
   const double r = formulaBondedRibbon(Formula::A).sphere_radius;
   const double rs = 1.0 / (1.0 / r + 1.0 / kBarRadius);
-  return 4.0 / 3.0 * e * std::sqrt(rs) * std::pow(d, 1.5);
+  return 4.0 / 3.0 * ribbonSteelModulus() * std::sqrt(rs) * std::pow(d, 1.5);
 }
 
 constexpr double kRamp = 0.02;      // s, the gentle capture's speed-up
@@ -242,6 +251,38 @@ TEST(BarSweep, TheSweepForceAgainstCaptureDepthOnABackedFloor) {
   }
   EXPECT_LT(soft[3] - soft[1], unbacked[3] - unbacked[1]);
   EXPECT_GT(unbacked[3], 10 * unbacked[0]) << "the capture still sets the sweep force";
+}
+
+// Both ribbon-steel contacts plastic (contact.ribbon_steel.yield_pressure 2.9 MPa, formula
+// A's bond strength: the lowest pressure the compact is known to carry), caught at the same
+// depths on the Hertz floor.
+//
+// The first prediction, written before the first run, was wrong and is kept here with why. It
+// held the squeeze as the elastic test does, shared in series by two yielded, linear contacts
+// (k = pi p_y R*: the bar's, R* 0.83 mm, 7.5e3 N/m; the floor's, R* = r, 8.2e3 N/m; the floor's
+// force ~0.90 F and its overlap 0.927 of itself along the bar's normal): 0.157 N for the row
+// at 20 um, 0.076 N at 10 um. Measured: 0.022-0.023 N at every depth, the gently caught
+// plate's force. What the series missed is the path. The bar's contact is loaded first, to the
+// whole 7.5 um (0.28 N for the row in the first step, Thornton's curve); the floor's then takes
+// its share, and the bar's contact gives it back along its unloading curve, whose stiffness is
+// the elastic one of the flattened contact, many times pi p_y R*: 0.7 um of the plate's motion
+// drops the row's force to 0.047 N. During the sweep, each small relative motion of the
+// neutral equilibrium unloads steeply and reloads only at the plastic stiffness, so the held
+// squeeze decays to what the motion itself needs. The capture's excess becomes permanent
+// indentation instead of a stored spring: the sweep force no longer remembers the capture.
+// Tolerance: 5 %, the gentle force's own, as in the test above (a 40 ms mean of a small push).
+TEST(BarSweep, PlasticContactsForgetTheCaptureDepth) {
+  constexpr double kYield = 2.9e6;  // Pa
+  const double depths[] = {0.0, 5e-6, 10e-6, 20e-6};
+  double plastic[4], elastic[4];
+  for (int i = 0; i < 4; ++i) {
+    plastic[i] = sweep(kRamp, -depths[i], ContactModel::Hertz, 0.0, kYield).steady_force;
+    elastic[i] = sweep(kRamp, -depths[i], ContactModel::Hertz, 0.0).steady_force;
+    std::printf("capture %4.1f um: sweep force %.4g N plastic, %.4g N elastic\n", 1e6 * depths[i],
+                plastic[i], elastic[i]);
+    EXPECT_NEAR(plastic[i], plastic[0], 0.05 * plastic[0]) << "capture " << depths[i];
+  }
+  EXPECT_GT(elastic[3], 10 * elastic[0]) << "the elastic law still remembers the capture";
 }
 
 }  // namespace
