@@ -13,35 +13,14 @@
 #include "engine/body_state.hpp"
 #include "engine/mill.hpp"
 #include "engine/physics_world.hpp"
+#include "sphere_floor_rig.hpp"
 #include "world_health.hpp"
 
 namespace rm {
 namespace {
 
-constexpr double kRadius = 0.9e-3;   // m, formula A sphere
-constexpr double kDensity = 4000.0;  // kg/m^3
-constexpr BodyTag kSphereTag = 1;    // this file's test bodies
-constexpr BodyTag kFloorTag = 2;
-const double kMass = kDensity * 4.0 / 3.0 * M_PI * kRadius * kRadius * kRadius;
-const double kInertia = 0.4 * kMass * kRadius * kRadius;
-
-struct Rig {
-  explicit Rig(double dt, const Eigen::Vector3d& gravity = Eigen::Vector3d::Zero())
-      : world(InteractionSpec{}, SolverSpec{dt, 10}, gravity), sphere(world.sphereShape(kRadius)) {}
-  Body* addSphere(const Eigen::Vector3d& at, const Eigen::Vector3d& v, int id) {
-    return world.addDynamic(sphere, kMass, Eigen::Vector3d::Constant(kInertia),
-                            Eigen::Isometry3d(Eigen::Translation3d(at)),
-                            BodyInfo{nullptr, Material::Ribbon, kSphereTag, id, kRadius}, v);
-  }
-  // A steel floor whose top face is the plane z = 0.
-  void addSteelFloor() {
-    world.addStatic(world.boxShape(Eigen::Vector3d(0.05, 0.05, 0.01), 1e-4),
-                    Eigen::Isometry3d(Eigen::Translation3d(0, 0, -0.01)),
-                    BodyInfo{nullptr, Material::Steel, kFloorTag});
-  }
-  PhysicsWorld world;
-  Shape* sphere;  // the world's
-};
+using namespace rm::test;  // kRadius, kMass, kInertia, the tags
+using Rig = SphereFloorRig;
 
 Eigen::Vector3d velocity(const Body* b) {
   return bodyState(b).velocity;
