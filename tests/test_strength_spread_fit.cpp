@@ -2,9 +2,10 @@
 // on one-row formula A strips, ten seeded ribbons per trial (Table 5's ten), must end with the
 // peak force's CoV inside the 95 % sampling band of Table 5's 24.2 % for ten ribbons and the
 // mean within the calibration's 10 %. The band is fixed by the statistics before the run
-// (chi-square interval of a sample variance, bend/calibration.hpp):
-//   0.242 sqrt(chi^2_{0.025,9} / 9) = 0.1325  <=  s / mean  <=  0.242 sqrt(chi^2_{0.975,9} / 9) =
-//   0.3518.
+// (chi-square interval of a sample variance, bend/calibration.hpp), with Table 5's CoV
+// 0.69 / 2.85 = 0.24211 and the tabulated quantiles chi^2_{0.025,9} = 2.70039,
+// chi^2_{0.975,9} = 19.0228:
+//   0.24211 sqrt(2.70039 / 9) = 0.13262  <=  s / mean  <=  0.24211 sqrt(19.0228 / 9) = 0.35198.
 // One row is not the whole ribbon (its peak is set by a single mid-span bond, so the bond CoV
 // it needs is lower than the whole width's, which averages eleven): this checks the search and
 // its statistics, not the whole-ribbon figures of notes/bonds-and-bend-test.md.
@@ -28,8 +29,8 @@ TEST(StrengthSpreadFit, WeibullStripPeakCovLandsInTableFiveBand) {
   c.spread_distributions = "weibull";
   c.spread_trials = 4;
   const CovBand band = covSamplingBand(0.69 / 2.85, 10);
-  ASSERT_NEAR(band.low, 0.1325, 1e-4);
-  ASSERT_NEAR(band.high, 0.3518, 1e-4);
+  ASSERT_NEAR(band.low, 0.13262, 1e-4);
+  ASSERT_NEAR(band.high, 0.35198, 1e-4);
 
   const CalibrationResult r = runCalibration(c, false);
   ASSERT_GE(r.chosen, 0);
