@@ -11,8 +11,9 @@
 // the sphere's centre to the capsule's segment) and found without Bullet's narrowphase: a box
 // around each capsule rejects the spheres far from it.
 // A formula A sphere meeting a bar at 2 m/s overlaps it by ~32 um for ~58 us (12 steps of
-// 4.8 us, the bond's step at factor 0.4; 17 of the mill's 3.46 us); its peak contact stiffness (~9e4 N/m) is that of a bond, so the bond's stable step
-// (bond_kernel.hpp) also holds for the contact.
+// 4.8 us, the bond's step at factor 0.4; 17 of the mill's 3.46 us); its peak contact stiffness
+// (~9e4 N/m) is that of a bond, so the bond's stable step (bond_kernel.hpp) also holds for the
+// contact.
 //
 // The forces are computed from the state at the start of each step, before the world's step
 // (a pre-step hook, as the bond kernel's) and integrated with everything else. Each
