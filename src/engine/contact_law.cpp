@@ -41,13 +41,14 @@ YieldPoint yieldPoint(double eStar, double rStar, double yieldPressure) {
 
 namespace {
 
-// The normal elastic-plastic state of a contact at overlap d: its force and the elastic curve
-// it is on (radius R, overlap from the curve's origin), advancing the history's d_m, F_m.
+// The normal elastic-plastic state of a contact at overlap d: the elastic curve it is on
+// (radius R, overlap from the curve's origin) and, while yielding, its force; advances the
+// history's d_m, F_m.
 struct NormalState {
-  double force = 0;    // N, elastic(-plastic) part of the normal force
   double radius = 0;   // m, R of the curve F = 4/3 E* sqrt(R) d_e^1.5 (R* elastic, R_p after)
   double overlap = 0;  // m, d_e, the overlap from that curve's origin
   bool plastic = false;
+  double force = 0;  // N, the plastic law's force while yielding (on a curve: the caller's)
 };
 
 // Thornton's unloading curve from (d_m, F_m) past the yield point: F = 4/3 E* sqrt(R_p)
@@ -68,39 +69,25 @@ UnloadingCurve unloadingCurve(const HertzMindlinLaw& law, const YieldPoint& y, d
 NormalState plasticNormal(const HertzMindlinLaw& law, double rStar, double d, ContactHistory& h) {
   NormalState s;
   const YieldPoint y = yieldPoint(law.e_star, rStar, law.yield_pressure);
-  const double hertz = 4.0 / 3.0 * law.e_star;  // F = hertz sqrt(R) d^1.5
-  if (d >= h.max_overlap) {
-    // Loading: Hertz to d_y, then a force growing at the pressure p_y over the area pi R* d.
-    h.max_overlap = d;
+  if (d >= h.max_overlap) h.max_overlap = d;  // loading
+  if (h.max_overlap <= y.overlap) {
+    // Never past the yield point: Hertz's curve. (F_m is read only after a yield.)
     s.radius = rStar;
     s.overlap = d;
-    if (d <= y.overlap) {
-      s.force = hertz * std::sqrt(rStar) * d * std::sqrt(d);
-      h.max_force = s.force;
-      return s;
-    }
+    return s;
+  }
+  if (d >= h.max_overlap) {
+    // Loading past d_y: a force growing at the pressure p_y over the area pi R* d. The elastic
+    // curve it would unload on from here holds its energy (the rest went into the plastic
+    // flow); its contact radius is the loading one, a^2 = R* d.
     s.force = y.force + std::numbers::pi * law.yield_pressure * rStar * (d - y.overlap);
     s.plastic = true;
     h.max_force = s.force;
-    // The elastic curve it would unload on from here: the energy it holds is that curve's
-    // (the rest went into the plastic flow); its contact radius is the loading one, a^2 = R* d.
-    const UnloadingCurve u = unloadingCurve(law, y, d, s.force);
-    s.radius = u.radius;
-    s.overlap = d - u.dent;
-    return s;
   }
-  if (h.max_overlap <= y.overlap) {
-    // Below the yield point the contact never left Hertz's curve.
-    s.radius = rStar;
-    s.overlap = d;
-    s.force = hertz * std::sqrt(rStar) * d * std::sqrt(d);
-    return s;
-  }
-  // Unloading (or reloading) on the dented surface's elastic curve through (d_m, F_m).
+  // Loading, unloading or reloading: the dented surface's elastic curve through (d_m, F_m).
   const UnloadingCurve u = unloadingCurve(law, y, h.max_overlap, h.max_force);
   s.radius = u.radius;
   s.overlap = std::max(0.0, d - u.dent);
-  s.force = hertz * std::sqrt(s.radius) * s.overlap * std::sqrt(s.overlap);
   return s;
 }
 
@@ -140,14 +127,10 @@ ContactForce hertzMindlin(const HertzMindlinLaw& law, const ContactPoint& c, Con
                            : c.overlap;
   // The elastic curve the contact is on: Hertz's (R*, d_h), or after a plastic contact
   // yielded, the dented surface's (R_p, d - d_p). The contact radius a = sqrt(R d_e).
-  double radius = c.r_star, de = dh, elastic = 0;
-  if (law.yield_pressure > 0) {
-    const NormalState ns = plasticNormal(law, c.r_star, dh, h);
-    radius = ns.radius;
-    de = ns.overlap;
-    elastic = ns.force;
-    out.plastic = ns.plastic;
-  }
+  NormalState ns{c.r_star, dh};
+  if (law.yield_pressure > 0) ns = plasticNormal(law, c.r_star, dh, h);
+  const double radius = ns.radius, de = ns.overlap;
+  out.plastic = ns.plastic;
   const double root = std::sqrt(radius * de);  // m, the contact radius a
   const double sn = 2.0 * law.e_star * root;   // N/m, normal contact stiffness
   const double st = 8.0 * law.g_star * root;   // N/m, tangential contact stiffness
@@ -158,7 +141,7 @@ ContactForce hertzMindlin(const HertzMindlinLaw& law, const ContactPoint& c, Con
 
   // N: on an elastic curve 4/3 E* sqrt(R) d_e^1.5 (= k_b d_b on a backing); while yielding,
   // the plastic law's own.
-  if (!out.plastic) elastic = 2.0 / 3.0 * sn * de;
+  const double elastic = ns.plastic ? ns.force : 2.0 / 3.0 * sn * de;
   double fn = elastic - kDamp * law.beta * std::sqrt(s * c.m_star) * vn;
   if (law.limit_tension) fn = std::max(0.0, fn);
   const double press = std::max(0.0, fn);  // what friction and rolling see
