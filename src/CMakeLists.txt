@@ -64,7 +64,7 @@ add_library(ribbonmill_engine STATIC
 )
 # Bullet is PRIVATE: no public engine header includes it (bodies and shapes are our handles,
 # engine/body.hpp), so nothing above the engine compiles with Bullet's headers. The engine's own
-# tests, which reach into it through engine/bullet/, link it themselves (tests/engine_private/).
+# tests, which reach into it through engine/bullet/, link it themselves (src/engine/bullet/tests/).
 target_link_libraries(ribbonmill_engine PUBLIC ribbonmill_core
   PRIVATE Bullet::Bullet OpenMP::OpenMP_CXX)
 

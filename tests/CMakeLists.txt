@@ -131,4 +131,5 @@ target_link_libraries(test_chain_contract PRIVATE ribbonmill_chain)
 
 # The engine's own tests: what can be checked only on its Bullet side (engine/bullet/), the one
 # test folder allowed to include Bullet (test_layers.sh).
-add_subdirectory(engine_private)
+# The engine's own tests live with the Bullet adapter they check; built here, with the tests.
+add_subdirectory(${PROJECT_SOURCE_DIR}/src/engine/bullet/tests ${CMAKE_CURRENT_BINARY_DIR}/engine_private)

@@ -1,6 +1,6 @@
 // Formula A ribbon spheres and a steel floor in a PhysicsWorld: the rig of the contact tests on
 // both sides of the engine (tests/test_contact_laws.cpp on the public API,
-// tests/engine_private/test_contact_coefficients.cpp on Bullet's manifolds).
+// src/engine/bullet/tests/test_contact_coefficients.cpp on Bullet's manifolds).
 #pragma once
 
 #include <numbers>

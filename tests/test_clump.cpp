@@ -1,6 +1,6 @@
 // Clump mass properties against the analytic sums of spheres off the centre. The ribbon grids'
 // mass properties, against their sums and Bullet's compound shape, are the engine's own test
-// (tests/engine_private/test_clump_compound.cpp).
+// (src/engine/bullet/tests/test_clump_compound.cpp).
 #include <numbers>
 #include <vector>
 

@@ -2,7 +2,7 @@
 // and sphere-sphere) at three time steps, a sphere struck by a moving bar and by the mill's
 // rotating bar. These re-measure the facts physics_world.cpp's thresholds rely on; that the pair
 // table sets each of Bullet's contact coefficients is the engine's own test
-// (tests/engine_private/test_contact_coefficients.cpp).
+// (src/engine/bullet/tests/test_contact_coefficients.cpp).
 #include <cmath>
 #include <memory>
 #include <numbers>

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The layers at include level: each folder includes only the layers it builds on (the drawing in
-# src/CMakeLists.txt), and Bullet only inside the engine: src/engine/ and the engine's own tests,
-# tests/engine_private/ (which include nothing above the engine).
+# src/CMakeLists.txt), and Bullet only inside the engine, src/engine/ (its own tests, in
+# src/engine/bullet/tests/, among them).
 #   core -> run -> pipeline -> chain; core -> engine; scenes on engine, run and pipeline;
 #   render and the tools never on the engine or a scene; physics never on the renderer.
 # Usage: test_layers.sh SOURCE_DIR
@@ -39,7 +39,6 @@ out=$(
   layer_check 'scenes/*' "core run engine pipeline $scenes"
   layer_check 'render/*' "core run"
   layer_check 'tools/*' "core run pipeline chain"
-  layer_check 'tests/engine_private/*' "core engine"
 )
 [ -z "$out" ] || { echo "$out"; fail=1; }
 
@@ -49,13 +48,13 @@ for h in $(git ls-files 'render/*.hpp' | xargs -n1 basename); do
     while read -r f; do echo "FAIL $f includes the renderer's $h"; done
 done | grep . && fail=1
 
-# Bullet only behind the engine's boundary: in src/engine/ and the engine's own tests.
+# Bullet only behind the engine's boundary: in src/engine/, the engine's own tests included.
 # The engine's private headers (src/engine/bullet/: Bullet's side of the world and its handles)
 # count as Bullet.
-engine="^(src/engine|tests/engine_private)/"
+engine="^src/engine/"
 bullet=$(git grep -l '#include \(<\(bt\|Bullet\|LinearMath\)\|"engine/bullet/\)' | grep -Ev "$engine")
 for f in $bullet; do
-  no "$f includes Bullet outside the engine (src/engine/, tests/engine_private/)"
+  no "$f includes Bullet outside the engine (src/engine/)"
 done
-[ $fail -eq 0 ] && echo "layers: every include in its direction; Bullet only in src/engine/ and tests/engine_private/"
+[ $fail -eq 0 ] && echo "layers: every include in its direction; Bullet only in src/engine/"
 exit $fail

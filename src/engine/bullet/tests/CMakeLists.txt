@@ -9,6 +9,6 @@ add_executable(test_engine_private
 )
 target_link_libraries(test_engine_private PRIVATE ribbonmill_engine Bullet::Bullet GTest::gtest
   GTest::gtest_main)
-target_include_directories(test_engine_private PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)  # the shared test rigs
+target_include_directories(test_engine_private PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # the shared test rigs
 ribbonmill_warnings(test_engine_private)
 gtest_discover_tests(test_engine_private PROPERTIES LABELS unit TIMEOUT 900 DISCOVERY_TIMEOUT 60)
