@@ -10,8 +10,9 @@
 
 namespace {
 
-rm::BondedMillSpec spec(int ribbons, rm::ContactModel contacts) {
+rm::BondedMillSpec spec(int ribbons, rm::ContactModel contacts, int threads = 0) {
   rm::BondedMillSpec s;
+  s.solver.threads = threads;
   s.formula = rm::Formula::A;
   s.release.ribbon_count = ribbons;
   s.solver.contact_model = contacts;
@@ -23,7 +24,8 @@ rm::BondedMillSpec spec(int ribbons, rm::ContactModel contacts) {
 // trough (0.3 s in: the ribbons then lie in the trough, against each other and the bars).
 void Steps(benchmark::State& state) {
   const auto law = state.range(1) == 0 ? rm::ContactModel::Hertz : rm::ContactModel::Rigid;
-  rm::BondedMillSpec s = spec(static_cast<int>(state.range(0)), law);
+  rm::BondedMillSpec s =
+      spec(static_cast<int>(state.range(0)), law, static_cast<int>(state.range(2)));
   s.duration = 1e3;
   rm::BondedMillScene scene(s);
   while (scene.time() < 0.3 || scene.releasedCount() < s.release.ribbon_count) scene.step();
@@ -53,9 +55,14 @@ void WholeCase(benchmark::State& state) {
 }  // namespace
 
 // Args: ribbons, contact law (0 Hertz: bars on soft capsule contacts, the rest Hertz in the
-// world; 1 rigid: every contact Bullet's).
-BENCHMARK(Steps)->Args({2, 0})->Args({2, 1})->Args({8, 0})->Iterations(20000)->Unit(
-    benchmark::kMillisecond);
+// world; 1 rigid: every contact Bullet's), threads (0: every core).
+BENCHMARK(Steps)
+    ->Args({2, 0, 0})
+    ->Args({2, 1, 0})
+    ->Args({8, 0, 0})
+    ->Args({8, 0, 1})
+    ->Iterations(20000)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(WholeCase)->Unit(benchmark::kSecond)->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -8,6 +8,7 @@
 #include "engine/bond.hpp"
 #include "engine/bullet/convert.hpp"
 #include "engine/bullet/world.hpp"
+#include "engine/parallel_for.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -153,16 +154,15 @@ std::vector<BrokenBond> BondKernel::takeBroken() {
 
 void BondKernel::gather() {
   const int nb = static_cast<int>(bodies_.size());
-#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (nb > kBodyThreshold)
-  for (int j = 0; j < nb; ++j) {
-    if (!bodyBonded_[j]) continue;
+  parallelFor(nb, world_.threads(), kBodyThreshold, [&](int j) {
+    if (!bodyBonded_[j]) return;
     const btRigidBody* body = bodies_[j];
     const btTransform& t = body->getCenterOfMassTransform();
     x_.col(j) = toEigen(t.getOrigin());
     R_[j] = toEigen(t.getBasis());
     v_.col(j) = toEigen(body->getLinearVelocity());
     w_.col(j) = toEigen(body->getAngularVelocity());
-  }
+  });
 }
 
 void BondKernel::forces(double time, bool recordEnergy) {
@@ -176,11 +176,10 @@ void BondKernel::forces(double time, bool recordEnergy) {
   }
   // Phase 1, in parallel: each bond's loads, stress check, force and moments into its own
   // slots (outcome_, energy_, fb_, tb_, ta_), reading only the gathered state.
-#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (n > kBondThreshold)
-  for (int i = 0; i < n; ++i) {
+  parallelFor(n, world_.threads(), kBondThreshold, [&](int i) {
     if (!alive_[i]) {
       outcome_[i] = kDead;
-      continue;
+      return;
     }
     const int ia = a_[i], ib = b_[i];
     const Eigen::Matrix3d& Ra = R_[ia];
@@ -238,7 +237,7 @@ void BondKernel::forces(double time, bool recordEnergy) {
       outcome_[i] = kBroke;
       fb_.col(i) = 0.5 * (pa + pb);
       energy_[i] = energy - (d.x() < 0 ? 0.5 * k_(0, i) * d.x() * d.x() : 0.0);
-      continue;
+      return;
     }
     outcome_[i] = kActs;
     energy_[i] = energy;
@@ -246,7 +245,7 @@ void BondKernel::forces(double time, bool recordEnergy) {
     fb_.col(i) = Fw;
     tb_.col(i) = Mw + lb.cross(Fw);
     ta_.col(i) = Mw + la.cross(Fw);
-  }
+  });
 
   // Phase 2, serial, in bond order: the sums per body and of the energies, and the records of
   // the broken bonds, in the order (and so to the bit) of a plain loop over the bonds.
@@ -296,21 +295,19 @@ void BondKernel::beforeStep(double Dt) {
   const int nb = static_cast<int>(bodies_.size());
   if (substeps_ == 1) {
     forces(world_.time(), true);
-#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (nb > kBodyThreshold)
-    for (int j = 0; j < nb; ++j) {
-      if (!bodyBonded_[j]) continue;
+    parallelFor(nb, world_.threads(), kBodyThreshold, [&](int j) {
+      if (!bodyBonded_[j]) return;
       bodies_[j]->applyCentralForce(toBullet(force_.col(j)));
       bodies_[j]->applyTorque(toBullet(torque_.col(j)));
-    }
+    });
     return;
   }
 
   // Sub-cycling (see the header): symplectic Euler of the bonded bodies under bond forces and
   // the forces already applied to them (constant over the step), from the state at t.
   const double dt = Dt / substeps_;
-#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (nb > kBodyThreshold)
-  for (int j = 0; j < nb; ++j) {
-    if (!bodyBonded_[j]) continue;
+  parallelFor(nb, world_.threads(), kBodyThreshold, [&](int j) {
+    if (!bodyBonded_[j]) return;
     btRigidBody* body = bodies_[j];
     const btQuaternion q = body->getOrientation();
     q_[j] = Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
@@ -318,13 +315,12 @@ void BondKernel::beforeStep(double Dt) {
     wStart_.col(j) = w_.col(j);
     userForce_.col(j) = toEigen(body->getTotalForce());
     userTorque_.col(j) = toEigen(body->getTotalTorque());
-  }
+  });
   const Eigen::Matrix3Xd x0 = x_;
   for (int s = 0; s < substeps_; ++s) {
     forces(world_.time() + s * dt, s == 0);
-#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (nb > kBodyThreshold)
-    for (int j = 0; j < nb; ++j) {
-      if (!bodyBonded_[j] || invMass_(j) == 0) continue;
+    parallelFor(nb, world_.threads(), kBodyThreshold, [&](int j) {
+      if (!bodyBonded_[j] || invMass_(j) == 0) return;
       v_.col(j) += (dt * invMass_(j)) * (force_.col(j) + userForce_.col(j));
       w_.col(j) += (dt * invInertia_(j)) * (torque_.col(j) + userTorque_.col(j));
       x_.col(j) += dt * v_.col(j);
@@ -338,13 +334,12 @@ void BondKernel::beforeStep(double Dt) {
       next.vec() = q.vec() + q.w() * h + h.cross(q.vec());
       q = next.normalized();
       R_[j] = q.toRotationMatrix();
-    }
+    });
   }
   // Bullet gets the force and torque that take v0 to v_f over Dt (replacing the ones already
   // applied, which the sub-steps used), and the correction for after its step.
-#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (nb > kBodyThreshold)
-  for (int j = 0; j < nb; ++j) {
-    if (!bodyBonded_[j] || invMass_(j) == 0) continue;
+  parallelFor(nb, world_.threads(), kBodyThreshold, [&](int j) {
+    if (!bodyBonded_[j] || invMass_(j) == 0) return;
     btRigidBody* body = bodies_[j];
     body->clearForces();
     body->applyCentralForce(toBullet((v_.col(j) - vStart_.col(j)) / (Dt * invMass_(j))));
@@ -352,15 +347,14 @@ void BondKernel::beforeStep(double Dt) {
     offset_.col(j) = x_.col(j) - x0.col(j) - Dt * v_.col(j);
     wEnd_.col(j) = w_.col(j);
     qEnd_[j] = q_[j];
-  }
+  });
 }
 
 void BondKernel::afterStep(double Dt) {
   // x = x_f + (v' - v_f) Dt = Bullet's x' + offset; q = exp((w' - w_f) Dt) q_f.
   const int nb = static_cast<int>(bodies_.size());
-#pragma omp parallel for num_threads(world_.threads()) schedule(static) if (nb > kBodyThreshold)
-  for (int j = 0; j < nb; ++j) {
-    if (!bodyBonded_[j] || invMass_(j) == 0) continue;
+  parallelFor(nb, world_.threads(), kBodyThreshold, [&](int j) {
+    if (!bodyBonded_[j] || invMass_(j) == 0) return;
     btRigidBody* body = bodies_[j];
     const btVector3 x = body->getCenterOfMassPosition() + toBullet(offset_.col(j));
     const Eigen::Vector3d dphi = Dt * (toEigen(body->getAngularVelocity()) - wEnd_.col(j));
@@ -369,7 +363,7 @@ void BondKernel::afterStep(double Dt) {
     if (angle > 0) q = Eigen::Quaterniond(Eigen::AngleAxisd(angle, dphi / angle)) * q;
     q.normalize();
     body->setCenterOfMassTransform(btTransform(btQuaternion(q.x(), q.y(), q.z(), q.w()), x));
-  }
+  });
 }
 
 }  // namespace rm

@@ -8,6 +8,7 @@
 
 #include "engine/bullet/convert.hpp"
 #include "engine/bullet/world.hpp"
+#include "engine/parallel_for.hpp"
 #include "engine/physics_world.hpp"
 
 namespace rm {
@@ -171,8 +172,7 @@ void HertzContacts::apply(btDispatcher& dispatcher, double dt, int threads) {
   const int n = static_cast<int>(points_.size());
   results_.resize(points_.size());
   // Below a few hundred points a thread team costs more than it saves.
-#pragma omp parallel for num_threads(threads) schedule(static) if (n > 256)
-  for (int i = 0; i < n; ++i) compute(points_[i], dt, results_[i]);
+  parallelFor(n, threads, 256, [&](int i) { compute(points_[i], dt, results_[i]); });
 
   // 3. Forces onto the bodies, impulses into the points, springs kept: serial, in order.
   next_.clear();

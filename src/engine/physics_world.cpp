@@ -5,6 +5,7 @@
 #include "engine/bullet/trough_shape.hpp"
 #include "engine/bullet/world.hpp"
 #include "engine/hertz_contacts.hpp"
+#include "engine/parallel_for.hpp"
 
 #include <algorithm>
 
@@ -475,8 +476,7 @@ void PhysicsWorld::stepHertz(double dt) {
   //    gyroscopic term: every dynamic body here is a sphere (isotropic inertia) except the
   //    shear cell's lid, which cannot rotate (angular factor 0).
   const bool series = solver_.series_integration;
-#pragma omp parallel for num_threads(threads_) schedule(static) if (nd > 512)
-  for (int i = 0; i < nd; ++i) {
+  parallelFor(nd, threads_, 512, [&](int i) {
     btRigidBody* body = dynamic_[i];
     if (body->getLinearDamping() != 0 || body->getAngularDamping() != 0) body->applyDamping(dt);
     const btVector3 v = body->getLinearVelocity() +
@@ -494,7 +494,7 @@ void PhysicsWorld::stepHertz(double dt) {
       body->proceedToTransform(next);
     }
     body->clearForces();
-  }
+  });
 
   // 5. Kinematic bodies to their end-of-step poses.
   for (int i = 0; i < nk; ++i) {
