@@ -67,6 +67,14 @@ add_library(ribbonmill_engine STATIC
 # tests, which reach into it through engine/bullet/, link it themselves (src/engine/bullet/tests/).
 target_link_libraries(ribbonmill_engine PUBLIC ribbonmill_core
   PRIVATE Bullet::Bullet OpenMP::OpenMP_CXX)
+# The engine, which holds every per-step loop (bonds, contacts, integration), is optimised at
+# -O3 in the default build, not RelWithDebInfo's -O2: GCC then inlines Eigen's fixed-size 3 x 3
+# products in the bond kernel and the integrator instead of calling them, and the formula-A
+# bend test took 0.76 of the CPU time (5.3 s against 7.0 s, five runs each, alternated).
+# Neither level reassociates floating point (no -ffast-math; contraction is off, ../CMakeLists.txt),
+# so the results are the same to the bit (the golden digests, tests/test_golden.sh). The rest
+# stays at -O2: at -O3 GCC 12 warns falsely (-Wrestrict) in libstdc++'s string code.
+target_compile_options(ribbonmill_engine PRIVATE $<$<CONFIG:RelWithDebInfo>:-O3>)
 
 add_library(ribbonmill_pipeline STATIC
   pipeline/fines_fit.cpp
