@@ -14,10 +14,19 @@ namespace rm {
 
 class ParamSet;
 
+// A scene's plot script, which render.plots runs on the run's folder once its results are
+// written.
+struct PlotScript {
+  std::string script;  // from the source root, "scenes/<scene>/plot_<scene>.py"; empty: none
+  std::string output;  // what it writes into the run's folder: a folder of figures, or one figure
+  bool folder = true;  // output is a folder (the script's --out-dir), else one figure (--out)
+};
+
 struct OutputSpec {
   FrameSpec frames;    // render.*
   VtkSpec vtk;         // vtk.*
   bool plots = false;  // render.plots: run the scene's plot script at the end
+  PlotScript plot;     // the scene's own (not a key)
 
   void registerParams(ParamSet& params);
   // Throws std::invalid_argument naming the key when an interval is shorter than a time step

@@ -34,8 +34,8 @@ out=$(
       echo "FAIL src/chain includes $h: of a scene, the chain includes only its <scene>/<scene>_spec.hpp"
     done
   # A scene's physics and report: the library and the scenes, never the renderer (its snapshot
-  # adapter and its main are the observers' side and may include render/ headers, which are
-  # included without a folder).
+  # adapter and its main, and what mains and adapters share, scenes/common/scene_main.hpp, are the
+  # observers' side and may include render/ headers, which are included without a folder).
   layer_check 'scenes/*' "core run engine pipeline $scenes"
   layer_check 'render/*' "core run"
   layer_check 'tools/*' "core run pipeline chain"
@@ -44,7 +44,7 @@ out=$(
 
 # Physics never includes a render header (they are included by bare name: scene_outputs.hpp...).
 for h in $(git ls-files 'render/*.hpp' | xargs -n1 basename); do
-  git grep -l "#include \"$h\"" -- 'src/*' 'scenes/*' | grep -Ev '_snapshot\.(cpp|hpp)$|_main\.cpp$' |
+  git grep -l "#include \"$h\"" -- 'src/*' 'scenes/*' | grep -Ev '_snapshot\.(cpp|hpp)$|_main\.(cpp|hpp)$' |
     while read -r f; do echo "FAIL $f includes the renderer's $h"; done
 done | grep . && fail=1
 

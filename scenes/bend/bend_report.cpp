@@ -43,9 +43,7 @@ std::string brokenBondsCsv(const std::vector<BrokenBond>& broken) {
 }
 
 nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResult& r) {
-  nlohmann::json j;
-  j["scene"] = "bend_test";
-  writeRunRecord(j, r);
+  nlohmann::json j = sceneSummary("bend_test", r);
   j["formula"] = formulaName(spec.formula);
   // Without a broken bond the largest force is where the blade stopped, not a breakage force:
   // the peak and the break are null (status_message says so), never a number that reads like
@@ -90,22 +88,15 @@ nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResul
   return j;
 }
 
-nlohmann::json writeBendTestOutputs(const RunContext& context, const BendTestSpec& spec,
-                                    const BendTestResult& r) {
-  const std::filesystem::path out(context.outDir);
-  writeFileAtomic(out / kBendForceFile, forceCsv(r.samples));
-  writeFileAtomic(out / kBendBrokenBondsFile, brokenBondsCsv(r.broken));
-  const nlohmann::json summary = bendTestSummaryJson(spec, r);
-  writeRunSummary(context, summary);
-  return summary;
-}
+namespace {
 
 void printBendTestReport(const BendTestSpec& spec, const BendTestResult& r,
                          const nlohmann::json& summary) {
   const auto& ref = summary["reference"];
-  std::printf("bend_test: %s (%s), formula %s, %d spheres, %d bonds\n", runStatusName(r.status),
-              r.message.c_str(), summary["formula"].get<std::string>().c_str(), r.spheres,
-              r.bonds_total);
+  printReportHeadline(
+      "bend_test", r,
+      formatText("formula %s, %d spheres, %d bonds", summary["formula"].get<std::string>().c_str(),
+                 r.spheres, r.bonds_total));
   if (r.broken.empty()) {
     printReportLine(
         formatText("no bond broke within the blade's travel: no peak (largest force %.3f N); beam "
@@ -129,6 +120,17 @@ void printBendTestReport(const BendTestSpec& spec, const BendTestResult& r,
                  static_cast<int>(r.broken.size()), r.fragments, r.bond_time_step, r.wall_seconds,
                  summary["sphere_steps_per_s"].get<double>()));
   printReportLine(solverReport(spec.solver.contact_model, r.threads, spec.stepLimits()));
+}
+
+}  // namespace
+
+void reportBendTest(const RunContext& context, const BendTestSpec& spec, const BendTestResult& r) {
+  const nlohmann::json summary = bendTestSummaryJson(spec, r);
+  writeRunOutputs(
+      context,
+      {{kBendForceFile, forceCsv(r.samples)}, {kBendBrokenBondsFile, brokenBondsCsv(r.broken)}},
+      summary);
+  printBendTestReport(spec, r, summary);
 }
 
 }  // namespace rm

@@ -23,13 +23,9 @@ std::string forceCsv(const std::vector<ForceSample>& samples);
 std::string brokenBondsCsv(const std::vector<BrokenBond>& broken);
 nlohmann::json bendTestSummaryJson(const BendTestSpec& spec, const BendTestResult& r);
 
-// Writes force_displacement.csv, broken_bonds.csv and summary.json (with the run's id) into
-// context.outDir, each atomically; returns the summary.
-nlohmann::json writeBendTestOutputs(const RunContext& context, const BendTestSpec& spec,
-                                    const BendTestResult& r);
-// The console report: the status line, the peak against the beam estimate and the paper, the
-// elastic slope against Euler-Bernoulli, the broken bonds and cost, and the solver.
-void printBendTestReport(const BendTestSpec& spec, const BendTestResult& r,
-                         const nlohmann::json& summary);
+// Writes force_displacement.csv, broken_bonds.csv and summary.json into context.outDir, then
+// prints the console report: the status line, the peak against the beam estimate and the paper,
+// the elastic slope against Euler-Bernoulli, the broken bonds and cost, and the solver.
+void reportBendTest(const RunContext& context, const BendTestSpec& spec, const BendTestResult& r);
 
 }  // namespace rm

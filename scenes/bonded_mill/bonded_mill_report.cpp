@@ -235,23 +235,7 @@ void noteBondedMillSeed(const BondedMillSpec& spec) {
                "release draws (release.draw_phase, release.jitter, ...) or bond.strength_cov\n");
 }
 
-nlohmann::json writeBondedMillOutputs(const RunContext& context, const BondedMillSpec& spec,
-                                      const BondedMillResult& r) {
-  const std::filesystem::path out(context.outDir);
-  writeFileAtomic(out / kMillBarSeriesFile, r.series_csv);
-  writeFileAtomic(out / kMillEventsFile, shearEventsCsv(r.events));
-  writeFileAtomic(out / kMillEventStatisticsFile, eventStatisticsCsv(r.sampled));
-  writeFileAtomic(out / kMillFragmentsFile, ribbonFragmentsCsv(r.fragments));
-  if (spec.trough_sieve.enabled) {
-    writeFileAtomic(out / kMillTroughExitsFile, troughExitsCsv(r.exits));
-  }
-  writeFileAtomic(out / kMillConditionsFile, millConditionsCsv(spec, r.stats));
-  writeFileAtomic(out / kMillEventHistoriesFile,
-                  eventHistoriesCsv(r.histories, conditionName(spec), spec.history_stride));
-  const nlohmann::json summary = bondedMillSummaryJson(spec, r);
-  writeRunSummary(context, summary);
-  return summary;
-}
+namespace {
 
 void printBondedMillReport(const BondedMillSpec& spec, const BondedMillResult& r,
                            const nlohmann::json& summary) {
@@ -320,6 +304,24 @@ void printBondedMillReport(const BondedMillSpec& spec, const BondedMillResult& r
                  r.total_mass, r.fragment_mass, r.time_step, r.wall_seconds, r.cpu_seconds,
                  summary["sphere_steps_per_s"].get<double>()));
   printReportLine(solverReport(spec.solver.contact_model, r.threads, spec.stepLimits()));
+}
+
+}  // namespace
+
+void reportBondedMill(const RunContext& context, const BondedMillSpec& spec,
+                      const BondedMillResult& r) {
+  std::vector<RunFile> files = {
+      {kMillBarSeriesFile, r.series_csv},
+      {kMillEventsFile, shearEventsCsv(r.events)},
+      {kMillEventStatisticsFile, eventStatisticsCsv(r.sampled)},
+      {kMillFragmentsFile, ribbonFragmentsCsv(r.fragments)},
+      {kMillConditionsFile, millConditionsCsv(spec, r.stats)},
+      {kMillEventHistoriesFile,
+       eventHistoriesCsv(r.histories, conditionName(spec), spec.history_stride)}};
+  if (spec.trough_sieve.enabled) files.push_back({kMillTroughExitsFile, troughExitsCsv(r.exits)});
+  const nlohmann::json summary = bondedMillSummaryJson(spec, r);
+  writeRunOutputs(context, files, summary);
+  printBondedMillReport(spec, r, summary);
 }
 
 }  // namespace rm

@@ -36,14 +36,12 @@ std::optional<MillCondition> paperTable8Row(const BondedMillSpec& spec);
 // Before the run, on stderr: with no release draw and bond.strength_cov 0 the seed changes
 // nothing, so a "seed study" would be the same run again and again.
 void noteBondedMillSeed(const BondedMillSpec& spec);
-// Writes bar_series.csv, events.csv, fragments.csv, trough_exits.csv (trough sieve on),
-// mill_conditions.csv, event_histories.csv and summary.json (with the run's id) into
-// context.outDir, each atomically; returns the summary.
-nlohmann::json writeBondedMillOutputs(const RunContext& context, const BondedMillSpec& spec,
-                                      const BondedMillResult& r);
-// The console report: the status line, the shearing events and Table 8's columns against the
-// paper's, the highest sphere, the trough sieve, the mass and cost, and the solver.
-void printBondedMillReport(const BondedMillSpec& spec, const BondedMillResult& r,
-                           const nlohmann::json& summary);
+// Writes bar_series.csv, events.csv, event_statistics.csv, fragments.csv, trough_exits.csv
+// (trough sieve on), mill_conditions.csv, event_histories.csv and summary.json into
+// context.outDir, then prints the console report: the status line, the shearing events and
+// Table 8's columns against the paper's, the highest sphere, the trough sieve, the mass and
+// cost, and the solver.
+void reportBondedMill(const RunContext& context, const BondedMillSpec& spec,
+                      const BondedMillResult& r);
 
 }  // namespace rm

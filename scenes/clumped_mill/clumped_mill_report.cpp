@@ -35,10 +35,8 @@ std::string impactsCsv(const std::vector<FirstImpact>& impacts) {
 
 nlohmann::json clumpedMillSummaryJson(const ClumpedMillSpec& spec, const ClumpedMillResult& r) {
   const ClumpedMillSummary& s = r.summary;
-  nlohmann::json j;
-  j["scene"] = "clumped_mill";
   const bool misses = r.status == RunStatus::Finished && s.n_missed > 0;
-  writeRunRecord(j, r, misses ? "finished_with_misses" : "");
+  nlohmann::json j = sceneSummary("clumped_mill", r, misses ? "finished_with_misses" : "");
   if (misses) j["status_message"] = missesMessage(s);
   if (r.status == RunStatus::Finished && !misses) {
     j["status_message"] = "every ribbon had its first impact within run.follow_time (" +
@@ -75,14 +73,7 @@ nlohmann::json clumpedMillSummaryJson(const ClumpedMillSpec& spec, const Clumped
   return j;
 }
 
-nlohmann::json writeClumpedMillOutputs(const RunContext& context, const ClumpedMillSpec& spec,
-                                       const ClumpedMillResult& r) {
-  writeFileAtomic(std::filesystem::path(context.outDir) / kClumpedImpactsFile,
-                  impactsCsv(r.impacts));
-  const nlohmann::json summary = clumpedMillSummaryJson(spec, r);
-  writeRunSummary(context, summary);
-  return summary;
-}
+namespace {
 
 void printClumpedMillReport(const RunContext& context, const ClumpedMillResult& r,
                             const nlohmann::json& summary) {
@@ -113,6 +104,15 @@ void printClumpedMillReport(const RunContext& context, const ClumpedMillResult& 
       100 * paper.top_fraction, paper.mean_top_speed, paper.mean_bottom_speed));
   printReportLine(formatText("wall %.1f s, %.3g sphere-steps/s; outputs in %s", r.wall_seconds,
                              summary["sphere_steps_per_s"].get<double>(), context.outDir.c_str()));
+}
+
+}  // namespace
+
+void reportClumpedMill(const RunContext& context, const ClumpedMillSpec& spec,
+                       const ClumpedMillResult& r) {
+  const nlohmann::json summary = clumpedMillSummaryJson(spec, r);
+  writeRunOutputs(context, {{kClumpedImpactsFile, impactsCsv(r.impacts)}}, summary);
+  printClumpedMillReport(context, r, summary);
 }
 
 }  // namespace rm

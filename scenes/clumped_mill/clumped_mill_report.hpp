@@ -19,13 +19,9 @@ nlohmann::json clumpedMillSummaryJson(const ClumpedMillSpec& spec, const Clumped
 // Says how many ribbons missed (no contact within run.follow_time) and what that means.
 std::string missesMessage(const ClumpedMillSummary& s);
 
-// Writes impacts.csv and summary.json (with the run's id) into context.outDir, each
-// atomically; returns the summary.
-nlohmann::json writeClumpedMillOutputs(const RunContext& context, const ClumpedMillSpec& spec,
-                                       const ClumpedMillResult& r);
-// The console report: the status line, the top and bottom impacts with their speeds, the
-// paper's average, and the cost.
-void printClumpedMillReport(const RunContext& context, const ClumpedMillResult& r,
-                            const nlohmann::json& summary);
+// Writes impacts.csv and summary.json into context.outDir, then prints the console report: the
+// status line, the top and bottom impacts with their speeds, the paper's average, and the cost.
+void reportClumpedMill(const RunContext& context, const ClumpedMillSpec& spec,
+                       const ClumpedMillResult& r);
 
 }  // namespace rm

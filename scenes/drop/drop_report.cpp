@@ -52,9 +52,7 @@ std::string dropRibbonsCsv(const std::vector<DropRecord>& records) {
 }
 
 nlohmann::json dropTestSummaryJson(const DropTestSpec& spec, const DropTestResult& r) {
-  nlohmann::json j;
-  j["scene"] = "drop_test";
-  writeRunRecord(j, r);
+  nlohmann::json j = sceneSummary("drop_test", r);
   j["formula"] = formulaName(spec.formula);
   j["zone"] = spec.zoneName();
   j["impact_speed_m_s"] = spec.impact.speed;
@@ -124,23 +122,15 @@ nlohmann::json dropTestSummaryJson(const DropTestSpec& spec, const DropTestResul
   return j;
 }
 
-nlohmann::json writeDropTestOutputs(const RunContext& context, const DropTestSpec& spec,
-                                    const DropTestResult& r) {
-  const std::filesystem::path out(context.outDir);
-  writeFileAtomic(out / kDropFragmentsFile, dropFragmentsCsv(r.records));
-  writeFileAtomic(out / kDropImpactFragmentsFile, impactFragmentsCsv(spec, r.records));
-  writeFileAtomic(out / kDropRibbonsFile, dropRibbonsCsv(r.records));
-  const nlohmann::json summary = dropTestSummaryJson(spec, r);
-  writeRunSummary(context, summary);
-  return summary;
-}
+namespace {
 
 void printDropTestReport(const DropTestSpec& spec, const DropTestResult& r,
                          const nlohmann::json& summary) {
   const DropStats& s = r.stats;
-  std::printf("drop_test: %s (%s), formula %s at %.2f m/s (%s), %d ribbons of %d spheres\n",
-              runStatusName(r.status), r.message.c_str(), formulaName(spec.formula),
-              spec.impact.speed, spec.zoneName(), s.ribbons, r.spheres);
+  printReportHeadline(
+      "drop_test", r,
+      formatText("formula %s at %.2f m/s (%s), %d ribbons of %d spheres", formulaName(spec.formula),
+                 spec.impact.speed, spec.zoneName(), s.ribbons, r.spheres));
   printReportLine(
       formatText("fragments per ribbon %.2f +- %.2f; largest fragment %.1f %% of the ribbon; "
                  "bonds broken %.2f %%",
@@ -163,6 +153,18 @@ void printDropTestReport(const DropTestSpec& spec, const DropTestResult& r,
                              cost["cpu_s"].get<double>(),
                              summary["sphere_steps_per_s"].get<double>()));
   printReportLine(solverReport(spec.solver.contact_model, r.threads, spec.stepLimits()));
+}
+
+}  // namespace
+
+void reportDropTest(const RunContext& context, const DropTestSpec& spec, const DropTestResult& r) {
+  const nlohmann::json summary = dropTestSummaryJson(spec, r);
+  writeRunOutputs(context,
+                  {{kDropFragmentsFile, dropFragmentsCsv(r.records)},
+                   {kDropImpactFragmentsFile, impactFragmentsCsv(spec, r.records)},
+                   {kDropRibbonsFile, dropRibbonsCsv(r.records)}},
+                  summary);
+  printDropTestReport(spec, r, summary);
 }
 
 }  // namespace rm

@@ -21,13 +21,9 @@ std::string impactFragmentsCsv(const DropTestSpec& spec, const std::vector<DropR
 std::string dropRibbonsCsv(const std::vector<DropRecord>& records);
 nlohmann::json dropTestSummaryJson(const DropTestSpec& spec, const DropTestResult& r);
 
-// Writes fragments.csv, impact_fragments.csv, ribbons.csv and summary.json (with the run's
-// id) into context.outDir, each atomically; returns the summary.
-nlohmann::json writeDropTestOutputs(const RunContext& context, const DropTestSpec& spec,
-                                    const DropTestResult& r);
-// The console report: the status line, then the fragments, the passing and shearable
-// fractions, the energy ratio, the cost per ribbon and the solver.
-void printDropTestReport(const DropTestSpec& spec, const DropTestResult& r,
-                         const nlohmann::json& summary);
+// Writes fragments.csv, impact_fragments.csv, ribbons.csv and summary.json into context.outDir,
+// then prints the console report: the status line, then the fragments, the passing and
+// shearable fractions, the energy ratio, the cost per ribbon and the solver.
+void reportDropTest(const RunContext& context, const DropTestSpec& spec, const DropTestResult& r);
 
 }  // namespace rm

@@ -62,9 +62,7 @@ std::vector<double> paperCumulativePassing(const std::string& condition) {
 }
 
 nlohmann::json shearCellSummaryJson(const ShearCellSpec& spec, const ShearCellResult& r) {
-  nlohmann::json j;
-  j["scene"] = "shear_cell";
-  writeRunRecord(j, r);
+  nlohmann::json j = sceneSummary("shear_cell", r);
   j["formula"] = formulaName(spec.formula);
   writeSolverSummary(j, spec.solver.contact_model, r.threads, spec.stepLimits());
   j["condition"] = spec.load.condition;
@@ -140,23 +138,14 @@ nlohmann::json shearCellSummaryJson(const ShearCellSpec& spec, const ShearCellRe
   return j;
 }
 
-nlohmann::json writeShearCellOutputs(const RunContext& context, const ShearCellSpec& spec,
-                                     const ShearCellResult& r) {
-  const std::filesystem::path out(context.outDir);
-  writeFileAtomic(out / kCellEventsFile, shearEventsTableCsv(spec, r));
-  writeFileAtomic(out / kCellShearEventsFile, shearEventsCsv(spec.load.condition, r));
-  writeFileAtomic(out / kCellPassingFile, passingFragmentsCsv(r.passing));
-  const nlohmann::json summary = shearCellSummaryJson(spec, r);
-  writeRunSummary(context, summary);
-  return summary;
-}
+namespace {
 
 void printShearCellReport(const ShearCellSpec& spec, const ShearCellResult& r,
                           const nlohmann::json& summary) {
-  std::printf("shear_cell: %s (%s), formula %s, condition %s, %d pieces, %d spheres\n",
-              runStatusName(r.status), r.message.c_str(),
-              summary["formula"].get<std::string>().c_str(), spec.load.condition.c_str(), r.pieces,
-              r.spheres);
+  printReportHeadline("shear_cell", r,
+                      formatText("formula %s, condition %s, %d pieces, %d spheres",
+                                 summary["formula"].get<std::string>().c_str(),
+                                 spec.load.condition.c_str(), r.pieces, r.spheres));
   printReportLine(formatText("%.1f kPa on %.0f mm^2 (%.1f N), %.0f deg per event (strain %.0f)",
                              1e-3 * r.target_stress, 1e6 * r.load_area, r.lid_force, r.rotation_deg,
                              r.strain));
@@ -177,6 +166,19 @@ void printShearCellReport(const ShearCellSpec& spec, const ShearCellResult& r,
     printReportLine(formatText("%d pieces (%.3g kg) set aside: longer than %.0f mm",
                                r.set_aside_count, r.set_aside_mass, 1e3 * spec.feed.max_longest));
   }
+}
+
+}  // namespace
+
+void reportShearCell(const RunContext& context, const ShearCellSpec& spec,
+                     const ShearCellResult& r) {
+  const nlohmann::json summary = shearCellSummaryJson(spec, r);
+  writeRunOutputs(context,
+                  {{kCellEventsFile, shearEventsTableCsv(spec, r)},
+                   {kCellShearEventsFile, shearEventsCsv(spec.load.condition, r)},
+                   {kCellPassingFile, passingFragmentsCsv(r.passing)}},
+                  summary);
+  printShearCellReport(spec, r, summary);
 }
 
 }  // namespace rm

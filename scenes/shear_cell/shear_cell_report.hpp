@@ -25,13 +25,11 @@ std::string passingFragmentsCsv(const std::vector<CellFragment>& passing);
 std::vector<double> paperCumulativePassing(const std::string& condition);
 nlohmann::json shearCellSummaryJson(const ShearCellSpec& spec, const ShearCellResult& r);
 
-// Writes events.csv, shear_events.csv, passing_fragments.csv and summary.json (with the run's
-// id) into context.outDir, each atomically; returns the summary.
-nlohmann::json writeShearCellOutputs(const RunContext& context, const ShearCellSpec& spec,
-                                     const ShearCellResult& r);
-// The console report: the status line, the load and rotation, each event's passing against
-// Table 9, the energy ratio and cost, the solver, and the pieces set aside.
-void printShearCellReport(const ShearCellSpec& spec, const ShearCellResult& r,
-                          const nlohmann::json& summary);
+// Writes events.csv, shear_events.csv, passing_fragments.csv and summary.json into
+// context.outDir, then prints the console report: the status line, the load and rotation, each
+// event's passing against Table 9, the energy ratio and cost, the solver, and the pieces set
+// aside.
+void reportShearCell(const RunContext& context, const ShearCellSpec& spec,
+                     const ShearCellResult& r);
 
 }  // namespace rm

@@ -34,6 +34,14 @@ void writeRunRecord(nlohmann::json& j, const RunRecord& r, const std::string& st
   j["sphere_steps_per_cpu_s"] = r.cpu_seconds > 0 ? r.sphere_steps / r.cpu_seconds : 0.0;
 }
 
+nlohmann::json sceneSummary(const std::string& scene, const RunRecord& r,
+                            const std::string& status) {
+  nlohmann::json j;
+  j["scene"] = scene;
+  writeRunRecord(j, r, status);
+  return j;
+}
+
 int runExitCode(const std::string& scene, const RunRecord& r, bool incomplete,
                 const std::string& incompleteWhy) {
   if (r.status == RunStatus::Unstable) {

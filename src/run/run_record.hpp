@@ -30,6 +30,9 @@ struct RunRecord {
 // "finished_with_misses"), status_message, seed, time_step_s, steps, simulated_time_s,
 // wall_s, cpu_s, sphere_steps, sphere_steps_per_s and sphere_steps_per_cpu_s.
 void writeRunRecord(nlohmann::json& summary, const RunRecord& r, const std::string& status = "");
+// The summary a scene's starts from: "scene" (its name) and the shared block above.
+nlohmann::json sceneSummary(const std::string& scene, const RunRecord& r,
+                            const std::string& status = "");
 
 // The exit-code rule (run/exit_codes.hpp): unstable 3, interrupted 130, finished but
 // `incomplete` 4, else 0; says why on stderr, as "<scene>: ...".

@@ -120,4 +120,11 @@ void writeRunSummary(const RunContext& context, nlohmann::json summary) {
   writeFileAtomic(std::filesystem::path(context.outDir) / "summary.json", summary.dump(2) + "\n");
 }
 
+void writeRunOutputs(const RunContext& context, const std::vector<RunFile>& files,
+                     const nlohmann::json& summary) {
+  for (const RunFile& f : files)
+    writeFileAtomic(std::filesystem::path(context.outDir) / f.name, f.text);
+  writeRunSummary(context, summary);
+}
+
 }  // namespace rm

@@ -53,4 +53,15 @@ int runSceneMain(int argc, char** argv, const SceneCommand& command);
 // Writes context.outDir/summary.json (atomically) with the run's id and executable added.
 void writeRunSummary(const RunContext& context, nlohmann::json summary);
 
+// A file a run writes into its folder: its name there and its text.
+struct RunFile {
+  std::string name;
+  std::string text;
+};
+
+// Writes each of `files` into context.outDir, in order, then the summary (writeRunSummary), each
+// atomically: what every scene's report writes.
+void writeRunOutputs(const RunContext& context, const std::vector<RunFile>& files,
+                     const nlohmann::json& summary);
+
 }  // namespace rm

@@ -1,7 +1,8 @@
 // What every scene's report does the same way: printf-formatted text for its CSV rows and
 // console lines, null for a summary value its run did not measure, the indented lines under
 // its console headline (the observers' notes among them), and what it says after its plot
-// script. Header-only, so the run layer's library sources are unchanged.
+// script; and the headline of those that say their status and its message. Header-only, so the run
+// layer's library sources are unchanged.
 #pragma once
 
 #include <cstdarg>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/stats.hpp"
+#include "run/run_record.hpp"
 
 namespace rm {
 
@@ -64,6 +66,13 @@ inline nlohmann::json intervalJson(const MeanInterval& m) {
 inline std::string intervalText(const MeanInterval& m, double scale, const char* what) {
   if (m.n < 2) return "";
   return formatText(" +- %.2g%s (95 %%, n %d)", scale * m.half_width, what, m.n);
+}
+
+// A scene's console headline: "<scene>: <status> (<status message>), <what>".
+inline void printReportHeadline(const std::string& scene, const RunRecord& r,
+                                const std::string& what) {
+  std::printf("%s: %s (%s), %s\n", scene.c_str(), runStatusName(r.status), r.message.c_str(),
+              what.c_str());
 }
 
 // One indented line of a console report, under its headline: "  <text>".
