@@ -50,6 +50,34 @@ target_include_directories(scene_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(scene_common PUBLIC scene_common_spec ribbonmill_engine ribbonmill_pipeline)
 ribbonmill_warnings(scene_common)
 
+# What their snapshot adapters share: a bonded ribbon drawn by fragment.
+add_library(scene_common_snapshot STATIC common/ribbon_snapshot.cpp)
+target_link_libraries(scene_common_snapshot PUBLIC scene_common ribbonmill_render)
+ribbonmill_warnings(scene_common_snapshot)
+
+# ribbonmill_scene(<scene> [EXECUTABLE <name>] [SOURCES <file>...] [SNAPSHOT_LINKS <target>...]):
+# a scene folder's libraries and executable, from its files named after it: scene_<scene>
+# (<scene>.cpp, <scene>_report.cpp and SOURCES, on its spec scene_<scene>_spec and
+# scene_common), scene_<scene>_snapshot (<scene>_snapshot.cpp, on the renderer and
+# SNAPSHOT_LINKS) and the executable <name> (default <scene>) from <scene>_main.cpp.
+function(ribbonmill_scene scene)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "EXECUTABLE" "SOURCES;SNAPSHOT_LINKS")
+  set(exe ${scene})
+  if(arg_EXECUTABLE)
+    set(exe ${arg_EXECUTABLE})
+  endif()
+  add_library(scene_${scene} STATIC ${scene}.cpp ${scene}_report.cpp ${arg_SOURCES})
+  target_link_libraries(scene_${scene} PUBLIC scene_${scene}_spec scene_common)
+  ribbonmill_warnings(scene_${scene})
+  add_library(scene_${scene}_snapshot STATIC ${scene}_snapshot.cpp)
+  target_link_libraries(scene_${scene}_snapshot PUBLIC scene_${scene} ribbonmill_render
+    ${arg_SNAPSHOT_LINKS})
+  ribbonmill_warnings(scene_${scene}_snapshot)
+  add_executable(${exe} ${scene}_main.cpp)
+  target_link_libraries(${exe} PRIVATE scene_${scene}_snapshot)
+  ribbonmill_warnings(${exe})
+endfunction()
+
 add_subdirectory(clumped_mill)
 add_subdirectory(bend)
 add_subdirectory(drop)

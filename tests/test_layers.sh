@@ -34,8 +34,9 @@ out=$(
       echo "FAIL src/chain includes $h: of a scene, the chain includes only its <scene>/<scene>_spec.hpp"
     done
   # A scene's physics and report: the library and the scenes, never the renderer (its snapshot
-  # adapter and its main, and what mains and adapters share, scenes/common/scene_main.hpp, are the
-  # observers' side and may include render/ headers, which are included without a folder).
+  # adapter and its main, and what mains and adapters share, scenes/common/scene_main.hpp and
+  # ribbon_snapshot.*, are the observers' side and may include render/ headers, which are
+  # included without a folder).
   layer_check 'scenes/*' "core run engine pipeline $scenes"
   layer_check 'render/*' "core run"
   layer_check 'tools/*' "core run pipeline chain"

@@ -1,8 +1,7 @@
 #include "bend/bend_snapshot.hpp"
 
 #include "bend/bend.hpp"
-#include "engine/body_state.hpp"
-#include "engine/bond.hpp"
+#include "common/ribbon_snapshot.hpp"
 
 namespace rm {
 
@@ -15,27 +14,8 @@ double acrossHalf(const BendTestSpec& spec) {
 SceneSnapshot bendTestSnapshot(const BendTestScene& scene) {
   const BendTestSpec& spec = scene.spec();
   const BondedRibbon& ribbon = scene.ribbon();
-  SceneSnapshot s;
-  s.time = scene.time();
-  s.group_name = "fragment";
-  int fragments = 0;
-  const std::vector<int> label = fragmentLabels(ribbon.bonds(), ribbon.sphereCount(), &fragments);
-  for (int i = 0; i < ribbon.sphereCount(); ++i) {
-    SphereSnapshot sp;
-    sp.centre = ribbon.position(i);
-    sp.radius = ribbon.spec().sphere_radius;
-    sp.group = label[i];
-    sp.velocity = bodyState(ribbon.sphere(i)).velocity;
-    s.spheres.push_back(sp);
-  }
-  const BondNetwork& bonds = ribbon.bonds();
-  for (int b = 0; b < bonds.size(); ++b) {
-    BondSnapshot bs;
-    bs.a = bonds.sphereA(b);
-    bs.b = bonds.sphereB(b);
-    bs.broken = !bonds.alive(b);
-    s.bonds.push_back(bs);
-  }
+  SceneSnapshot s = fragmentSnapshot(scene.time());
+  drawRibbonBonds(s, ribbon, drawRibbonSpheres(s, ribbon, ribbon.spec().sphere_radius));
   const double h = acrossHalf(spec);
   for (int side : {-1, 1}) {  // support cylinders: axes along y at x = +-span/2, z = 0
     BarSnapshot bar;

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "clumped_mill/clumped_mill_snapshot.hpp"
-#include "engine/body_state.hpp"
+#include "common/ribbon_snapshot.hpp"
 
 namespace rm {
 
@@ -16,28 +16,16 @@ Eigen::AlignedBox3d bondedMillViewBounds(const BondedMillSpec& spec) {
 
 SceneSnapshot bondedMillSnapshot(const BondedMillScene& scene) {
   const BondedMillSpec& spec = scene.spec();
-  SceneSnapshot s;
-  s.time = scene.time();
-  s.group_name = "fragment";
+  SceneSnapshot s = fragmentSnapshot(scene.time());
   s.has_mill = true;
   s.mill = millGeometry(spec.mill);
   for (int i = 0; i < spec.mill.bar_count; ++i) s.bars.push_back(barSnapshot(spec.mill, i, s.time));
   int offset = 0;
   for (int k = 0; k < scene.releasedCount(); ++k) {
-    const BondedRibbon& ribbon = scene.ribbon(k);
-    int count = 0;
-    const std::vector<int> label = fragmentLabels(ribbon.bonds(), ribbon.sphereCount(), &count);
-    for (int i = 0; i < ribbon.sphereCount(); ++i) {
-      if (scene.exited(k, i)) continue;
-      SphereSnapshot sp;
-      const BodyState b = bodyState(ribbon.sphere(i));
-      sp.centre = b.pose.translation();
-      sp.radius = scene.ribbonSpec().sphere_radius;
-      sp.group = offset + label[i];
-      sp.velocity = b.velocity;
-      s.spheres.push_back(sp);
-    }
-    offset += count;
+    const DrawnRibbon drawn =
+        drawRibbonSpheres(s, scene.ribbon(k), scene.ribbonSpec().sphere_radius, offset,
+                          [&scene, k](int i) { return scene.exited(k, i); });
+    offset += drawn.fragments;
   }
   return s;
 }

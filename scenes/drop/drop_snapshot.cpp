@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "common/ribbon_snapshot.hpp"
 #include "drop/drop.hpp"
-#include "engine/body_state.hpp"
 #include "engine/bond.hpp"
 
 namespace rm {
@@ -18,9 +18,7 @@ double drawnHalf(const DropTestSpec& spec) {
 
 SceneSnapshot dropTestSnapshot(const DropTestScene& scene) {
   const DropTestSpec& spec = scene.spec();
-  SceneSnapshot s;
-  s.time = scene.time();
-  s.group_name = "fragment";
+  SceneSnapshot s = fragmentSnapshot(scene.time());
   const double h = drawnHalf(spec);
   BoxSnapshot base;  // a 1 mm slice of the floor: the renderer draws it, not its thickness
   base.half_extents =
@@ -29,16 +27,7 @@ SceneSnapshot dropTestSnapshot(const DropTestScene& scene) {
   s.boxes.push_back(base);
   const BondedRibbon* ribbon = scene.ribbon();
   if (!ribbon) return s;
-  int fragments = 0;
-  const std::vector<int> label = fragmentLabels(ribbon->bonds(), ribbon->sphereCount(), &fragments);
-  for (int i = 0; i < ribbon->sphereCount(); ++i) {
-    SphereSnapshot sp;
-    sp.centre = ribbon->position(i);
-    sp.radius = spec.resolvedRibbon().sphere_radius;
-    sp.group = label[i];
-    sp.velocity = bodyState(ribbon->sphere(i)).velocity;
-    s.spheres.push_back(sp);
-  }
+  const DrawnRibbon drawn = drawRibbonSpheres(s, *ribbon, spec.resolvedRibbon().sphere_radius);
   // A broken bond is marked for 1 ms after it breaks, and only while its two spheres are
   // still within two diameters: later, or farther, the marks would hide the fragments (a
   // shattered B ribbon has over a thousand).
@@ -48,18 +37,11 @@ SceneSnapshot dropTestSnapshot(const DropTestScene& scene) {
     if (b.time > scene.ribbonTime() - 1e-3) recent[b.bond] = 1;
   }
   const double near = 2 * spec.resolvedRibbon().sphereDiameter();
-  for (int b = 0; b < bonds.size(); ++b) {
-    if (!bonds.alive(b) &&
-        (!recent[b] ||
-         (s.spheres[bonds.sphereA(b)].centre - s.spheres[bonds.sphereB(b)].centre).norm() > near)) {
-      continue;
-    }
-    BondSnapshot bs;
-    bs.a = bonds.sphereA(b);
-    bs.b = bonds.sphereB(b);
-    bs.broken = !bonds.alive(b);
-    s.bonds.push_back(bs);
-  }
+  drawRibbonBonds(s, *ribbon, drawn, [&](int b) {
+    const Eigen::Vector3d& a = s.spheres[drawn.index[bonds.sphereA(b)]].centre;
+    const Eigen::Vector3d& c = s.spheres[drawn.index[bonds.sphereB(b)]].centre;
+    return !bonds.alive(b) && (!recent[b] || (a - c).norm() > near);
+  });
   return s;
 }
 

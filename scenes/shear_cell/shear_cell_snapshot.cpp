@@ -4,8 +4,7 @@
 #include <numbers>
 #include <vector>
 
-#include "engine/body_state.hpp"
-#include "engine/bond.hpp"
+#include "common/ribbon_snapshot.hpp"
 #include "shear_cell/shear_cell.hpp"
 
 namespace rm {
@@ -18,37 +17,18 @@ Eigen::Vector3d turned(const Eigen::Vector3d& p) {
 
 SceneSnapshot shearCellSnapshot(const ShearCellScene& scene) {
   const ShearCellSpec& spec = scene.spec();
-  SceneSnapshot s;
-  s.time = scene.time();
-  s.group_name = "fragment";
+  SceneSnapshot s = fragmentSnapshot(scene.time());
   int groupBase = 0;
   for (int k = 0; k < scene.pieceCount(); ++k) {
     const BondedRibbon& piece = scene.piece(k);
-    int count = 0;
-    const std::vector<int> label = fragmentLabels(piece.bonds(), piece.sphereCount(), &count);
-    std::vector<int> index(piece.sphereCount(), -1);
-    for (int i = 0; i < piece.sphereCount(); ++i) {
-      if (scene.retired(k, i)) continue;
-      SphereSnapshot sp;
-      const BodyState b = bodyState(piece.sphere(i));
-      sp.centre = turned(b.pose.translation());
-      sp.radius = spec.sphereRadius();
-      sp.group = groupBase + label[i];
-      sp.velocity = turned(b.velocity);
-      index[i] = static_cast<int>(s.spheres.size());
-      s.spheres.push_back(sp);
-    }
-    const BondNetwork& bonds = piece.bonds();
-    for (int b = 0; b < bonds.size(); ++b) {
-      const int ia = index[bonds.sphereA(b)], ib = index[bonds.sphereB(b)];
-      if (ia < 0 || ib < 0) continue;
-      BondSnapshot bs;
-      bs.a = ia;
-      bs.b = ib;
-      bs.broken = !bonds.alive(b);
-      s.bonds.push_back(bs);
-    }
-    groupBase += count;
+    const DrawnRibbon drawn = drawRibbonSpheres(s, piece, spec.sphereRadius(), groupBase,
+                                                [&scene, k](int i) { return scene.retired(k, i); });
+    drawRibbonBonds(s, piece, drawn);
+    groupBase += drawn.fragments;
+  }
+  for (SphereSnapshot& sp : s.spheres) {  // drawn in the cell's frame
+    sp.centre = turned(sp.centre);
+    sp.velocity = turned(sp.velocity);
   }
   // The base's ridges, turned with the base.
   const AnnularCellGeometry& g = spec.cell;
