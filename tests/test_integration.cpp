@@ -13,6 +13,7 @@ namespace {
 
 struct Spinner {
   Eigen::Vector3d position;
+  Eigen::Matrix3d basis;  // the body's rotation matrix as the world holds it
   Eigen::Quaterniond rotation;
   Eigen::Vector3d velocity, spin;
 };
@@ -29,7 +30,7 @@ Spinner spin(bool series, const Eigen::Vector3d& inertia, const Eigen::Vector3d&
       BodyInfo{nullptr, Material::Ribbon, 1, 0}, Eigen::Vector3d(0.3, -1.2, 2.0), w);
   for (int i = 0; i < steps; ++i) world.step();
   const BodyState s = bodyState(body);
-  return {s.pose.translation(), Eigen::Quaterniond(s.pose.linear()), s.velocity,
+  return {s.pose.translation(), s.pose.linear(), Eigen::Quaterniond(s.pose.linear()), s.velocity,
           s.angular_velocity};
 }
 
@@ -52,6 +53,22 @@ TEST(SeriesIntegration, ASpinningSphereTurnsByItsRateTimesTheTime) {
   // The inertia tensor's update is skipped for a sphere: it must still be its diagonal.
   const Spinner bullet = spin(false, Eigen::Vector3d(I, I, I), w, 10000);
   EXPECT_LT(angleBetween(s.rotation, bullet.rotation), 1e-9);
+}
+
+TEST(SeriesIntegration, TheBasisStaysARotationOverAMillionSteps) {
+  // The series turns the basis matrix itself. A steady spin rounds the same way every step,
+  // so R^T R - I grows by up to ~1e-16 a step until the periodic reorthonormalisation (every
+  // 256 steps) resets it: at most ~3e-14 at any time, where without it 10^6 steps reached
+  // 1e-10. 1e-12 is asserted. The 10^4 rad turned stay on the closed form to 1e-8 rad:
+  // rounding of the angle itself (1e4 * 1e-16) plus a step's rounding per step.
+  const Eigen::Vector3d w = Eigen::Vector3d(-3, 1, 2).normalized() * 2000;
+  const double I = 3.9e-12;
+  const int steps = 3908 * 256;  // 10^6 and more; the last reorthonormalisation 255 steps back
+  const Spinner s = spin(true, Eigen::Vector3d(I, I, I), w, steps);
+  EXPECT_LT((s.basis.transpose() * s.basis - Eigen::Matrix3d::Identity()).norm(), 1e-12);
+  EXPECT_NEAR(s.basis.determinant(), 1.0, 1e-12);
+  const Eigen::Quaterniond exact(Eigen::AngleAxisd(2000 * steps * 5e-6, w.normalized()));
+  EXPECT_LT(angleBetween(s.rotation, exact), 1e-8);
 }
 
 TEST(SeriesIntegration, AnAnisotropicBodyAndAFastSpinFollowBulletsPath) {

@@ -77,6 +77,7 @@ void BM_BulletCeilingA_Steps(benchmark::State& state) {
     solver.time_step = spec.timeStep();
     solver.broadphase_half_extent = 0.1;
     solver.swept_aabbs = false;  // as the bend test
+    solver.series_integration = true;
     auto world = std::make_unique<rm::PhysicsWorld>(contact, solver);
     rm::BodyInfo steel;
     world->addStatic(world->planeShape(Eigen::Vector3d(0, 0, 1), 0), Eigen::Isometry3d::Identity(),

@@ -38,6 +38,9 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
       std::max({0.1, ribbonSpec.gridLength(), across, spec.blade.height + 0.02});
   // Nothing in the test moves more than a micrometre a step: AABBs of the current poses.
   solver.swept_aabbs = false;
+  // The orientation update by its series (physics_world.hpp): 18 % of the formula-A test's
+  // time went into Bullet's sin, cos and inertia update, for spheres turning < 1e-4 rad a step.
+  solver.series_integration = true;
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
 
   // Supports: capsules along y (a capsule is a segment plus a radius, so contacts with

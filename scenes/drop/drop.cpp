@@ -45,6 +45,9 @@ void DropTestScene::startRibbon() {
   // Spheres move up to 10 um a step at 4 m/s; AABBs of the current poses, padded by the
   // contact threshold, miss no pair (physics_world.hpp).
   solver.swept_aabbs = false;
+  // The orientation update by its series, as in every bonded scene (physics_world.hpp); a
+  // fragment spinning faster than the series' range takes Bullet's own update.
+  solver.series_integration = true;
   world_ = std::make_unique<PhysicsWorld>(spec_.contact, solver);
   threads_ = world_->threads();
   BodyInfo steel;

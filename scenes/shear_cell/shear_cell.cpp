@@ -26,6 +26,8 @@ ShearCellScene::ShearCellScene(const ShearCellSpec& spec) : spec_(spec) {
   solver.broadphase_half_extent = spec.cell.outer_radius + 0.02;
   // Nothing moves more than micrometres a step.
   solver.swept_aabbs = false;
+  // The orientation update by its series, as in every bonded scene (physics_world.hpp).
+  solver.series_integration = true;
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver,
                                           Eigen::Vector3d(0, 0, -9.81 / spec.mass_scale));
 

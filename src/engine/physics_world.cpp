@@ -74,7 +74,19 @@ void tuneForMillimetreBodies(btDiscreteDynamicsWorld& world) {
 // Bullet's btTransformUtil::integrateTransform, with its sin(h)/|w| and cos(h) (h = |w| dt/2,
 // half the rotation angle) from their Taylor series: the first omitted terms, h^8/9! and
 // h^10/10!, are under 1e-17 for h < 0.02.
-void integrateBySeries(btRigidBody* body, double dt) {
+//
+// The turn is applied to the basis as a matrix, R' = Q(t) R, Q(t) the rotation of the unit
+// quaternion t = (w sin(h)/|w|, cos(h)). Bullet's way, R -> quaternion -> t q, normalised ->
+// matrix, costs two square roots and three divisions a body and step (15 % of a bend-test
+// step, measured); the product costs 27 multiplications. Q(t) is orthonormal to rounding
+// to rounding, but the product's rounding is not a random walk when the turn repeats (a
+// steady spin rounds the same way every step): R^T R - I then grows linearly, by 1e-16 a step
+// (measured: 1e-10 after 10^6 steps). Every kReorthonormalise-th step (`reorthonormalise`)
+// the basis goes once through Bullet's way, which makes it orthonormal to rounding again, so
+// the error stays below 3e-14 (test_integration spins a sphere for 10^6 steps).
+constexpr long long kReorthonormalise = 256;
+
+void integrateBySeries(btRigidBody* body, double dt, bool reorthonormalise) {
   const btTransform& now = body->getWorldTransform();
   const btVector3& v = body->getLinearVelocity();
   const btVector3& w = body->getAngularVelocity();
@@ -87,11 +99,24 @@ void integrateBySeries(btRigidBody* body, double dt) {
   }
   next.setOrigin(now.getOrigin() + v * dt);
   const double sinc = 0.5 * dt * (1 - h2 / 6 * (1 - h2 / 20 * (1 - h2 / 42)));
-  const double cosHalf = 1 - h2 / 2 * (1 - h2 / 12 * (1 - h2 / 30 * (1 - h2 / 56)));
-  const btQuaternion turn(w.x() * sinc, w.y() * sinc, w.z() * sinc, cosHalf);
-  btQuaternion q = turn * now.getRotation();
-  q.normalize();
-  next.setRotation(q);
+  const double c = 1 - h2 / 2 * (1 - h2 / 12 * (1 - h2 / 30 * (1 - h2 / 56)));
+  const double x = w.x() * sinc, y = w.y() * sinc, z = w.z() * sinc;
+  // Q(t) / |t|^2 in the form of btMatrix3x3::setRotation: orthonormal to rounding whatever
+  // the series' last bit makes of |t| (with 2 instead of 2/|t|^2 the determinant grew by
+  // 8e-17 a step, linearly).
+  const double s = 2 / (c * c + x * x + y * y + z * z);
+  const double xs = x * s, ys = y * s, zs = z * s;
+  const double cx = c * xs, cy = c * ys, cz = c * zs;
+  const double xx = x * xs, xy = x * ys, xz = x * zs, yy = y * ys, yz = y * zs, zz = z * zs;
+  const btMatrix3x3 turn(1 - (yy + zz), xy - cz, xz + cy,  //
+                         xy + cz, 1 - (xx + zz), yz - cx,  //
+                         xz - cy, yz + cx, 1 - (xx + yy));
+  next.setBasis(turn * now.getBasis());
+  if (reorthonormalise) {
+    btQuaternion q;
+    next.getBasis().getRotation(q);
+    next.setRotation(q.normalized());
+  }
   const btVector3& inv = body->getInvInertiaDiagLocal();
   if (inv.x() != inv.y() || inv.y() != inv.z()) {
     body->proceedToTransform(next);
@@ -141,13 +166,17 @@ class DynamicsWorld : public btDiscreteDynamicsWorld {
     for (int i = 0; i < m_nonStaticRigidBodies.size(); i++) {
       btRigidBody* body = m_nonStaticRigidBodies[i];
       body->setHitFraction(1);
-      if (body->isActive() && !body->isStaticOrKinematicObject()) integrateBySeries(body, timeStep);
+      if (body->isActive() && !body->isStaticOrKinematicObject()) {
+        integrateBySeries(body, timeStep, steps_ % kReorthonormalise == 0);
+      }
     }
+    ++steps_;
   }
 
  private:
   bool predict_;
   bool series_;
+  long long steps_ = 0;  // integrateTransforms calls: the steps taken
 };
 
 }  // namespace
@@ -476,6 +505,8 @@ void PhysicsWorld::stepHertz(double dt) {
   //    gyroscopic term: every dynamic body here is a sphere (isotropic inertia) except the
   //    shear cell's lid, which cannot rotate (angular factor 0).
   const bool series = solver_.series_integration;
+  const bool reorthonormalise = hertzSteps_ % kReorthonormalise == 0;
+  ++hertzSteps_;
   parallelFor(nd, threads_, 512, [&](int i) {
     btRigidBody* body = dynamic_[i];
     if (body->getLinearDamping() != 0 || body->getAngularDamping() != 0) body->applyDamping(dt);
@@ -487,7 +518,7 @@ void PhysicsWorld::stepHertz(double dt) {
     body->setLinearVelocity(v);
     body->setAngularVelocity(w);
     if (series) {
-      integrateBySeries(body, dt);
+      integrateBySeries(body, dt, reorthonormalise);
     } else {
       btTransform next;
       btTransformUtil::integrateTransform(body->getWorldTransform(), v, w, dt, next);

@@ -41,10 +41,12 @@ struct SolverSpec {
   bool swept_aabbs = true;
   // true: each step's orientation update evaluates Bullet's exponential map (a rotation by
   // |w| dt about w) from its series instead of sin and cos, exact to rounding while half the
-  // angle is under 0.02 rad (w < 8,000 rad/s at 5 us; larger steps go to Bullet's own), and a
-  // body of isotropic inertia (a sphere) skips the world inertia tensor's update, which is
-  // the same diagonal whatever its orientation. 15-20 % of a bonded-mill step; results differ
-  // from Bullet's path by rounding only. false: Bullet's integrateTransforms.
+  // angle is under 0.02 rad (w < 8,000 rad/s at 5 us; larger steps go to Bullet's own), turns
+  // the basis matrix by the turn's matrix instead of going through a quaternion, and a body of
+  // isotropic inertia (a sphere) skips the world inertia tensor's update, which is the same
+  // diagonal whatever its orientation (physics_world.cpp). Every bonded scene sets it; results
+  // differ from Bullet's path by rounding only. false: Bullet's integrateTransforms (the
+  // clumped mill, whose validated figures were made with it).
   bool series_integration = false;
   ContactModel contact_model = ContactModel::Rigid;
   // Worker threads for the loops over bonds, contacts and bodies (OpenMP); 0: OpenMP's
