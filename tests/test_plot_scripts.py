@@ -88,6 +88,24 @@ def main(src, work):
     check(p.returncode == 0 and os.path.isfile(png),
           f"plot_bend.py on a run without a break: {p.returncode} {p.stderr}")
 
+    # A bonded-mill run with no complete shearing event: its summary's max stress is null, and
+    # the stress figure is still drawn (without the simulated line).
+    mill = os.path.join(work, "mill_no_event")
+    shutil.rmtree(mill, ignore_errors=True)
+    os.makedirs(mill)
+    with open(os.path.join(mill, "bar_series.csv"), "w") as f:
+        f.write("time_s,bar,max_force_N,contacts_at_max,stress_at_max_Pa,mean_force_N\n")
+        for i in range(20):
+            f.write(f"{(i + 1) * 1e-3:.6f},0,0,0,0,0\n")
+    with open(os.path.join(mill, "summary.json"), "w") as f:
+        json.dump({"condition": "A_50rpm_50mm", "max_stress_kPa": None,
+                   "paper": {"max_stress_kPa": 26.8}}, f)
+    p = subprocess.run([sys.executable, os.path.join(src, "scenes", "bonded_mill",
+                                                     "plot_bonded_mill.py"), mill],
+                       capture_output=True, text=True)
+    check(p.returncode == 0 and os.path.isfile(os.path.join(mill, "plots", "fig14_bar_stress.png")),
+          f"plot_bonded_mill.py on a run without an event: {p.returncode} {p.stderr}")
+
     # Table 8 over an ensemble from a campaign table: every reading's mean and interval as the
     # campaign wrote them, the paper's row, and a figure.
     camp = os.path.join(work, "table8_campaign")

@@ -80,8 +80,10 @@ def main():
         if col == "stress_at_max_Pa" and "paper" in s:
             ax.axhline(s["paper"]["max_stress_kPa"], ls="--", color="k", lw=1,
                        label=f"paper Table 8 max stress {s['paper']['max_stress_kPa']} kPa")
-            ax.axhline(s["max_stress_kPa"], ls=":", color="r", lw=1,
-                       label=f"simulated mean event max {s['max_stress_kPa']:.1f} kPa")
+            # null when the run had no complete shearing event: nothing to draw.
+            if s.get("max_stress_kPa") is not None:
+                ax.axhline(s["max_stress_kPa"], ls=":", color="r", lw=1,
+                           label=f"simulated mean event max {s['max_stress_kPa']:.1f} kPa")
         ax.set_xlabel("time (s)")
         ax.set_ylabel(ylabel)
         ax.set_title(title + fig_title + " (peak per " +
