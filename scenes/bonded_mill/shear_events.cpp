@@ -24,6 +24,16 @@ long long mergeSteps(const ShearEventRules& r) {
   return static_cast<long long>(std::floor(r.merge_gap / r.time_step + 1e-9));
 }
 
+// Eq. 1, the normal stress a step's bar contacts put on the fragments: F / (c d_p^2), c the
+// contacts and d_p the sphere diameter; 0 in a step with no contact.
+bool inContact(const BarContactSample& s) {
+  return s.force > 0 && s.contacts > 0;
+}
+double eq1Stress(const BarContactSample& s, const ShearEventRules& r) {
+  if (!inContact(s)) return 0.0;
+  return s.force / (s.contacts * (r.sphere_diameter * r.sphere_diameter));
+}
+
 void finish(ShearEvent& e, const ShearEventRules& r, double stressSum) {
   e.duration = e.end - e.start;
   e.mean_stress = e.contact_steps > 0 ? stressSum / e.contact_steps : 0.0;
@@ -44,7 +54,6 @@ std::vector<ShearEvent> findShearEvents(const std::vector<BarContactSample>& sam
                                         const ShearEventRules& rules) {
   checkRules(rules);
   const long long joinable = mergeSteps(rules);
-  const double area = rules.sphere_diameter * rules.sphere_diameter;
   std::vector<ShearEvent> events;
   ShearEvent open;
   bool isOpen = false;
@@ -56,8 +65,7 @@ std::vector<ShearEvent> findShearEvents(const std::vector<BarContactSample>& sam
       throw std::invalid_argument("shear events: bar " + std::to_string(bar) + ", sample " +
                                   std::to_string(i) + " has a negative or non-finite force");
     }
-    const bool contact = s.force > 0 && s.contacts > 0;
-    if (!contact) continue;
+    if (!inContact(s)) continue;
     if (isOpen && i - lastContact - 1 > joinable) {
       finish(open, rules, stressSum);
       events.push_back(open);
@@ -70,7 +78,7 @@ std::vector<ShearEvent> findShearEvents(const std::vector<BarContactSample>& sam
       isOpen = true;
       stressSum = 0;
     }
-    const double sigma = s.force / (s.contacts * area);  // Eq. 1
+    const double sigma = eq1Stress(s, rules);
     open.end = s.time;
     ++open.contact_steps;
     open.max_contacts = std::max(open.max_contacts, s.contacts);
@@ -235,12 +243,9 @@ ShearEventHistory shearEventHistory(const std::vector<BarContactSample>& record,
   const double tolerance = 1e-6 * rules.time_step;
   auto first = std::upper_bound(record.begin(), record.end(), event.start + tolerance,
                                 [](double t, const BarContactSample& s) { return t < s.time; });
-  const double area = rules.sphere_diameter * rules.sphere_diameter;
   for (auto it = first; it != record.end() && it->time <= event.end + tolerance; ++it) {
-    const bool contact = it->force > 0 && it->contacts > 0;
-    const double sigma = contact ? it->force / (it->contacts * area) : 0.0;  // Eq. 1
-    h.samples.push_back(
-        {it->time, sigma, millShearStrain(rules.bar_speed, it->time - event.start, rules.gap)});
+    h.samples.push_back({it->time, eq1Stress(*it, rules),
+                         millShearStrain(rules.bar_speed, it->time - event.start, rules.gap)});
   }
   return h;
 }
