@@ -112,8 +112,7 @@ std::string millConditionsCsv(const BondedMillSpec& spec, const ShearEventStats&
 }
 
 nlohmann::json bondedMillSummaryJson(const BondedMillSpec& spec, const BondedMillResult& r) {
-  nlohmann::json j;
-  writeRunRecord(j, r);
+  nlohmann::json j = sceneSummary("bonded_mill", r);  // the "scene" key, as every scene's
   j["condition"] = conditionName(spec);
   j["formula"] = formulaName(spec.formula);
   j["speed_rpm"] = spec.mill.speed_rpm;

@@ -28,6 +28,9 @@ void ContactProbe::measure(const PhysicsWorld& world) {
   btDispatcher* dispatcher = const_cast<btDispatcher*>(bulletWorld(world).getDispatcher());
   for (int m = 0; m < dispatcher->getNumManifolds(); ++m) {
     const btPersistentManifold* man = dispatcher->getManifoldByIndexInternal(m);
+    // Most manifolds are pairs whose boxes overlap but which do not touch (a ribbon's diagonal
+    // neighbours): no point, nothing to read, and no need to look at their bodies.
+    if (man->getNumContacts() == 0) continue;
     const BodyInfo& i0 = bodyInfo(man->getBody0());
     const BodyInfo& i1 = bodyInfo(man->getBody1());
     bool probedIs0;

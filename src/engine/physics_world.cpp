@@ -101,11 +101,11 @@ void integrateBySeries(btRigidBody* body, double dt, bool reorthonormalise) {
   const double sinc = 0.5 * dt * (1 - h2 / 6 * (1 - h2 / 20 * (1 - h2 / 42)));
   const double c = 1 - h2 / 2 * (1 - h2 / 12 * (1 - h2 / 30 * (1 - h2 / 56)));
   const double x = w.x() * sinc, y = w.y() * sinc, z = w.z() * sinc;
-  // Q(t) / |t|^2 in the form of btMatrix3x3::setRotation: orthonormal to rounding whatever
-  // the series' last bit makes of |t| (with 2 instead of 2/|t|^2 the determinant grew by
-  // 8e-17 a step, linearly).
-  const double s = 2 / (c * c + x * x + y * y + z * z);
-  const double xs = x * s, ys = y * s, zs = z * s;
+  // Q(t) = I + 2 c [u]x + 2 [u]x^2, u = (x, y, z), for |t| = 1. The series' rounding leaves |t|
+  // off 1 by ~1e-16 at most (dividing by |t|^2, as btMatrix3x3::setRotation does, changed no bit
+  // of the million-step test below); what drift that and the product leave, the periodic
+  // reorthonormalisation removes.
+  const double xs = 2 * x, ys = 2 * y, zs = 2 * z;
   const double cx = c * xs, cy = c * ys, cz = c * zs;
   const double xx = x * xs, xy = x * ys, xz = x * zs, yy = y * ys, yz = y * zs, zz = z * zs;
   const btMatrix3x3 turn(1 - (yy + zz), xy - cz, xz + cy,  //
@@ -203,9 +203,6 @@ bool PhysicsWorld::PairFilter::needBroadphaseCollision(btBroadphaseProxy* p0,
   return excluded.empty() || !excluded.contains(key(p0->m_clientObject, p1->m_clientObject));
 }
 
-const BodyInfo& bodyInfo(const btCollisionObject* object) {
-  return *static_cast<const BodyInfo*>(object->getUserPointer());
-}
 const BodyInfo& bodyInfo(const Body* body) {
   return bodyInfo(static_cast<const btCollisionObject*>(body));
 }

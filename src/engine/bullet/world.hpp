@@ -34,7 +34,11 @@ inline Shape* shapeHandle(btCollisionShape* shape) {
   return reinterpret_cast<Shape*>(shape);
 }
 
-const BodyInfo& bodyInfo(const btCollisionObject* object);
+// Inline: the contact loops ask it of both bodies of every manifold, every step (a call
+// across files was 2 % of a bend-test step).
+inline const BodyInfo& bodyInfo(const btCollisionObject* object) {
+  return *static_cast<const BodyInfo*>(object->getUserPointer());
+}
 
 btDiscreteDynamicsWorld& bulletWorld(PhysicsWorld& world);
 const btDiscreteDynamicsWorld& bulletWorld(const PhysicsWorld& world);
