@@ -7,6 +7,7 @@
 #include <map>
 #include <numbers>
 #include <stdexcept>
+#include <tuple>
 
 #include "bonded_mill/bonded_mill_report.hpp"
 #include "core/config.hpp"
@@ -61,11 +62,8 @@ BondedMillScene::BondedMillScene(const BondedMillSpec& spec)
     const MillSpec m = millSpec_;
     softBars_ = std::make_unique<SoftCapsuleContacts>(
         *world_, mill_->bars(), Material::Steel, [m](int i, double t) {
-          const Eigen::Vector2d c = m.barCentre(i, t);
-          const double x = 0.5 * m.length() - m.bar_radius;
           CapsuleState s;
-          s.a = Eigen::Vector3d(-x, c.x(), c.y());
-          s.b = Eigen::Vector3d(x, c.x(), c.y());
+          std::tie(s.a, s.b) = m.barAxis(i, t);
           s.radius = m.bar_radius;
           s.angular_velocity = Eigen::Vector3d(m.angularSpeed(), 0, 0);
           return s;

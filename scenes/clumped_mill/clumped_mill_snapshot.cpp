@@ -1,5 +1,7 @@
 #include "clumped_mill/clumped_mill_snapshot.hpp"
 
+#include <tuple>
+
 #include "engine/body_state.hpp"
 
 namespace rm {
@@ -14,11 +16,8 @@ MillGeometry millGeometry(const MillSpec& spec) {
 }
 
 BarSnapshot barSnapshot(const MillSpec& spec, int i, double t) {
-  const Eigen::Vector2d c = spec.barCentre(i, t);
-  const double x = 0.5 * spec.length() - spec.bar_radius;
   BarSnapshot b;
-  b.a = Eigen::Vector3d(-x, c.x(), c.y());
-  b.b = Eigen::Vector3d(x, c.x(), c.y());
+  std::tie(b.a, b.b) = spec.barAxis(i, t);
   b.radius = spec.bar_radius;
   return b;
 }

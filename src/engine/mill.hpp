@@ -11,6 +11,7 @@
 #include <numbers>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -67,6 +68,13 @@ struct MillSpec {
   Eigen::Vector2d barCentre(int i, double t) const {
     const double a = barAngle(i, t);
     return bar_centre_radius * Eigen::Vector2d(std::cos(a), std::sin(a));
+  }
+  // The two ends of bar i's axis segment at time t (m): the bar is a capsule along the mill
+  // axis (x) whose caps stop one bar radius short of each end wall, as the Mill makes it.
+  std::pair<Eigen::Vector3d, Eigen::Vector3d> barAxis(int i, double t) const {
+    const Eigen::Vector2d c = barCentre(i, t);
+    const double x = 0.5 * length() - bar_radius;
+    return {Eigen::Vector3d(-x, c.x(), c.y()), Eigen::Vector3d(x, c.x(), c.y())};
   }
   // `minBarTroughGap` is the smallest gap the scene accepts, printed as the key's range (the
   // bonded mill's Eq. 2 divides by the gap: it passes a positive one).
