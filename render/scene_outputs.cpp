@@ -1,6 +1,8 @@
 #include "scene_outputs.hpp"
 
+#include <cstdio>
 #include <cstdlib>
+#include <iostream>
 #include <stdexcept>
 
 #include "core/config.hpp"
@@ -76,6 +78,10 @@ int runPlotScript(const std::string& script, const std::vector<std::string>& arg
   std::string cmd =
       quoted(RIBBONMILL_PYTHON) + " " + quoted(std::string(RIBBONMILL_SOURCE_DIR) + "/" + script);
   for (const auto& a : args) cmd += " " + quoted(a);
+  // What this process printed comes first: with stdout in a file or a pipe it is still in our
+  // buffer, and the script's own lines would land above the report they follow.
+  std::fflush(stdout);
+  std::cout.flush();
   const int status = std::system(cmd.c_str());
   return status;
 }
