@@ -44,7 +44,9 @@ void printPrediction(const rm::Prediction& p, const std::string& out) {
   }
   for (const auto& r : p.residence) {
     const auto& c = r.curve;
-    std::printf("  %-14s t_interval %.3f s, t_shear %.3f s (%s): ", c.condition.c_str(),
+    // t_shear in significant figures: a simulated event can be well under a millisecond,
+    // which three decimals printed as 0.000 s.
+    std::printf("  %-14s t_interval %.3f s, t_shear %.3g s (%s): ", c.condition.c_str(),
                 c.t_interval, r.t_shear, r.shear_conditions.c_str());
     if (c.events_to_all_passed) {
       std::printf("all sheared mass out after %s, t_res %.2f s (%.0f %% of impact product)\n",
