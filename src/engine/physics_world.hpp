@@ -172,7 +172,7 @@ class PhysicsWorld {
   std::vector<btRigidBody*> dynamic_, kinematic_;
   std::vector<btTransform> kinematicEnd_;  // this step's end pose of each kinematic body
   bool bodyListsStale_ = true;
-  long long hertzSteps_ = 0;  // stepHertz calls (the series' reorthonormalisation, .cpp)
+  long long hertzSteps_ = 0;    // stepHertz calls (the series' reorthonormalisation, .cpp)
   std::deque<BodyInfo> infos_;  // stable addresses: bodies point at them
 };
 
