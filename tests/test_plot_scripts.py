@@ -22,6 +22,17 @@ def check(cond, what):
         failures.append(what)
 
 
+def fake_run(path, summary, csv_name, header, rows):
+    """A run folder made by hand: one CSV (its header line and row lines) and summary.json."""
+    shutil.rmtree(path, ignore_errors=True)
+    os.makedirs(path)
+    with open(os.path.join(path, csv_name), "w") as f:
+        f.write(header + "\n")
+        f.writelines(row + "\n" for row in rows)
+    with open(os.path.join(path, "summary.json"), "w") as f:
+        json.dump(summary, f)
+
+
 def count_zones(run):
     top = bottom = 0
     with open(os.path.join(run, "impacts.csv"), newline="") as f:
@@ -73,15 +84,10 @@ def main(src, work):
     # Fig. 11 from a bend test in which no bond broke: its summary's peak is null (no
     # breakage force), and the plot draws the curve without a peak marker.
     bend = os.path.join(work, "bend_no_break")
-    shutil.rmtree(bend, ignore_errors=True)
-    os.makedirs(bend)
-    with open(os.path.join(bend, "force_displacement.csv"), "w") as f:
-        f.write("time_s,displacement_m,force_N\n")
-        for i in range(20):
-            f.write(f"{i * 1e-3},{i * 1e-5},{0.05 * i}\n")
-    with open(os.path.join(bend, "summary.json"), "w") as f:
-        json.dump({"formula": "A", "peak_force_N": None, "displacement_at_peak_m": None,
-                   "largest_force_N": 0.95}, f)
+    fake_run(bend, {"formula": "A", "peak_force_N": None, "displacement_at_peak_m": None,
+                    "largest_force_N": 0.95},
+             "force_displacement.csv", "time_s,displacement_m,force_N",
+             (f"{i * 1e-3},{i * 1e-5},{0.05 * i}" for i in range(20)))
     png = os.path.join(work, "bend_no_break.png")
     p = subprocess.run([sys.executable, os.path.join(src, "scenes", "bend", "plot_bend.py"), bend,
                         "--out", png], capture_output=True, text=True)
@@ -91,15 +97,10 @@ def main(src, work):
     # A bonded-mill run with no complete shearing event: its summary's max stress is null, and
     # the stress figure is still drawn (without the simulated line).
     mill = os.path.join(work, "mill_no_event")
-    shutil.rmtree(mill, ignore_errors=True)
-    os.makedirs(mill)
-    with open(os.path.join(mill, "bar_series.csv"), "w") as f:
-        f.write("time_s,bar,max_force_N,contacts_at_max,stress_at_max_Pa,mean_force_N\n")
-        for i in range(20):
-            f.write(f"{(i + 1) * 1e-3:.6f},0,0,0,0,0\n")
-    with open(os.path.join(mill, "summary.json"), "w") as f:
-        json.dump({"condition": "A_50rpm_50mm", "max_stress_kPa": None,
-                   "paper": {"max_stress_kPa": 26.8}}, f)
+    bar_series = "time_s,bar,max_force_N,contacts_at_max,stress_at_max_Pa,mean_force_N"
+    fake_run(mill, {"condition": "A_50rpm_50mm", "max_stress_kPa": None,
+                    "paper": {"max_stress_kPa": 26.8}},
+             "bar_series.csv", bar_series, (f"{(i + 1) * 1e-3:.6f},0,0,0,0,0" for i in range(20)))
     p = subprocess.run([sys.executable, os.path.join(src, "scenes", "bonded_mill",
                                                      "plot_bonded_mill.py"), mill],
                        capture_output=True, text=True)
@@ -129,16 +130,11 @@ def main(src, work):
     # Figs 12-14 as the band over two runs' bar series (and an unfinished run left out).
     for seed, status in ((1, "finished"), (2, "finished"), (3, "interrupted")):
         run = os.path.join(camp, "runs", "bonded_A_50mm_50rpm__seed%d" % seed)
-        os.makedirs(run)
-        with open(os.path.join(run, "summary.json"), "w") as f:
-            json.dump({"status": status, "sphere_radius_m": 0.9e-3}, f)
-        with open(os.path.join(run, "bar_series.csv"), "w") as f:
-            f.write("time_s,bar,max_force_N,contacts_at_max,stress_at_max_Pa,mean_force_N\n")
-            for i in range(50):
-                for bar in range(4):
-                    force = seed * (i % 7) if bar == i % 4 else 0
-                    f.write(f"{(i + 1) * 1e-3:.6f},{bar},{force},{1 if force else 0},"
-                            f"{force / 3.24e-6},0\n")
+        forces = [(i, bar, seed * (i % 7) if bar == i % 4 else 0)
+                  for i in range(50) for bar in range(4)]
+        fake_run(run, {"status": status, "sphere_radius_m": 0.9e-3}, "bar_series.csv", bar_series,
+                 (f"{(i + 1) * 1e-3:.6f},{bar},{force},{1 if force else 0},{force / 3.24e-6},0"
+                  for i, bar, force in forces))
     bars = os.path.join(work, "table8_bars.png")
     p = subprocess.run([sys.executable, os.path.join(src, "scenes", "bonded_mill",
                                                      "table8_ensemble.py"), camp, "--bars", bars],
