@@ -78,8 +78,8 @@ void tuneForMillimetreBodies(btDiscreteDynamicsWorld& world) {
 // The turn is applied to the basis as a matrix, R' = Q(t) R, Q(t) the rotation of the unit
 // quaternion t = (w sin(h)/|w|, cos(h)). Bullet's way, R -> quaternion -> t q, normalised ->
 // matrix, costs two square roots and three divisions a body and step (15 % of a bend-test
-// step, measured); the product costs 27 multiplications. Q(t) is orthonormal to rounding
-// to rounding, but the product's rounding is not a random walk when the turn repeats (a
+// step, measured); the product costs 27 multiplications. Q(t) is orthonormal to rounding,
+// but the product's rounding is not a random walk when the turn repeats (a
 // steady spin rounds the same way every step): R^T R - I then grows linearly, by 1e-16 a step
 // (measured: 1e-10 after 10^6 steps). Every kReorthonormalise-th step (`reorthonormalise`)
 // the basis goes once through Bullet's way, which makes it orthonormal to rounding again, so
@@ -134,8 +134,8 @@ void integrateBySeries(btRigidBody* body, double dt, bool reorthonormalise) {
 class DynamicsWorld : public btDiscreteDynamicsWorld {
  public:
   DynamicsWorld(btDispatcher* d, btBroadphaseInterface* b, btConstraintSolver* s,
-                btCollisionConfiguration* c, bool predict, bool series)
-      : btDiscreteDynamicsWorld(d, b, s, c), predict_(predict), series_(series) {}
+                btCollisionConfiguration* c, bool predict, bool series, const long long& steps)
+      : btDiscreteDynamicsWorld(d, b, s, c), predict_(predict), series_(series), steps_(steps) {}
 
  protected:
   void predictUnconstraintMotion(btScalar timeStep) override {
@@ -170,13 +170,12 @@ class DynamicsWorld : public btDiscreteDynamicsWorld {
         integrateBySeries(body, timeStep, steps_ % kReorthonormalise == 0);
       }
     }
-    ++steps_;
   }
 
  private:
   bool predict_;
   bool series_;
-  long long steps_ = 0;  // integrateTransforms calls: the steps taken
+  const long long& steps_;  // PhysicsWorld's steps taken before this one
 };
 
 }  // namespace
@@ -243,7 +242,7 @@ PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec
   constraintSolver_ = std::make_unique<btSequentialImpulseConstraintSolver>();
   world_ = std::make_unique<DynamicsWorld>(dispatcher_.get(), broadphase_.get(),
                                            constraintSolver_.get(), configuration_.get(),
-                                           solver.swept_aabbs, solver.series_integration);
+                                           solver.swept_aabbs, solver.series_integration, steps_);
   // Without the prediction the swept AABB would be the current one twice.
   if (!solver.swept_aabbs) world_->getDispatchInfo().m_useContinuous = false;
   broadphase_->getOverlappingPairCache()->setOverlapFilterCallback(pairFilter_.get());
@@ -439,6 +438,7 @@ void PhysicsWorld::step() {
     world_->stepSimulation(solver_.time_step, 0);
   }
   time_ += solver_.time_step;
+  ++steps_;
   for (const Hook& h : postHooks_) h.fn(solver_.time_step);
 }
 
@@ -502,8 +502,7 @@ void PhysicsWorld::stepHertz(double dt) {
   //    gyroscopic term: every dynamic body here is a sphere (isotropic inertia) except the
   //    shear cell's lid, which cannot rotate (angular factor 0).
   const bool series = solver_.series_integration;
-  const bool reorthonormalise = hertzSteps_ % kReorthonormalise == 0;
-  ++hertzSteps_;
+  const bool reorthonormalise = steps_ % kReorthonormalise == 0;
   parallelFor(nd, threads_, 512, [&](int i) {
     btRigidBody* body = dynamic_[i];
     if (body->getLinearDamping() != 0 || body->getAngularDamping() != 0) body->applyDamping(dt);

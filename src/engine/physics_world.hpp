@@ -152,6 +152,7 @@ class PhysicsWorld {
   InteractionSpec interactions_;
   SolverSpec solver_;
   double time_ = 0;
+  long long steps_ = 0;  // steps taken (the series' reorthonormalisation, .cpp)
   int threads_ = 1;
   double contactEnergy_ = 0;  // J
   int nextHookId_ = 0;
@@ -172,7 +173,6 @@ class PhysicsWorld {
   std::vector<btRigidBody*> dynamic_, kinematic_;
   std::vector<btTransform> kinematicEnd_;  // this step's end pose of each kinematic body
   bool bodyListsStale_ = true;
-  long long hertzSteps_ = 0;    // stepHertz calls (the series' reorthonormalisation, .cpp)
   std::deque<BodyInfo> infos_;  // stable addresses: bodies point at them
 };
 
