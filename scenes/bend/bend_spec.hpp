@@ -33,7 +33,8 @@ inline constexpr long long kBendTestMaxSpheres = 16384 - 8;
 
 struct BendSupportSpec {
   double span = 25e-3;   // m, centre-to-centre distance of the support cylinders (paper 2.3)
-  double radius = 1e-3;  // m. Not stated in the paper; a 2 mm rod (README, Scene 2).
+  double radius = 1e-3;  // m. Not stated in the paper; a 2 mm rod (docs/scenes/bend.md,
+                         // "The model").
 };
 
 struct BladeSpec {
@@ -43,7 +44,7 @@ struct BladeSpec {
                               // (the ribbon's first bending period is ~6 ms, the loading to
                               // the peak ~0.14 s): test_bend_test checks that halving it moves
                               // the peak by under 5 % (measured -0.7 %). At 0.05 m/s the peak is
-                              // 1.9 % higher, at 0.1 m/s 7.5 % (README, Speed).
+                              // 1.9 % higher, at 0.1 m/s 7.5 % (docs/speed.md, "Summary").
   double start_gap = 20e-6;   // m, clearance between blade and ribbon at t = 0
 };
 
@@ -113,7 +114,8 @@ struct BendTestSpec {
   static Eigen::Isometry3d ribbonPose(double z);
 };
 
-// Closed forms the scene is compared with (README, Scene 2).
+// Closed forms the scene is compared with (docs/validation/bend.md, "Peak forces and slope"
+// and "The beam closed form for the actual geometry").
 // The bond section's second moment about the ribbon's mid-plane, m^4: each of the n_w rows
 // of length bonds has one bond in each layer, at y_k = (k - (n - 1) / 2) 2 r, so
 // I_total = n_w sum_k (pi R_b^4 / 4 + pi R_b^2 y_k^2) (the parallel axes; one layer: n_w pi

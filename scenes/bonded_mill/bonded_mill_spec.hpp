@@ -153,11 +153,12 @@ struct BondedMillSpec {
   // Stable explicit step for the bonds (scenes/bend/bend.hpp explains the limit: a three-row strip
   // is stable up to factor 0.6 and fails at 0.7). 0.4 keeps a margin of 1.5 for the many
   // contacts of a ribbon in the mill. test_bonded_mill_paper checks that one impact on a bar
-  // converges as it is halved twice; the README gives case 1's statistics at half the step
-  // beside their scatter between runs that differ by rounding only. The factor multiplies the
-  // smallest of sqrt(m / k_n) (A 12.0 us, B 3.55 us), the ribbon sphere's Rayleigh time step
-  // (A 19.5 us, B 12.9 us; common/contact_solver.hpp) and the bar-trough pinch limit (A
-  // 8.65 us; a B sphere passes the gap untouched): A 3.46 us, B 1.42 us.
+  // converges as it is halved twice; docs/validation/bonded_mill.md ("Halving the time step")
+  // gives case 1's statistics at half the step beside their scatter between runs that differ
+  // by rounding only. The factor multiplies the smallest of sqrt(m / k_n) (A 12.0 us, B
+  // 3.55 us), the ribbon sphere's Rayleigh time step (A 19.5 us, B 12.9 us;
+  // common/contact_solver.hpp) and the bar-trough pinch limit (A 8.65 us; a B sphere passes
+  // the gap untouched): A 3.46 us, B 1.42 us.
   double autoTimeStep() const;
   TimeStepLimits stepLimits() const;
   double timeStep() const { return solver.time_step > 0 ? solver.time_step : autoTimeStep(); }

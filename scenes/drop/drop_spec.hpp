@@ -134,11 +134,12 @@ struct DropTestSpec {
   static Eigen::Isometry3d ribbonOrientation(double angleDeg);
 };
 
-// Closed form the scene is read against (README, Scene 4): the stress a bond carries in the
-// wave that starts when a row of spheres is stopped by the base while its neighbours still
-// move. For a chain of spheres of mass m joined by axial springs k_n, a step of velocity dv
-// at one end sends a wave whose spring force is dv sqrt(k_n m); over the bond's section that
-// is dv sqrt(k_n m) / (pi R_b^2), Pa. (For a continuum bar it is the familiar rho c dv.)
+// Closed form the scene is read against (docs/validation/drop.md, "Against Fig. 15", the wave
+// estimate): the stress a bond carries in the wave that starts when a row of spheres is
+// stopped by the base while its neighbours still move. For a chain of spheres of mass m
+// joined by axial springs k_n, a step of velocity dv at one end sends a wave whose spring
+// force is dv sqrt(k_n m); over the bond's section that is dv sqrt(k_n m) / (pi R_b^2), Pa.
+// (For a continuum bar it is the familiar rho c dv.)
 double bondWaveStressPerSpeed(const DropTestSpec& spec);  // Pa per m/s
 // The impact speed at which that wave alone reaches the bond's tensile strength, for a step
 // dv = v (the struck row stopped) or (1 + e) v (rebounding with e, ribbon-steel): the

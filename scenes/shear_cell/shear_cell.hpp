@@ -11,10 +11,11 @@
 // World frame: the cell's axis is z, up; the base's floor top is z = 0 (engine/annular_cell.hpp).
 // A piece lies flat (ribbon frame y along z), its length along the circle, its width radial.
 //
-// Reduced case by default (README, Scene 5): the pieces fill one sector of the annulus, laid
-// along the median circle, and the lid's load is the normal stress times that sector's area,
-// so each fragment carries what it would in a full layer. The lid and base are whole annuli,
-// so sheared fragments dragged along the circle stay between them.
+// Reduced case by default (docs/scenes/shear_cell.md, "Reduced case: one sector"): the
+// pieces fill one sector of the annulus, laid along the median circle, and the lid's load is
+// the normal stress times that sector's area, so each fragment carries what it would in a full
+// layer. The lid and base are whole annuli, so sheared fragments dragged along the circle stay
+// between them.
 #pragma once
 
 #include <cmath>

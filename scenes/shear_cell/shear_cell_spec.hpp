@@ -35,7 +35,7 @@ struct ShearFeedSpec {
   // default 10.8 x 10.8 mm (6 x 6 spheres of A) is a drop-test fragment as the paper's
   // shearable feed had them: a 20 mm wide ribbon broken across and along into pieces about
   // half its width, longest (diagonal 15.3 mm) under the 20 mm annulus width, all well above
-  // the 3.35 mm sieve (README, Scene 5).
+  // the 3.35 mm sieve (docs/scenes/shear_cell.md, "The feed").
   int pieces = 6;                 // -
   double piece_length = 10.8e-3;  // m, along the circle; spheres = round(length / 2r)
   double piece_width = 10.8e-3;   // m, radial; spheres = round(width / 2r)
@@ -58,8 +58,9 @@ struct ShearLoadSpec {
   double normal_stress = 0;     // Pa, lid stress (Eq. 3); 0: the condition's max stress
   double strain = 0;            // -, shear strain per event; 0: the condition's (Eq. 2)
   double speed = 0.05;          // m/s, the base's speed at the median radius while it turns.
-                                // Quasi-static (README, Scene 5): the kinetic energy stays a
-                                // small fraction of the work done (summary: energy_ratio).
+                                // Quasi-static (docs/scenes/shear_cell.md, "Quasi-static,
+                                // mass-scaled"): the kinetic energy stays a small fraction
+                                // of the work done (summary: energy_ratio).
   double ramp_time = 0.02;      // s, the base speeds up (and slows down) linearly over this
   double rest_time = 0.03;      // s, at rest after each rotation, before sieving
   double settle_time = 0.06;    // s, before the first event: the lid comes down onto the layer

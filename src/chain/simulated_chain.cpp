@@ -53,7 +53,8 @@ double cellAnnulus() {
   return cellDefaults().feed.max_longest;
 }  // m
 // The Ajax cell's median radius (60 and 80 mm radii) and the base speed the chain turns it
-// at: the shear cell scene's default, slow enough to stay quasi-static (its README section).
+// at: the shear cell scene's default, slow enough to stay quasi-static (docs/scenes/shear_cell.md,
+// "Quasi-static, mass-scaled").
 double cellMedianRadius() {
   return cellDefaults().cell.medianRadius();
 }  // m

@@ -9,7 +9,8 @@ namespace rm {
 
 namespace {
 
-// The one name table (README, "Exit codes" and the run tables use these words).
+// The one name table (docs/command-line.md, "Exit codes", and the run tables of
+// docs/campaign.md and docs/predict.md use these words).
 constexpr std::array<std::pair<RunState, const char*>, 13> kNames = {{
     {RunState::NotRun, "not_run"},
     {RunState::Missing, "missing"},
