@@ -29,6 +29,15 @@ Eigen::Vector3d rotationVector(const Eigen::Matrix3d& R) {
   return vee * (std::atan2(s, c) / s);
 }
 
+// The loops over the kernel's bodies run on the calling thread, whatever the world's thread
+// count: they read or write the bodies' btRigidBody objects, and a body written by another
+// core makes every later serial pass over it (collision detection, contact forces) fetch its
+// cache lines from there, which cost more than the loops (PhysicsWorld::stepHertz, step 4).
+template <class Fn>
+void forEachBody(int n, const Fn& fn) {
+  for (int j = 0; j < n; ++j) fn(j);
+}
+
 double reduced(double invA, double invB) {
   return 1.0 / (invA + invB);
 }
@@ -120,6 +129,9 @@ int BondKernel::add(Body* a, Body* b, const Eigen::Vector3d& midpoint, const Eig
       2 * dampingRatio * std::sqrt(section.k_bend * moment);
   section_.conservativeResize(4, i + 1);
   section_.col(i) << section.radius, section.area, section.inertia, section.polar;
+  stressPerLoad_.conservativeResize(3, i + 1);
+  stressPerLoad_.col(i) << 1.0 / section.area, section.radius / section.inertia,
+      section.radius / section.polar;
   strength_.conservativeResize(3, i + 1);
   strength_.col(i) << strength.tensile, strength.shear, strength.compressive;
   load_.conservativeResize(4, i + 1);
@@ -154,7 +166,7 @@ std::vector<BrokenBond> BondKernel::takeBroken() {
 
 void BondKernel::gather() {
   const int nb = static_cast<int>(bodies_.size());
-  parallelFor(nb, world_.threads(), kBodyThreshold, [&](int j) {
+  forEachBody(nb, [&](int j) {
     if (!bodyBonded_[j]) return;
     const btRigidBody* body = bodies_[j];
     const btTransform& t = body->getCenterOfMassTransform();
@@ -219,11 +231,16 @@ void BondKernel::forces(double time, bool recordEnergy) {
                k_(2, i) * theta.x() * theta.x() +
                k_(3, i) * (theta.y() * theta.y() + theta.z() * theta.z()));
     // The maximum-stress rule of bondStress() and bondFails(), written out so the pass
-    // makes no calls: stress / strength in tension, shear and compression.
-    const double bendingStress = bending * section_(0, i) / section_(2, i);
-    const double tensile = normal / section_(1, i) + bendingStress;
-    const double compressive = -normal / section_(1, i) + bendingStress;
-    const double shearStress = shear / section_(1, i) + torsion * section_(0, i) / section_(3, i);
+    // makes no calls: stress / strength in tension, shear and compression. The section's
+    // divisions are made once per bond (stressPerLoad_): a division is ~15 cycles of latency,
+    // and these four were a tenth of the pass. They round differently from bondStress()'s
+    // quotients by an ulp at most, which moves a bond across its strength only if its stress
+    // equals it to 1e-16; the stresses recorded for a broken bond are bondStress()'s own.
+    const double invArea = stressPerLoad_(0, i);
+    const double bendingStress = bending * stressPerLoad_(1, i);
+    const double tensile = normal * invArea + bendingStress;
+    const double compressive = -normal * invArea + bendingStress;
+    const double shearStress = shear * invArea + torsion * stressPerLoad_(2, i);
     if (tensile > strength_(0, i) || shearStress > strength_(1, i) ||
         compressive > strength_(2, i)) {
       // Breaks before it acts: a bond never carries a load its strength does not allow. The
@@ -295,7 +312,7 @@ void BondKernel::beforeStep(double Dt) {
   const int nb = static_cast<int>(bodies_.size());
   if (substeps_ == 1) {
     forces(world_.time(), true);
-    parallelFor(nb, world_.threads(), kBodyThreshold, [&](int j) {
+    forEachBody(nb, [&](int j) {
       if (!bodyBonded_[j]) return;
       bodies_[j]->applyCentralForce(toBullet(force_.col(j)));
       bodies_[j]->applyTorque(toBullet(torque_.col(j)));
@@ -306,7 +323,7 @@ void BondKernel::beforeStep(double Dt) {
   // Sub-cycling (see the header): symplectic Euler of the bonded bodies under bond forces and
   // the forces already applied to them (constant over the step), from the state at t.
   const double dt = Dt / substeps_;
-  parallelFor(nb, world_.threads(), kBodyThreshold, [&](int j) {
+  forEachBody(nb, [&](int j) {
     if (!bodyBonded_[j]) return;
     btRigidBody* body = bodies_[j];
     const btQuaternion q = body->getOrientation();
@@ -319,7 +336,7 @@ void BondKernel::beforeStep(double Dt) {
   const Eigen::Matrix3Xd x0 = x_;
   for (int s = 0; s < substeps_; ++s) {
     forces(world_.time() + s * dt, s == 0);
-    parallelFor(nb, world_.threads(), kBodyThreshold, [&](int j) {
+    forEachBody(nb, [&](int j) {
       if (!bodyBonded_[j] || invMass_(j) == 0) return;
       v_.col(j) += (dt * invMass_(j)) * (force_.col(j) + userForce_.col(j));
       w_.col(j) += (dt * invInertia_(j)) * (torque_.col(j) + userTorque_.col(j));
@@ -338,7 +355,7 @@ void BondKernel::beforeStep(double Dt) {
   }
   // Bullet gets the force and torque that take v0 to v_f over Dt (replacing the ones already
   // applied, which the sub-steps used), and the correction for after its step.
-  parallelFor(nb, world_.threads(), kBodyThreshold, [&](int j) {
+  forEachBody(nb, [&](int j) {
     if (!bodyBonded_[j] || invMass_(j) == 0) return;
     btRigidBody* body = bodies_[j];
     body->clearForces();
@@ -353,7 +370,7 @@ void BondKernel::beforeStep(double Dt) {
 void BondKernel::afterStep(double Dt) {
   // x = x_f + (v' - v_f) Dt = Bullet's x' + offset; q = exp((w' - w_f) Dt) q_f.
   const int nb = static_cast<int>(bodies_.size());
-  parallelFor(nb, world_.threads(), kBodyThreshold, [&](int j) {
+  forEachBody(nb, [&](int j) {
     if (!bodyBonded_[j] || invMass_(j) == 0) return;
     btRigidBody* body = bodies_[j];
     const btVector3 x = body->getCenterOfMassPosition() + toBullet(offset_.col(j));

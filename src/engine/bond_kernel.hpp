@@ -45,8 +45,9 @@
 // made to collide) in phase 2. Phase 2 is a handful of
 // additions a bond; phase 1 is the cost (two 3 x 3 rotations, the rotation vector).
 // The loops over bodies (gather, apply, the sub-steps' integration and the correction after
-// the step) touch one body each and run in parallel as they are.
-// Below kBondThreshold bonds or kBodyThreshold bodies a loop stays serial (see there).
+// the step) stay on the calling thread: they touch Bullet's bodies, whose cache lines would
+// otherwise move between cores every step (bond_kernel.cpp, forEachBody). Below
+// kBondThreshold bonds the pass stays serial too (see there).
 #pragma once
 
 #include <cstdint>
@@ -107,7 +108,7 @@ class BondKernel {
   void beforeStep(double dt);  // pre-step hook
   void afterStep(double dt);   // post-step hook (sub-cycling only)
 
-  // A loop runs on the world's threads only past these sizes, because starting and joining
+  // The pass runs on the world's threads only past this size, because starting and joining
   // an OpenMP team is not free. Measured on one thread (formula-A bend-test ribbon: 577 bonds,
   // 308 spheres): the pass 56-66 us, ~0.1 us a bond; gather 5.5 us and apply 4.3 us, under
   // 20 ns a body (B ribbon, 1,624 spheres: gather 52 us, 32 us on two threads). A team costs
@@ -115,10 +116,9 @@ class BondKernel {
   // 30-70 us measured when other jobs share them (a waiting thread has to be
   // scheduled again: the A ribbon's pass then took 79 us on two threads against 56 on one, and
   // milliseconds with libgomp's default spin-waiting; OMP_WAIT_POLICY=passive avoids the
-  // latter). So a loop only goes parallel with at least ~20 us of serial work: 256 bonds,
-  // 1,024 bodies; smaller ribbons (a one-row strip: 16 spheres, 15 bonds) stay serial.
+  // latter). So the pass only goes parallel with at least ~20 us of serial work, 256 bonds;
+  // smaller ribbons (a one-row strip: 16 spheres, 15 bonds) stay serial.
   static constexpr int kBondThreshold = 256;
-  static constexpr int kBodyThreshold = 1024;
   // What phase 1 found for a bond (outcome_).
   static constexpr std::uint8_t kDead = 0, kActs = 1, kBroke = 2;
 
@@ -150,6 +150,9 @@ class BondKernel {
   Eigen::Array4Xd k_, c_;
   // Section (radius, area, inertia, polar) and strengths (tensile, shear, compressive).
   Eigen::Array4Xd section_;
+  // 1/m^2, 1/m^3, 1/m^3: what turns the loads into stresses: 1/area, radius/inertia (bending),
+  // radius/polar (torsion).
+  Eigen::Array3Xd stressPerLoad_;
   Eigen::Array3Xd strength_;
   std::vector<std::uint8_t> alive_;
   // Last load: normal (tension positive), |shear|, |bending|, |torsion|.

@@ -5,7 +5,6 @@
 #include "engine/bullet/trough_shape.hpp"
 #include "engine/bullet/world.hpp"
 #include "engine/hertz_contacts.hpp"
-#include "engine/parallel_for.hpp"
 
 #include <algorithm>
 
@@ -503,7 +502,13 @@ void PhysicsWorld::stepHertz(double dt) {
   //    shear cell's lid, which cannot rotate (angular factor 0).
   const bool series = solver_.series_integration;
   const bool reorthonormalise = steps_ % kReorthonormalise == 0;
-  parallelFor(nd, threads_, 512, [&](int i) {
+  // On the calling thread, whatever threads_ says. The loop is cheap per body (~40 ns) but
+  // writes most of each btRigidBody (~0.6 kB); split over two threads, the bodies' cache lines
+  // then sit modified in the other core, and every serial pass of the next step (AABBs,
+  // narrowphase, contact and bond forces) fetches them from there. Measured on the bonded mill
+  // (8 ribbons, 2 threads): the threaded loop took 0.83-0.96 ms a step against 0.67 ms on the
+  // calling thread, the narrowphase's needsCollision alone 3x slower.
+  for (int i = 0; i < nd; ++i) {
     btRigidBody* body = dynamic_[i];
     if (body->getLinearDamping() != 0 || body->getAngularDamping() != 0) body->applyDamping(dt);
     const btVector3 v = body->getLinearVelocity() +
@@ -521,7 +526,7 @@ void PhysicsWorld::stepHertz(double dt) {
       body->proceedToTransform(next);
     }
     body->clearForces();
-  });
+  }
 
   // 5. Kinematic bodies to their end-of-step poses.
   for (int i = 0; i < nk; ++i) {
