@@ -30,7 +30,7 @@ void expectContactSolverKeys() {
     EXPECT_NE(p.toYaml("t").find(std::string("model: \"") + name + "\""), std::string::npos);
   }
   EXPECT_EQ(Spec().solver.contact_model, ContactModel::Hertz) << "the bonded scenes' default";
-  EXPECT_EQ(Spec().solver.threads, 0) << "every core";
+  EXPECT_EQ(Spec().solver.threads, 1) << "one thread: the fastest measured on 2 cores";
   const auto refused = [](const std::string& assignment, const std::string& key,
                           const std::string& allowed) {
     Spec s;

@@ -27,8 +27,9 @@ void registerContactSolver(ParamSet& p, SolverSpec& solver, const std::string& h
                ") or rigid (every contact Bullet's sequential-impulse solver's: a contact's force "
                "is its impulse over the step, an impact lasts a step or two)");
   p.integer("solver.threads", &solver.threads, "-",
-            "worker threads of the engine's loops over bonds, contacts and bodies (0: every "
-            "core); results are the same for any count",
+            "worker threads of the engine's loops over bonds and contact points (0: every "
+            "core); results are the same for any count; 1 is the fastest measured on 2 cores "
+            "(docs/speed.md)",
             0, 64);
 }
 

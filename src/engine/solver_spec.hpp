@@ -49,10 +49,12 @@ struct SolverSpec {
   // clumped mill, whose validated figures were made with it).
   bool series_integration = false;
   ContactModel contact_model = ContactModel::Rigid;
-  // Worker threads for the loops over bonds, contacts and bodies (OpenMP); 0: OpenMP's
-  // default, every core unless OMP_NUM_THREADS is set.
-  // Forces are summed per body in a fixed order, so results do not depend on it.
-  int threads = 0;
+  // Worker threads for the loops over bonds and contact points (OpenMP); 0: OpenMP's
+  // default, every core unless OMP_NUM_THREADS is set. Forces are summed per body in a fixed
+  // order, so results do not depend on it. 1 by default: on 2 cores the threaded loops gave
+  // no wall-clock gain (bonded mill, bend tests: docs/speed.md) and twice the CPU time, and
+  // independent runs (seeds, conditions, a campaign's cases) use the cores fully.
+  int threads = 1;
   // m, Hertz only. > 0: each body's broadphase box is its exact one grown by this skin, and is
   // set again only once the body has moved out of it (LAMMPS's neighbour-list skin): a sphere
   // moving 5 um a step crosses a 0.2 r skin of 90 um every ~18 steps instead of updating
