@@ -43,6 +43,46 @@ btScalar noSpinningFriction(const btCollisionObject*, const btCollisionObject*) 
   return 0;
 }
 
+// Bullet's near callback with the test its sphere-sphere algorithm ends on made first. A
+// ribbon's spheres each have four diagonal neighbours whose boxes overlap but which never
+// touch while their bonds hold, and Bullet dispatches every such pair every step: the pair
+// test, two object wrappers, a manifold result and a virtual call, to find len > r0 + r1 and
+// refresh an empty manifold, which does nothing. That chain was a sixth of the bonded mill's
+// step. Here a pair of spheres with an algorithm already made, farther apart than r0 + r1
+// (computed as btSphereSphereCollisionAlgorithm computes it, so the same comparison to the
+// bit), whose manifold holds no point, is skipped; every other pair goes to Bullet's callback.
+// The result is the same: Bullet's algorithm would have returned at that test having changed
+// nothing (btManifoldResult::refreshContactPoints returns at once on an empty manifold).
+void nearCallback(btBroadphasePair& pair, btCollisionDispatcher& dispatcher,
+                  const btDispatcherInfo& info) {
+  if (pair.m_algorithm != nullptr) {
+    const auto* o0 = static_cast<const btCollisionObject*>(pair.m_pProxy0->m_clientObject);
+    const auto* o1 = static_cast<const btCollisionObject*>(pair.m_pProxy1->m_clientObject);
+    const btCollisionShape* s0 = o0->getCollisionShape();
+    const btCollisionShape* s1 = o1->getCollisionShape();
+    if (s0->getShapeType() == SPHERE_SHAPE_PROXYTYPE &&
+        s1->getShapeType() == SPHERE_SHAPE_PROXYTYPE) {
+      const btVector3 diff =
+          o0->getWorldTransform().getOrigin() - o1->getWorldTransform().getOrigin();
+      const btScalar len = diff.length();
+      const btScalar reach = static_cast<const btSphereShape*>(s0)->getRadius() +
+                             static_cast<const btSphereShape*>(s1)->getRadius();
+      if (len > reach) {
+        // One array per thread, reused: the dispatch is serial today, but nothing here
+        // should depend on it.
+        thread_local btManifoldArray manifolds;
+        manifolds.resize(0);
+        pair.m_algorithm->getAllContactManifolds(manifolds);
+        bool empty = true;
+        for (int i = 0; i < manifolds.size(); ++i)
+          empty = empty && manifolds[i]->getNumContacts() == 0;
+        if (empty) return;
+      }
+    }
+  }
+  btCollisionDispatcher::defaultNearCallback(pair, dispatcher, info);
+}
+
 // Bullet's absolute thresholds, set for bodies of 0.45-0.9 mm in metre units. Each default is
 // meant for bodies of 0.1-10 m; the effects measured at our scale are listed in docs/numerics.md
 // ("Numerics: Bullet at millimetre scale") and re-measured by tests/test_contact_laws.cpp.
@@ -227,6 +267,7 @@ PhysicsWorld::PhysicsWorld(const InteractionSpec& interactions, const SolverSpec
   threads_ = solver.threads > 0 ? solver.threads : std::max(1, omp_get_max_threads());
   configuration_ = std::make_unique<btDefaultCollisionConfiguration>();
   dispatcher_ = std::make_unique<btCollisionDispatcher>(configuration_.get());
+  dispatcher_->setNearCallback(&nearCallback);
   registerTroughAlgorithms(*dispatcher_);
   if (solver.direct_clump_contacts) registerClumpAlgorithms(*dispatcher_, *configuration_);
   if (solver.broadphase_half_extent > 0) {
