@@ -42,7 +42,7 @@ add_test(NAME vtk_readback COMMAND ${RIBBONMILL_PYTHON} ${CMAKE_CURRENT_SOURCE_D
   ${CMAKE_CURRENT_BINARY_DIR}/vtk_fixture_out)
 set_tests_properties(vtk_write PROPERTIES LABELS unit FIXTURES_SETUP vtk_files)
 set_tests_properties(vtk_readback PROPERTIES LABELS unit FIXTURES_REQUIRED vtk_files TIMEOUT 120)
-# Plot scripts on small run folders written by clumped_mill (tests/data).
+# Plot scripts on small run folders: written by clumped_mill (tests/data), or made by the test.
 add_test(NAME plot_scripts COMMAND ${RIBBONMILL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_scripts.py
   ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(plot_scripts PROPERTIES LABELS unit TIMEOUT 120)

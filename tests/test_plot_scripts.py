@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
-"""The plot scripts in render/ run on small run folders (tests/data, written by clumped_mill)
-and produce non-empty PNGs and a table matching the CSV they read.
+"""The scenes' plot scripts run on small run folders (tests/data, written by clumped_mill, and
+folders made by hand: runs without a break, an event or a fragment) and produce non-empty PNGs
+and a table matching the CSV they read.
 Usage: test_plot_scripts.py SOURCE_DIR WORK_DIR"""
 import csv
 import json
@@ -141,6 +142,80 @@ def main(src, work):
                        capture_output=True, text=True)
     check(p.returncode == 0 and os.path.isfile(bars) and os.path.getsize(bars) > 5000,
           f"table8_ensemble.py --bars: {p.returncode} {p.stderr}")
+
+    # The drop test's fragment sizes: two ribbons broken into a few fragments, and a run in which
+    # no ribbon finished (no fragment, no ribbon, the summary's statistics null).
+    drop_script = os.path.join(src, "scenes", "drop", "plot_drop.py")
+    fragments_header = "ribbon,fragment,spheres,mass_kg,sieve_size_m,longest_m,x_m,y_m,z_m"
+    ribbons_header = ("ribbon,seed,impact_time_s,end_time_s,settled,ke_before_J,ke_after_J,"
+                      "gravity_work_J,energy_ratio,bonds_total,bonds_broken,fragments,"
+                      "largest_mass_fraction,steps,wall_s,cpu_s,angle_deg,"
+                      "shearable_mass_fraction")
+    drop_cases = {
+        "drop_two_ribbons": (
+            {"status": "finished", "formula": "A", "impact_speed_m_s": 4.0,
+             "impact_angle_deg": 60.0,
+             "stats": {"shearable_per_ribbon": {"n": 2, "mean": 0.3, "sd": 0.1,
+                                                "ci95_half_width": 0.9}}},
+            ["0,0,200,0.0024,0.016,0.047,0,0,0", "0,1,80,0.00098,0.011,0.018,0,0,0",
+             "0,2,28,0.00034,0.0035,0.012,0,0,0", "1,0,250,0.0031,0.016,0.049,0,0,0",
+             "1,1,57,0.0007,0.0058,0.015,0,0,0", "1,2,1,1.2e-05,0.0018,0.0018,0,0,0"],
+            ["0,1,1e-05,0.015,1,0.03,0.001,0.0005,0.03,577,40,3,0.65,6000,2,1,60,0.35",
+             "1,2,1e-05,0.016,1,0.03,0.001,0.0005,0.03,577,30,3,0.81,6200,2,1,60,0.19"]),
+        "drop_no_fragments": (
+            {"status": "interrupted", "formula": "B", "impact_speed_m_s": None,
+             "stats": {"shearable_per_ribbon": {"n": 0, "mean": None, "sd": None,
+                                                "ci95_half_width": None}}},
+            [], []),
+    }
+    for name, (summary, fragments, ribbons) in drop_cases.items():
+        run = os.path.join(work, name)
+        fake_run(run, summary, "fragments.csv", fragments_header, fragments)
+        with open(os.path.join(run, "ribbons.csv"), "w") as f:
+            f.write(ribbons_header + "\n")
+            f.writelines(row + "\n" for row in ribbons)
+        p = subprocess.run([sys.executable, drop_script, run], capture_output=True, text=True)
+        png = os.path.join(run, "fragment_sizes.png")
+        check(p.returncode == 0 and os.path.isfile(png) and os.path.getsize(png) > 5000,
+              f"plot_drop.py on {name}: {p.returncode} {p.stderr}")
+    p = subprocess.run([sys.executable, drop_script, work], capture_output=True, text=True)
+    check(p.returncode == 2 and "fragments.csv" in p.stderr,
+          f"plot_drop.py on a folder that is not a run: {p.returncode} {p.stderr}")
+
+    # The shear cell's passing per event beside Table 9: three events, one with the lid off its
+    # target; events in which nothing passed; and a run stopped before its first event.
+    cell_script = os.path.join(src, "scenes", "shear_cell", "plot_shear_cell.py")
+    events_header = ("event,rotation_deg,contents_mass_kg,passing_mass_kg,passing_pct,"
+                     "cumulative_pct,normal_stress_Pa,target_stress_Pa,lid_on_base_fraction,"
+                     "lid_rise_m,work_J,kinetic_mean_J,kinetic_max_J,bonds_broken,"
+                     "fragments_after,wall_s,cpu_s,sphere_steps,stress_off_target")
+
+    def event_row(k, cumulative, stress, off):
+        return (f"{k},123.8,2.6e-03,1e-04,{cumulative / k:.4f},{cumulative:.4f},{stress:.6e},"
+                f"2.68e+04,0,4.9e-05,3.2,1.3e-04,2.8e-04,5,6,180,120,27000000,{off}")
+
+    summary = {"status": "finished", "formula": "A", "condition": "A_50rpm_50mm",
+               "strain_per_event": 168.0, "stress_tolerance": 0.1,
+               "target_normal_stress_Pa": 26800.0}
+    cell_cases = {
+        "cell_three_events": (summary, [event_row(1, 30, 26790, 0), event_row(2, 55, 26810, 0),
+                                        event_row(3, 70, 21000, 1)]),
+        "cell_nothing_passed": (dict(summary, condition="B_65rpm_100mm"),
+                                [event_row(1, 0, 26800, 0), event_row(2, 0, 26700, 0)]),
+        "cell_no_event": ({"status": "interrupted", "formula": "A", "condition": "not_a_row",
+                           "strain_per_event": None, "stress_tolerance": None,
+                           "target_normal_stress_Pa": None}, []),
+    }
+    for name, (summary, events) in cell_cases.items():
+        run = os.path.join(work, name)
+        fake_run(run, summary, "events.csv", events_header, events)
+        p = subprocess.run([sys.executable, cell_script, run], capture_output=True, text=True)
+        png = os.path.join(run, "table9_passing.png")
+        check(p.returncode == 0 and os.path.isfile(png) and os.path.getsize(png) > 5000,
+              f"plot_shear_cell.py on {name}: {p.returncode} {p.stderr}")
+    p = subprocess.run([sys.executable, cell_script, work], capture_output=True, text=True)
+    check(p.returncode == 2 and "events.csv" in p.stderr,
+          f"plot_shear_cell.py on a folder that is not a run: {p.returncode} {p.stderr}")
 
     if failures:
         print("\n".join(failures), file=sys.stderr)
