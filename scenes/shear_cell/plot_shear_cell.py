@@ -131,7 +131,7 @@ def main():
                 va="top", fontsize=8, color="0.3")
     ax.set_xlabel("shearing event")
     ax.set_ylabel(f"cumulative mass passing {sieve} (%)")
-    ax.set_ylim(0, 105)
+    ax.set_ylim(-2, 105)  # a run in which nothing passed shows its points on 0
     ax.set_xlim(left=0)
     ax.xaxis.get_major_locator().set_params(integer=True)
     ax.grid(alpha=0.3)
