@@ -24,7 +24,8 @@ class ParamSet;
 inline constexpr const char* kDropFragmentsFile = "fragments.csv";  // every fragment
 inline constexpr const char* kDropImpactFragmentsFile =
     "impact_fragments.csv";  // what predict --impact-fragments reads
-inline constexpr const char* kDropRibbonsFile = "ribbons.csv";  // one row per ribbon
+inline constexpr const char* kDropRibbonsFile = "ribbons.csv";      // one row per ribbon
+inline constexpr const char* kDropPlotFile = "fragment_sizes.png";  // plot_drop.py's
 
 // Where a drop test stands in the prediction (stage 2, paper Fig. 3): ribbons first hit at the
 // top (by a bar, slower) or at the bottom of the mill. `Auto`: the zone whose drop speed in

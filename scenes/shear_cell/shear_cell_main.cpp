@@ -9,8 +9,10 @@
 int main(int argc, char** argv) {
   rm::ShearCellSpec spec;
   // The cell's own defaults for the shared outputs: a view down the cell's axis (the
-  // renderer's side view of the turned snapshot, shear_cell_snapshot.hpp) every 0.25 s.
+  // renderer's side view of the turned snapshot, shear_cell_snapshot.hpp) every 0.25 s; its
+  // plot, Table 9's passing per event beside the paper's and the lid's stress per event.
   rm::OutputSpec outputs = rm::sideViewOutputs(0.25, 900, 900);
+  outputs.plot = {"scenes/shear_cell/plot_shear_cell.py", rm::kCellPlotFile, false};
   rm::SceneCommand cmd = rm::observedSceneCommand(
       "shear_cell",
       "Annular shear cell (paper 2.6, 3.6): bonded fragments sheared under the mill's stress and "

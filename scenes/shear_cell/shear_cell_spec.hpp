@@ -29,6 +29,7 @@ inline constexpr const char* kCellEventsFile = "events.csv";  // one row per eve
 inline constexpr const char* kCellShearEventsFile =
     "shear_events.csv";  // the contents after each event, as the pipeline reads them
 inline constexpr const char* kCellPassingFile = "passing_fragments.csv";  // every one sieved out
+inline constexpr const char* kCellPlotFile = "table9_passing.png";        // plot_shear_cell.py's
 
 struct ShearFeedSpec {
   // Pieces from keys (fragments_csv empty): `pieces` equal rectangles of bonded spheres. The
