@@ -3,3 +3,5 @@
 ribbonmill_spec_library(scene_shear_cell_spec shear_cell_spec.cpp)
 target_link_libraries(scene_shear_cell_spec PUBLIC scene_common_spec)
 ribbonmill_scene(shear_cell SNAPSHOT_LINKS scene_common_snapshot)
+
+ribbonmill_scene_benchmark(bench_shear_cell bench_shear_cell.cpp)
