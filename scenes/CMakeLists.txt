@@ -23,16 +23,20 @@ if(RIBBONMILL_BENCHMARKS)
 endif()
 
 # ribbonmill_spec_library(<name> <sources>...): a scene's definition (its <scene>_spec.*), which
-# the chain builds in code. It is compiled against core and run (the shear cell's also a
-# pipeline header), without Bullet's include path, so a spec that includes Bullet, or an
-# engine header that does (physics_world.hpp), does not build: its headers are plain data. Its code calls the data-only engine functions
-# (ribbon.cpp, formula.cpp, materials.cpp, contact_law.cpp and bond.cpp's step limits), which
-# live in the engine's library (and the shear cell's strain in the pipeline's), so it links
-# those for their symbols only.
+# the chain builds in code. It is compiled against core, run and the engine's data part
+# (ribbonmill_engine_data; the shear cell's also a pipeline header), without Bullet's include
+# path, so a spec that includes Bullet does not build, and tests/test_layers.sh fails on one that
+# includes engine/physics_world.hpp or engine/bullet/: its headers are plain data. Its code calls
+# the engine's data functions, in ribbonmill_engine_data, and the shear cell's strain, in the
+# pipeline's library. Three it calls are still in files that also hold Bullet code: bond.cpp
+# (BondSpec::registerParams, bondSection, gridBondStepLimit, checkBondStep), mill.cpp
+# (MillSpec::registerParams and validate) and annular_cell.cpp (AnnularCellGeometry::
+# annulusArea); it links the engine for their symbols only, and so whatever links a spec (the
+# chain) still links Bullet until they move into Bullet-free files of ribbonmill_engine_data.
 function(ribbonmill_spec_library name)
   add_library(${name} STATIC ${ARGN})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/scenes)
-  target_link_libraries(${name} PUBLIC ribbonmill_core ribbonmill_run
+  target_link_libraries(${name} PUBLIC ribbonmill_core ribbonmill_run ribbonmill_engine_data
     $<LINK_ONLY:ribbonmill_engine> $<LINK_ONLY:ribbonmill_pipeline>)
   ribbonmill_warnings(${name})
 endfunction()

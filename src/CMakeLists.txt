@@ -3,13 +3,18 @@
 #   core       parameters and config, random numbers, statistics, CSV tables, the paper's data
 #   run        run plumbing: atomic output, progress and interrupts, the scene CLI, campaigns,
 #              child processes                                                  (core)
-#   engine     everything behind the Bullet boundary: the world, materials, bodies, contacts,
-#              bonds, the mill's geometry and the feeder         (core; Bullet PRIVATE)
+#   engine_data
+#              the engine's plain data and closed forms, without Bullet's headers or
+#              libraries: formulas, materials, the contact law, ribbon geometry, the
+#              feeder's schedule                                                (core)
+#   engine     everything behind the Bullet boundary: the world, bodies, contacts, bonds, the
+#              mill's geometry                                (engine_data; Bullet PRIVATE)
 #   pipeline   the paper's prediction pipeline (sieving, shear sequences, residence time)
 #                                                                                (core, run)
 #   chain      the prediction simulated end to end: scene runs as child processes, then the
 #              pipeline on their outputs (no engine: it runs the scene executables; it
-#              builds their configurations from the scenes' Bullet-free specs)
+#              builds their configurations from the scenes' Bullet-free specs, which link
+#              engine_data, and the engine still for three functions: scenes/CMakeLists.txt)
 #                                           (core, run, pipeline, the scenes' spec headers)
 #
 # Scenes (scenes/<scene>/) build on these; the renderer (render/) observes the scenes. The
@@ -38,6 +43,20 @@ add_library(ribbonmill_run STATIC
 )
 target_link_libraries(ribbonmill_run PUBLIC ribbonmill_core PRIVATE yaml-cpp CLI11::CLI11)
 
+# The engine's files that are data and closed forms only, what the scenes' specs call: compiled
+# without Bullet's include path and linking nothing of Bullet, so one of them that includes
+# Bullet (or engine/physics_world.hpp, engine/bullet/) does not build, and whatever links only
+# this part (the specs, the chain) does not link Bullet (tests/test_layers.sh checks the
+# includes too). A file moves here once it holds no Bullet code.
+add_library(ribbonmill_engine_data STATIC
+  engine/contact_law.cpp
+  engine/feeder.cpp
+  engine/formula.cpp
+  engine/materials.cpp
+  engine/ribbon.cpp
+)
+target_link_libraries(ribbonmill_engine_data PUBLIC ribbonmill_core)
+
 add_library(ribbonmill_engine STATIC
   engine/annular_cell.cpp
   engine/body_state.cpp
@@ -46,16 +65,11 @@ add_library(ribbonmill_engine STATIC
   engine/bonded_ribbon.cpp
   engine/clump.cpp
   engine/clump_collision.cpp
-  engine/contact_law.cpp
   engine/contact_probe.cpp
-  engine/feeder.cpp
-  engine/formula.cpp
   engine/hertz_contacts.cpp
-  engine/materials.cpp
   engine/mill.cpp
   engine/physics_world.cpp
   engine/prescribed_motion.cpp
-  engine/ribbon.cpp
   engine/soft_contacts.cpp
   engine/spring_mount.cpp
   engine/sphere_integrator.cpp
@@ -65,7 +79,7 @@ add_library(ribbonmill_engine STATIC
 # Bullet is PRIVATE: no public engine header includes it (bodies and shapes are our handles,
 # engine/body.hpp), so nothing above the engine compiles with Bullet's headers. The engine's own
 # tests, which reach into it through engine/bullet/, link it themselves (src/engine/bullet/tests/).
-target_link_libraries(ribbonmill_engine PUBLIC ribbonmill_core
+target_link_libraries(ribbonmill_engine PUBLIC ribbonmill_engine_data ribbonmill_core
   PRIVATE Bullet::Bullet OpenMP::OpenMP_CXX)
 # The engine, which holds every per-step loop (bonds, contacts, integration), is optimised at
 # -O3 in the default build, not RelWithDebInfo's -O2: GCC then inlines Eigen's fixed-size 3 x 3
@@ -74,7 +88,10 @@ target_link_libraries(ribbonmill_engine PUBLIC ribbonmill_core
 # Neither level reassociates floating point (no -ffast-math; contraction is off, ../CMakeLists.txt),
 # so the results are the same to the bit (the golden digests, tests/test_golden.sh). The rest
 # stays at -O2: at -O3 GCC 12 warns falsely (-Wrestrict) in libstdc++'s string code.
-target_compile_options(ribbonmill_engine PRIVATE $<$<CONFIG:RelWithDebInfo>:-O3>)
+# The data part too: the contact law is evaluated on every contact of every step.
+foreach(engine ribbonmill_engine_data ribbonmill_engine)
+  target_compile_options(${engine} PRIVATE $<$<CONFIG:RelWithDebInfo>:-O3>)
+endforeach()
 
 add_library(ribbonmill_pipeline STATIC
   pipeline/fines_fit.cpp
@@ -99,12 +116,12 @@ add_library(ribbonmill_chain STATIC
 target_link_libraries(ribbonmill_chain PUBLIC ribbonmill_pipeline PRIVATE scene_clumped_mill_spec
   scene_bonded_mill_spec scene_drop_spec scene_shear_cell_spec)
 
-foreach(layer core run engine pipeline chain)
+foreach(layer core run engine_data engine pipeline chain)
   target_include_directories(ribbonmill_${layer} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   ribbonmill_warnings(ribbonmill_${layer})
 endforeach()
 
 # Every layer, for the tests and tools that use several.
 add_library(ribbonmill INTERFACE)
-target_link_libraries(ribbonmill INTERFACE ribbonmill_core ribbonmill_run ribbonmill_engine
-  ribbonmill_pipeline ribbonmill_chain)
+target_link_libraries(ribbonmill INTERFACE ribbonmill_core ribbonmill_run ribbonmill_engine_data
+  ribbonmill_engine ribbonmill_pipeline ribbonmill_chain)
