@@ -1,4 +1,4 @@
-#include "engine/hertz_contacts.hpp"
+#include "engine/bullet/hertz_contacts.hpp"
 
 #include <cmath>
 #include <cstring>

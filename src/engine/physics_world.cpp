@@ -2,9 +2,9 @@
 
 #include "engine/bullet/clump_collision.hpp"
 #include "engine/bullet/convert.hpp"
+#include "engine/bullet/hertz_contacts.hpp"
 #include "engine/bullet/trough_shape.hpp"
 #include "engine/bullet/world.hpp"
-#include "engine/hertz_contacts.hpp"
 
 #include <algorithm>
 
