@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # The layers at include level: each folder includes only the layers it builds on (the drawing in
 # src/CMakeLists.txt), and Bullet only inside the engine, src/engine/ (its own tests, in
-# src/engine/bullet/tests/, among them).
-#   core -> run -> pipeline -> chain; core -> engine; scenes on engine, run and pipeline;
-#   render and the tools never on the engine or a scene; physics never on the renderer.
+# src/engine/bullet/tests/, among them), and not in the engine's data part or the scenes' specs.
+#   core -> run -> pipeline -> chain; core -> engine_data -> engine; scenes on engine, run and
+#   pipeline; render and the tools never on the engine or a scene; physics never on the renderer.
 # Usage: test_layers.sh SOURCE_DIR
 src=$1
 source "$src/tests/shell_test_lib.sh"
@@ -57,5 +57,40 @@ bullet=$(git grep -l '#include \(<\(bt\|Bullet\|LinearMath\)\|"engine/bullet/\)'
 for f in $bullet; do
   no "$f includes Bullet outside the engine (src/engine/)"
 done
-[ $fail -eq 0 ] && echo "layers: every include in its direction; Bullet only in src/engine/"
+# The engine's data part and the scenes' specs hold no Bullet: none of their files, nor an engine
+# header they include, directly or through other engine headers, includes Bullet,
+# engine/bullet/ or engine/physics_world.hpp (the world's API, whose code is Bullet's side).
+# Their builds have no Bullet include path, but physics_world.hpp itself includes no Bullet
+# header, so only this check catches that one. The files are read from the CMake lists:
+# ribbonmill_engine_data in src/CMakeLists.txt, each ribbonmill_spec_library in scenes/.
+# cmake_sources DIR CALL_REGEX: the .cpp files of the CMake calls matching CALL_REGEX in DIR's
+# CMakeLists.txt, with DIR before them.
+cmake_sources() {
+  awk -v dir="$1" -v call="$2" '$0 ~ call {on=1} on {for (i = 1; i <= NF; i++) {
+      w = $i; sub(/\)$/, "", w); if (w ~ /\.cpp$/) print dir "/" w }}
+    on && /\)/ {on=0}' "$1/CMakeLists.txt"
+}
+data=$(cmake_sources src '^add_library\(ribbonmill_engine_data ' | tr '\n' ' ')
+[ -n "$data" ] || no "no sources of ribbonmill_engine_data found in src/CMakeLists.txt"
+specs=$(for d in scenes $(git ls-files 'scenes/*/CMakeLists.txt' | xargs -n1 dirname); do
+  cmake_sources "$d" '^ribbonmill_spec_library\('
+done)
+[ -n "$specs" ] || no "no ribbonmill_spec_library sources found in scenes/"
+bullet_include='#include \(<\(bt\|Bullet\|LinearMath\)\|"engine/bullet/\|"engine/physics_world\.hpp"\)'
+for cpp in $data $specs; do
+  case " $data " in *" $cpp "*) part="ribbonmill_engine_data" ;; *) part="a scene's spec" ;; esac
+  seen=" " todo=("$cpp" "${cpp%.cpp}.hpp")
+  while [ ${#todo[@]} -gt 0 ]; do
+    f=${todo[0]}
+    todo=("${todo[@]:1}")
+    case $seen in *" $f "*) continue ;; esac
+    seen="$seen$f "
+    [ -f "$f" ] || continue
+    while read -r hit; do
+      no "$cpp is in $part (no Bullet) but $f:${hit%%:*} includes ${hit#*#include }"
+    done < <(grep -n "$bullet_include" "$f")
+    todo+=($(grep -o '#include "engine/[a-z_]*\.hpp"' "$f" | sed 's|#include "|src/|; s|"$||'))
+  done
+done
+[ $fail -eq 0 ] && echo "layers: every include in its direction; Bullet only in src/engine/, not in its data part or a spec"
 exit $fail
