@@ -28,16 +28,13 @@ endif()
 # path, so a spec that includes Bullet does not build, and tests/test_layers.sh fails on one that
 # includes engine/physics_world.hpp or engine/bullet/: its headers are plain data. Its code calls
 # the engine's data functions, in ribbonmill_engine_data, and the shear cell's strain, in the
-# pipeline's library. Three it calls are still in files that also hold Bullet code: bond.cpp
-# (BondSpec::registerParams, bondSection, gridBondStepLimit, checkBondStep), mill.cpp
-# (MillSpec::registerParams and validate) and annular_cell.cpp (AnnularCellGeometry::
-# annulusArea); it links the engine for their symbols only, and so whatever links a spec (the
-# chain) still links Bullet until they move into Bullet-free files of ribbonmill_engine_data.
+# pipeline's library; it links no part of the engine that holds Bullet code, so whatever links
+# only specs (the chain, predict) does not link Bullet.
 function(ribbonmill_spec_library name)
   add_library(${name} STATIC ${ARGN})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR}/scenes)
   target_link_libraries(${name} PUBLIC ribbonmill_core ribbonmill_run ribbonmill_engine_data
-    $<LINK_ONLY:ribbonmill_engine> $<LINK_ONLY:ribbonmill_pipeline>)
+    $<LINK_ONLY:ribbonmill_pipeline>)
   ribbonmill_warnings(${name})
 endfunction()
 

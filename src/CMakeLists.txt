@@ -6,7 +6,8 @@
 #   engine_data
 #              the engine's plain data and closed forms, without Bullet's headers or
 #              libraries: formulas, materials, the contact law, ribbon geometry, the
-#              feeder's schedule                                                (core)
+#              feeder's schedule, the bond's law, the mill's and the cell's keys and
+#              closed forms                                                     (core)
 #   engine     everything behind the Bullet boundary: the world, bodies, contacts, bonds, the
 #              mill's geometry                                (engine_data; Bullet PRIVATE)
 #   pipeline   the paper's prediction pipeline (sieving, shear sequences, residence time)
@@ -14,7 +15,7 @@
 #   chain      the prediction simulated end to end: scene runs as child processes, then the
 #              pipeline on their outputs (no engine: it runs the scene executables; it
 #              builds their configurations from the scenes' Bullet-free specs, which link
-#              engine_data, and the engine still for three functions: scenes/CMakeLists.txt)
+#              engine_data only)
 #                                           (core, run, pipeline, the scenes' spec headers)
 #
 # Scenes (scenes/<scene>/) build on these; the renderer (render/) observes the scenes. The
@@ -49,10 +50,13 @@ target_link_libraries(ribbonmill_run PUBLIC ribbonmill_core PRIVATE yaml-cpp CLI
 # this part (the specs, the chain) does not link Bullet (tests/test_layers.sh checks the
 # includes too). A file moves here once it holds no Bullet code.
 add_library(ribbonmill_engine_data STATIC
+  engine/annular_cell_geometry.cpp
+  engine/bond_law.cpp
   engine/contact_law.cpp
   engine/feeder.cpp
   engine/formula.cpp
   engine/materials.cpp
+  engine/mill_spec.cpp
   engine/ribbon.cpp
 )
 target_link_libraries(ribbonmill_engine_data PUBLIC ribbonmill_core)

@@ -22,15 +22,6 @@ btTransform polar(double angle, double radius, double z) {
 }
 }  // namespace
 
-int AnnularCellGeometry::ridgeCount() const {
-  return std::max(
-      1, static_cast<int>(std::lround(2 * std::numbers::pi * medianRadius() / ridges.pitch)));
-}
-
-double AnnularCellGeometry::annulusArea() const {
-  return std::numbers::pi * (outer_radius * outer_radius - inner_radius * inner_radius);
-}
-
 AnnularCellRig::AnnularCellRig(PhysicsWorld& world, const AnnularCellGeometry& g, BodyTag baseTag,
                                BodyTag lidTag, double lidMass, double lidRidgeTipZ)
     : world_(world), geometry_(g), lidMass_(lidMass) {
