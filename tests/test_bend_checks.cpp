@@ -10,6 +10,7 @@
 #include "bend/bend.hpp"
 #include "bend/bend_report.hpp"
 #include "bend/calibration.hpp"
+#include "bend/calibration_report.hpp"
 #include "clumped_mill/clumped_mill.hpp"
 #include "clumped_mill/clumped_mill_report.hpp"
 #include "engine/ribbon.hpp"

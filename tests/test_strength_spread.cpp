@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bend/calibration.hpp"
+#include "bend/calibration_report.hpp"
 #include "core/config.hpp"
 #include "core/random.hpp"
 #include "engine/bond.hpp"

@@ -1,14 +1,17 @@
 # Scene 2: the three-point bend test of one bonded ribbon, and the calibration of the bond
-# against the paper's peak forces (calibrate).
-ribbonmill_spec_library(scene_bend_spec bend_spec.cpp)
+# against the paper's peak forces (calibrate). Each has its spec in scene_bend_spec.
+ribbonmill_spec_library(scene_bend_spec bend_spec.cpp calibration_spec.cpp)
 target_link_libraries(scene_bend_spec PUBLIC scene_common_spec)
-ribbonmill_scene(bend EXECUTABLE bend_test SOURCES calibration.cpp
+ribbonmill_scene(bend EXECUTABLE bend_test
+  SOURCES calibration.cpp calibration_report.cpp calibration_plot.cpp
   SNAPSHOT_LINKS scene_common_snapshot)
+# calibrate's report draws its fit with OpenCV directly (calibration_plot.*), not through the
+# renderer; the scene's library links OpenCV for that alone.
+target_link_libraries(scene_bend PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 target_link_libraries(bend_test PRIVATE opencv_imgcodecs)
 
-# calibrate draws its fit with OpenCV directly (calibration_plot.*), not through the renderer.
-add_executable(calibrate calibrate_main.cpp calibration_plot.cpp)
-target_link_libraries(calibrate PRIVATE scene_bend opencv_core opencv_imgproc opencv_imgcodecs)
+add_executable(calibrate calibrate_main.cpp)
+target_link_libraries(calibrate PRIVATE scene_bend)
 ribbonmill_warnings(calibrate)
 
 ribbonmill_scene_benchmark(bench_bend bench_bend.cpp)

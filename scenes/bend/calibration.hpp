@@ -6,57 +6,18 @@
 // fixed (the elastic response does not depend on it, and a bond breaks when its stress
 // reaches it: F = n_w sigma pi R_b^3 / L for a beam), so each trial rescales the strength by
 // target / peak; it converges in one or two trials and the table records every one.
+//
+// This file is the run: the search and its result. Its definition and keys are
+// calibration_spec.hpp's; the files and console lines it writes are calibration_report.hpp's.
 #pragma once
 
-#include <cstdint>
 #include <string>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "bend/bend.hpp"
+#include "bend/calibration_spec.hpp"
 
 namespace rm {
-
-class ParamSet;
-
-struct CalibrationSpec {
-  BendTestSpec bend;           // the test (formula, ribbon, bond start values, ...)
-  double target_force = 0;     // N; 0: Table 5's mean for the formula (A 2.85, B 1.13)
-  double tolerance = 0.10;     // -, relative (the paper's criterion, 3.3)
-  int modulus_count = 1;       // -, moduli tried: bond.youngs_modulus * modulus_ratio^k
-  double modulus_ratio = 2.0;  // -
-  int max_trials = 6;          // - per modulus
-  int rows = 0;        // sphere rows of the strip simulated (0: the whole width, the default
-                       // now that a whole A test takes ~13 s); > 0: a strip, its force scaled
-                       // by n_w / rows (every row is loaded alike; tests/test_bend_test.cpp).
-                       // One row is within 0.3 % of the whole width for A (2.946 against
-                       // 2.953 N, notes/bonds-and-bend-test.md).
-  int replicates = 0;  // - ribbons run with the chosen bond and different seeds (with
-                       // bond.strength_cov > 0) to compare the spread with Table 5; also the
-                       // ribbons per trial of the spread fit (0 there: kDefaultSpreadRibbons)
-  // The spread fit (after the mean fit): for each distribution listed ("normal", "weibull",
-  // comma-separated; "" none), search bond.strength_cov until the peak force's CoV over the
-  // ribbons (seeds seed..seed+n-1, the same in every trial) is within spread_tolerance of
-  // target_cov, re-fitting the mean strength in the same trials.
-  std::string spread_distributions;
-  double target_cov = 0;          // -, 0: Table 5's sd / mean (A 0.242, B 0.217)
-  double spread_tolerance = 0.1;  // -, relative, on the peak CoV: where the search stops
-  int spread_trials = 5;          // - per distribution
-  double spread_start_cov = 0;    // -, first bond CoV tried; 0: 2 x the target peak CoV
-
-  static constexpr int kDefaultSpreadRibbons = 10;  // Table 5's ten ribbons
-  int spreadRibbons() const { return replicates > 0 ? replicates : kDefaultSpreadRibbons; }
-  double targetCov() const;
-  std::vector<StrengthDistribution> spreadDistributions() const;  // throws naming the key
-
-  double target() const;
-  void registerParams(ParamSet& params);
-  // The bend test of every trial (bend.validate(), on the strip when rows > 0) and
-  // calibration.rows against the ribbon's rows, without building anything; throws
-  // std::invalid_argument naming the keys.
-  void validate() const;
-};
 
 struct CalibrationTrial {
   int trial = 0;
@@ -127,6 +88,8 @@ struct CalibrationResult {
   std::string unstable_message;
 };
 
+// The search: the mean fit, the replicates, then the spread fit. With `progress`, one line per
+// trial on stderr ("[calibrate] trial ...").
 CalibrationResult runCalibration(const CalibrationSpec& spec, bool progress);
 
 // How the search ended, as the summary's status: "interrupted", "unstable", "finished" (a
@@ -137,22 +100,5 @@ std::string calibrationStatus(const CalibrationResult& r);
 // The best spread fit's chosen trial has its peak CoV in the sampling band and its mean within
 // calibration.tolerance.
 bool spreadAccepted(const CalibrationResult& r);
-
-std::string trialsCsv(const CalibrationResult& r);
-// The spread fit's trials, one row per distribution and trial (the peaks in spread_peaks.csv:
-// one row per distribution, trial and ribbon).
-std::string spreadCsv(const CalibrationResult& r);
-std::string spreadPeaksCsv(const CalibrationSpec& spec, const CalibrationResult& r);
-// The console table of the spread fit beside Table 5 ("" without one).
-std::string spreadReport(const CalibrationSpec& spec, const CalibrationResult& r);
-// The chosen bond as a YAML config fragment other scenes can include: the calibrated keys
-// only (bond.youngs_modulus and the three strengths), so a scene keeps its own
-// bond.strength_cov and the rest; its header says how close it came, and if it is outside the
-// tolerance, by how much. "" if no bond is chosen. With a spread fit, `spread` >= 0 selects
-// that fit's chosen trial instead (-1: the result's spread_best, if any): its strengths and
-// bond.strength_distribution and bond.strength_cov, which then travel with it.
-std::string chosenBondYaml(const CalibrationSpec& spec, const CalibrationResult& r,
-                           int spread = -1);
-nlohmann::json calibrationSummaryJson(const CalibrationSpec& spec, const CalibrationResult& r);
 
 }  // namespace rm
