@@ -30,6 +30,17 @@ done
 roundtrip clumped_B clumped_mill --config "$src/scenes/clumped_mill/configs/clumped_B_100mm_65rpm.yaml"
 roundtrip bonded_B bonded_mill --config "$src/scenes/bonded_mill/configs/bonded_B_100mm_65rpm.yaml"
 roundtrip drop_B drop_test --config "$src/scenes/drop/configs/drop_B_4ms.yaml"
+# Every bend-test config loads in both executables that read it (calibrate has every bend_test
+# key), and reads back.
+bend_configs=0
+for cfg in "$src"/scenes/bend/configs/*.yaml; do
+  [ -e "$cfg" ] || continue
+  bend_configs=$((bend_configs + 1))
+  for scene in bend_test calibrate; do
+    roundtrip "$(basename "$cfg" .yaml)_$scene" "$scene" --config "$cfg"
+  done
+done
+[ $bend_configs -ge 2 ] || no "scenes/bend/configs: $bend_configs configs, expected formula A's and B's"
 # Text values: written quoted and escaped, read back unchanged (feed files of these names, in
 # the current folder).
 cd "$tmp" || exit 1
