@@ -12,6 +12,7 @@
 #include "core/config.hpp"
 #include "run/exit_codes.hpp"
 #include "run/run_io.hpp"
+#include "run/run_state.hpp"
 #include "run/scene_cli.hpp"
 
 int main(int argc, char** argv) {
@@ -85,33 +86,35 @@ int main(int argc, char** argv) {
                              : "");
     }
     std::fputs(rm::spreadReport(spec, r).c_str(), stdout);
+    const char* outsideTolerance = rm::runStateName(rm::RunState::FinishedOutsideTolerance);
     if (r.unstable) {
       std::cerr << "calibrate: UNSTABLE: " << r.unstable_message << "\n";
       return rm::exit_code::kUnstable;
     }
     if (r.interrupted) {
       std::cerr << "calibrate: interrupted after " << r.trials.size()
-                << " whole trials; no bond chosen (status interrupted)\n";
+                << " whole trials; no bond chosen (status "
+                << rm::runStateName(rm::RunState::Interrupted) << ")\n";
       return rm::exit_code::kInterrupted;
     }
     if (r.chosen < 0) {
       std::cerr << "calibrate: no trial broke a bond within run.max_displacement; no bond chosen "
-                   "(status finished_outside_tolerance)\n";
+                   "(status "
+                << outsideTolerance << ")\n";
       return rm::exit_code::kIncomplete;
     }
     if (const rm::CalibrationTrial& t = r.trials[r.chosen]; !t.within) {
       std::fprintf(stderr,
                    "calibrate: no trial within tolerance (%.3g %%); the closest, trial %d at "
-                   "%+.1f %%, is written to calibrated_bond.yaml marked so (status "
-                   "finished_outside_tolerance)\n",
-                   100 * spec.tolerance, t.trial, 100 * t.relative_error);
+                   "%+.1f %%, is written to calibrated_bond.yaml marked so (status %s)\n",
+                   100 * spec.tolerance, t.trial, 100 * t.relative_error, outsideTolerance);
       return rm::exit_code::kIncomplete;
     }
     if (!r.spread.empty() && !rm::spreadAccepted(r)) {
       std::fprintf(stderr,
                    "calibrate: no spread fit has its peak CoV within the sampling band and its "
-                   "mean within tolerance; the closest is written (status "
-                   "finished_outside_tolerance)\n");
+                   "mean within tolerance; the closest is written (status %s)\n",
+                   outsideTolerance);
       return rm::exit_code::kIncomplete;
     }
     return rm::exit_code::kOk;

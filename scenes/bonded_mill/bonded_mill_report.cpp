@@ -238,12 +238,11 @@ namespace {
 
 void printBondedMillReport(const BondedMillSpec& spec, const BondedMillResult& r,
                            const nlohmann::json& summary) {
-  std::printf(
-      "bonded_mill: %s%s%s, %s, %d ribbons (%d spheres, %d of %d bonds broken, %d "
-      "fragments)\n",
-      runStatusName(r.status), r.message.empty() ? "" : ": ", r.message.c_str(),
-      conditionName(spec).c_str(), r.ribbons_released, r.spheres, r.bonds_broken, r.bonds_total,
-      static_cast<int>(r.fragments.size()));
+  printReportHeadline(
+      "bonded_mill", r,
+      formatText("%s, %d ribbons (%d spheres, %d of %d bonds broken, %d fragments)",
+                 conditionName(spec).c_str(), r.ribbons_released, r.spheres, r.bonds_broken,
+                 r.bonds_total, static_cast<int>(r.fragments.size())));
   const auto& st = r.stats;
   printReportLine(formatText(
       "simulated: %d shearing events (%d still open at the end, left out)%s", st.events,

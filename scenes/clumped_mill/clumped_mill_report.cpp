@@ -8,6 +8,7 @@
 #include "core/paper_reference.hpp"
 #include "core/stats.hpp"
 #include "run/run_io.hpp"
+#include "run/run_state.hpp"
 #include "run/scene_cli.hpp"
 #include "run/scene_report.hpp"
 
@@ -36,7 +37,8 @@ std::string impactsCsv(const std::vector<FirstImpact>& impacts) {
 nlohmann::json clumpedMillSummaryJson(const ClumpedMillSpec& spec, const ClumpedMillResult& r) {
   const ClumpedMillSummary& s = r.summary;
   const bool misses = r.status == RunStatus::Finished && s.n_missed > 0;
-  nlohmann::json j = sceneSummary("clumped_mill", r, misses ? "finished_with_misses" : "");
+  nlohmann::json j =
+      sceneSummary("clumped_mill", r, misses ? runStateName(RunState::FinishedWithMisses) : "");
   if (misses) j["status_message"] = missesMessage(s);
   if (r.status == RunStatus::Finished && !misses) {
     j["status_message"] = "every ribbon had its first impact within run.follow_time (" +
@@ -78,9 +80,11 @@ namespace {
 void printClumpedMillReport(const RunContext& context, const ClumpedMillResult& r,
                             const nlohmann::json& summary) {
   const ClumpedMillSummary& s = r.summary;
-  std::printf("clumped_mill: %s, %s mode, %d ribbons (%d hit, %d missed)\n",
-              summary["status"].get<std::string>().c_str(),
-              summary["mode"].get<std::string>().c_str(), s.n_released, s.n_hit, s.n_missed);
+  printReportHeadline(
+      "clumped_mill", r,
+      formatText("%s mode, %d ribbons (%d hit, %d missed)",
+                 summary["mode"].get<std::string>().c_str(), s.n_released, s.n_hit, s.n_missed),
+      summary["status"].get<std::string>());
   const Interval ci = wilsonInterval(s.n_top, s.n_hit);
   auto speed = [](int n, double mean, double sd) {
     if (n == 0) return std::string("none");

@@ -13,6 +13,7 @@
 #include "core/config.hpp"
 #include "core/csv_table.hpp"
 #include "pipeline/shear_sequence.hpp"
+#include "run/run_state.hpp"
 
 namespace rm {
 namespace {
@@ -100,9 +101,10 @@ ImpactStage readClumpedMillSummary(const std::string& path) {
     throw DataError(path + ": not a clumped_mill summary.json (no \"scene\": \"clumped_mill\")");
   }
   const std::string status = j.value("status", "");
-  if (status != "finished") {
-    throw DataError(path + ": the clumped_mill run's status is '" + status +
-                    "', not 'finished': its impact split is from an incomplete run");
+  const std::string finished = runStateName(RunState::Finished);
+  if (status != finished) {
+    throw DataError(path + ": the clumped_mill run's status is '" + status + "', not '" + finished +
+                    "': its impact split is from an incomplete run");
   }
   // A summary belongs to the config.yaml beside it only if both carry the same run id.
   const auto config = std::filesystem::path(path).parent_path() / "config.yaml";

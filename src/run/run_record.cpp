@@ -5,19 +5,13 @@
 #include <nlohmann/json.hpp>
 
 #include "run/exit_codes.hpp"
+#include "run/run_state.hpp"
 
 namespace rm {
 
+// The words are RunState's (run_state.cpp): one name table for every status a run is given.
 const char* runStatusName(RunStatus s) {
-  switch (s) {
-    case RunStatus::Running:
-      return "interrupted";
-    case RunStatus::Finished:
-      return "finished";
-    case RunStatus::Unstable:
-      return "unstable";
-  }
-  return "?";
+  return runStateName(runStateOf(s));
 }
 
 void writeRunRecord(nlohmann::json& j, const RunRecord& r, const std::string& status) {

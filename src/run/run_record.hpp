@@ -12,7 +12,8 @@ namespace rm {
 // A scene is Running until it finishes or goes unstable; a run that stops while its scene is
 // still Running was interrupted.
 enum class RunStatus { Running, Finished, Unstable };
-const char* runStatusName(RunStatus s);  // "interrupted", "finished", "unstable"
+// "interrupted", "finished", "unstable": RunState's words (run/run_state.hpp, runStateOf).
+const char* runStatusName(RunStatus s);
 
 struct RunRecord {
   RunStatus status = RunStatus::Running;

@@ -43,7 +43,7 @@ bool isWholeResult(RunState s);
 RunState runStateOfExit(int exitCode);
 
 // A scene's own run status (the scene's loop, run/run_record.hpp) as a state: running at the
-// end is interrupted. runStatusName(s) is runStateName(runStateOf(s)) (a unit test holds it).
+// end is interrupted. runStatusName(s) (run/run_record.hpp) is runStateName(runStateOf(s)).
 RunState runStateOf(RunStatus s);
 
 }  // namespace rm

@@ -68,11 +68,14 @@ inline std::string intervalText(const MeanInterval& m, double scale, const char*
   return formatText(" +- %.2g%s (95 %%, n %d)", scale * m.half_width, what, m.n);
 }
 
-// A scene's console headline: "<scene>: <status> (<status message>), <what>".
+// A scene's console headline: "<scene>: <status> (<status message>), <what>", without the
+// parentheses when the run has no message. `status`, when given, is the word the summary
+// writes instead of the record's (e.g. "finished_with_misses", run/run_state.hpp).
 inline void printReportHeadline(const std::string& scene, const RunRecord& r,
-                                const std::string& what) {
-  std::printf("%s: %s (%s), %s\n", scene.c_str(), runStatusName(r.status), r.message.c_str(),
-              what.c_str());
+                                const std::string& what, const std::string& status = "") {
+  const std::string word = status.empty() ? runStatusName(r.status) : status;
+  const std::string message = r.message.empty() ? "" : " (" + r.message + ")";
+  std::printf("%s: %s%s, %s\n", scene.c_str(), word.c_str(), message.c_str(), what.c_str());
 }
 
 // One indented line of a console report, under its headline: "  <text>".
