@@ -42,6 +42,7 @@ BendTestScene::BendTestScene(const BendTestSpec& spec) : spec_(spec) {
   // time went into Bullet's sin, cos and inertia update, for spheres turning < 1e-4 rad a step.
   solver.series_integration = true;
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
+  threads_ = world_->threads();
 
   // Supports: capsules along y (a capsule is a segment plus a radius, so contacts with
   // spheres are exact; a cylinder shape would carry Bullet's 4 cm default margin).
@@ -207,8 +208,7 @@ void BendTestScene::step() {
   if (done()) return;
   moveBlade();
   world_->step();
-  time_ += dt_;
-  ++steps_;
+  advanceStep(ribbon_->sphereCount());
   ribbon_->bonds().checkBreakage(time_);
   measureContacts();
   sample();

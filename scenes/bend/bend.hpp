@@ -49,9 +49,6 @@ class BendTestScene : public SceneState {
   // end criteria -> health check. (The scene interface of run/run_loop.hpp.)
   void step();
 
-  double dt() const { return dt_; }
-  int threads() const { return world_->threads(); }  // -, the world's worker threads
-  long long sphereSteps() const { return steps_ * ribbon_->sphereCount(); }
   double displacement() const;  // m, blade travel since touching
   const std::vector<ForceSample>& samples() const { return samples_; }
   const BondedRibbon& ribbon() const { return *ribbon_; }
@@ -73,7 +70,6 @@ class BendTestScene : public SceneState {
 
   BendTestSpec spec_;
   Eigen::AlignedBox3d rig_;  // m: supports, blade and ribbon at t = 0, 0.2 m around
-  double dt_ = 0;
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<BondedRibbon> ribbon_;
   Body* blade_ = nullptr;

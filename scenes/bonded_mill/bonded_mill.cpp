@@ -53,6 +53,7 @@ BondedMillScene::BondedMillScene(const BondedMillSpec& spec)
   solver.swept_aabbs = false;
   solver.series_integration = true;
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
+  threads_ = world_->threads();
   mill_ = std::make_unique<Mill>(millSpec_, *world_, 0.0);
   if (spec.solver.contact_model == ContactModel::Hertz) {
     // Hertz contacts: the bars on their own capsule law (the world's Hertz contacts see them
@@ -327,9 +328,7 @@ void BondedMillScene::step() {
     rigidWork_.gross += w.gross;
   }
   if (audit) auditEnergy();
-  time_ += dt_;
-  ++steps_;
-  sphereSteps_ += liveSpheres_;
+  advanceStep(liveSpheres_);
   for (auto& r : ribbons_) r->bonds().checkBreakage(time_);
   probeBars();
   sieveThroughTrough();

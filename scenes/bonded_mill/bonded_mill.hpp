@@ -71,8 +71,6 @@ class BondedMillScene : public SceneState {
   // bonds -> probe the bars -> trough sieve -> health check -> end.
   void step();
 
-  double dt() const { return dt_; }
-  int threads() const { return world_->threads(); }  // -, the world's worker threads
   const BondedMillSpec& spec() const { return spec_; }
   const RibbonSpec& ribbonSpec() const { return ribbonSpec_; }
   const Mill& mill() const { return *mill_; }
@@ -114,7 +112,6 @@ class BondedMillScene : public SceneState {
   RibbonSpec ribbonSpec_;  // resolved
   BondSpec bondSpec_;      // resolved
   MillSpec millSpec_;      // spec_.mill with the drawn phase
-  double dt_ = 0;
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<Mill> mill_;
   std::vector<std::unique_ptr<BondedRibbon>> ribbons_;

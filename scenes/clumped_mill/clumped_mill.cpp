@@ -60,6 +60,8 @@ ClumpedMillScene::ClumpedMillScene(const ClumpedMillSpec& spec) : spec_(spec) {
   spec.validate();
   clump_ = std::make_unique<ClumpTemplate>(spec.resolvedRibbon());
   world_ = std::make_unique<PhysicsWorld>(spec.contact, spec.solver);
+  dt_ = world_->timeStep();
+  threads_ = world_->threads();
   mill_ = std::make_unique<Mill>(spec.mill, *world_, 0.0);
   releases_ = planReleases(spec.feeder, spec.mill, clump_->spec(), spec.seed);
   awaitingImpact_.assign(releases_.size(), 0);
@@ -170,7 +172,6 @@ bool ClumpedMillScene::skipIdleTime() {
 
 void ClumpedMillScene::step() {
   if (done()) return;
-  const double dt = world_->timeStep();
   releaseDueRibbons();
   mill_->driveBars(time_);
 
@@ -179,9 +180,7 @@ void ClumpedMillScene::step() {
     preStepVelocity[k] = bodyState(live_[k].body).velocity;
   }
   world_->step();
-  time_ += dt;
-  ++steps_;
-  sphereSteps_ += static_cast<long long>(live_.size()) * clump_->bodyFrameCentres().size();
+  advanceStep(static_cast<long long>(live_.size() * clump_->bodyFrameCentres().size()));
 
   probeFirstImpacts(preStepVelocity);
   retireRibbons();

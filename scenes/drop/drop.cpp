@@ -271,11 +271,9 @@ void DropTestScene::step() {
   if (audit) audit_.beforeStep(*world_);
   world_->step();
   if (audit) auditEnergy();
-  time_ += dt_;
+  advanceStep(ribbon_->sphereCount());
   ribbonTime_ += dt_;
-  ++steps_;
   ++rec_.steps;
-  sphereSteps_ += ribbon_->sphereCount();
   rec_.sphere_steps += ribbon_->sphereCount();
   ribbon_->bonds().checkBreakage(ribbonTime_);
   if (!impacted_) detectImpact();

@@ -78,9 +78,6 @@ class DropTestScene : public SceneState {
   // end criteria -> health check -> next ribbon. (The scene interface of run/run_loop.hpp.)
   void step();
 
-  double dt() const { return dt_; }
-  int threads() const { return threads_; }  // -, worker threads of the ribbons' worlds
-
   const DropTestSpec& spec() const { return spec_; }
   const RibbonSpec& ribbonSpec() const { return ribbonSpec_; }
   int currentIndex() const { return current_; }                 // the ribbon now falling
@@ -107,8 +104,6 @@ class DropTestScene : public SceneState {
   DropTestSpec spec_;
   RibbonSpec ribbonSpec_;  // resolved
   BondSpec bondSpec_;      // resolved
-  double dt_ = 0;
-  int threads_ = 0;
   std::unique_ptr<PhysicsWorld> world_;
   std::unique_ptr<BondedRibbon> ribbon_;
   ContactProbe baseProbe_{kDropBaseTag, {kBondedSphereTag}, 1};

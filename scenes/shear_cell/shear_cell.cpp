@@ -30,6 +30,7 @@ ShearCellScene::ShearCellScene(const ShearCellSpec& spec) : spec_(spec) {
   solver.series_integration = true;
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver,
                                           Eigen::Vector3d(0, 0, -9.81 / spec.mass_scale));
+  threads_ = world_->threads();
 
   // The pieces, laid flat along the median circle from angle 0, a gap between neighbours.
   const double r = spec.sphereRadius();
@@ -324,9 +325,7 @@ void ShearCellScene::step() {
   const ContactWork w = kinematicContactWork(*world_);
   audit_.addWork(w.net, w.gross);
   if (audit) auditEnergy();
-  time_ += dt_;
-  ++steps_;
-  sphereSteps_ += liveSpheres_;
+  advanceStep(liveSpheres_);
   for (auto& p : pieces_) p->bonds().checkBreakage(time_);
   stopLid();
   measureLoads();

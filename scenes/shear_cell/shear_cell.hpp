@@ -100,8 +100,6 @@ class ShearCellScene : public SceneState {
   // One fixed step: drive base -> press lid -> Bullet step -> bond breakage -> contact loads
   // -> energy and work -> schedule (end of rotation, sieve) -> health check.
   void step();
-  double dt() const { return dt_; }
-  int threads() const { return world_->threads(); }  // -, the world's worker threads
 
   const ShearCellSpec& spec() const { return spec_; }
   int pieceCount() const { return static_cast<int>(pieces_.size()); }
@@ -142,7 +140,6 @@ class ShearCellScene : public SceneState {
   void startEvent();
 
   ShearCellSpec spec_;
-  double dt_ = 0;
   double sphereMassTrue_ = 0;
   double loadArea_ = 0, lidLoad_ = 0;
   std::unique_ptr<PhysicsWorld> world_;
