@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "bonded_mill/bonded_mill_report.hpp"
+#include "common/mill_fault.hpp"
 #include "core/config.hpp"
 #include "engine/body_state.hpp"
 #include "engine/world_health.hpp"
@@ -250,13 +251,9 @@ void BondedMillScene::checkHealth() {
                                    Eigen::Vector3d(halfL + m, R + m, top + m));
   const auto fault = findUnhealthyBody(*world_, inside);
   if (!fault) return;
-  std::ostringstream msg;
-  msg << "a ribbon sphere (" << fault->index << ")"
-      << (fault->finite ? " escaped the mill" : " has a non-finite state") << " at t = " << time_
-      << " s, centre (" << fault->position.x() << ", " << fault->position.y() << ", "
-      << fault->position.z() << ") m";
   status_ = RunStatus::Unstable;
-  statusMessage_ = msg.str();
+  statusMessage_ =
+      millFaultMessage("a ribbon sphere (" + std::to_string(fault->index) + ")", *fault, time_);
 }
 
 void BondedMillScene::auditEnergy() {

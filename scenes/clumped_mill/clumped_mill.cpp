@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "clumped_mill/kinematic_first_impact.hpp"
+#include "common/mill_fault.hpp"
 #include "core/stats.hpp"
 #include "engine/body_state.hpp"
 #include "engine/world_health.hpp"
@@ -151,13 +152,8 @@ void ClumpedMillScene::checkHealth() {
       Eigen::Vector3d(halfL + m, R + m, std::max(2.0 * R, release) + 0.5));
   const auto fault = findUnhealthyBody(*world_, inside);
   if (!fault) return;
-  std::ostringstream msg;
-  msg << "ribbon " << fault->index
-      << (fault->finite ? " escaped the mill" : " has a non-finite state") << " at t = " << time_
-      << " s, centre (" << fault->position.x() << ", " << fault->position.y() << ", "
-      << fault->position.z() << ") m";
   status_ = RunStatus::Unstable;
-  statusMessage_ = msg.str();
+  statusMessage_ = millFaultMessage("ribbon " + std::to_string(fault->index), *fault, time_);
 }
 
 bool ClumpedMillScene::skipIdleTime() {
