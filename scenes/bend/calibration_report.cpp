@@ -14,6 +14,7 @@
 #include "core/paper_reference.hpp"
 #include "core/stats.hpp"
 #include "run/exit_codes.hpp"
+#include "run/run_state.hpp"
 #include "run/scene_cli.hpp"
 #include "run/scene_report.hpp"
 
@@ -354,31 +355,34 @@ void reportCalibration(const RunContext& context, const CalibrationSpec& spec,
 }
 
 int calibrationExitCode(const CalibrationSpec& spec, const CalibrationResult& r) {
+  const char* outsideTolerance = runStateName(RunState::FinishedOutsideTolerance);
   if (r.unstable) {
     std::cerr << "calibrate: UNSTABLE: " << r.unstable_message << "\n";
     return exit_code::kUnstable;
   }
   if (r.interrupted) {
     std::cerr << "calibrate: interrupted after " << r.trials.size()
-              << " whole trials; no bond chosen (status interrupted)\n";
+              << " whole trials; no bond chosen (status " << runStateName(RunState::Interrupted)
+              << ")\n";
     return exit_code::kInterrupted;
   }
   if (r.chosen < 0) {
     std::cerr << "calibrate: no trial broke a bond within run.max_displacement; no bond chosen "
-                 "(status finished_outside_tolerance)\n";
+                 "(status "
+              << outsideTolerance << ")\n";
     return exit_code::kIncomplete;
   }
   if (const CalibrationTrial& t = r.trials[r.chosen]; !t.within) {
     std::cerr << formatText(
         "calibrate: no trial within tolerance (%.3g %%); the closest, trial %d at %+.1f %%, is "
-        "written to calibrated_bond.yaml marked so (status finished_outside_tolerance)\n",
-        100 * spec.tolerance, t.trial, 100 * t.relative_error);
+        "written to calibrated_bond.yaml marked so (status %s)\n",
+        100 * spec.tolerance, t.trial, 100 * t.relative_error, outsideTolerance);
     return exit_code::kIncomplete;
   }
   if (!r.spread.empty() && !spreadAccepted(r)) {
     std::cerr << "calibrate: no spread fit has its peak CoV within the sampling band and its "
                  "mean within tolerance; the closest is written (status "
-                 "finished_outside_tolerance)\n";
+              << outsideTolerance << ")\n";
     return exit_code::kIncomplete;
   }
   return exit_code::kOk;

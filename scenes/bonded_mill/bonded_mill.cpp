@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "bonded_mill/bonded_mill_report.hpp"
+#include "common/mill_fault.hpp"
 #include "core/config.hpp"
 #include "engine/body_state.hpp"
 #include "engine/world_health.hpp"
@@ -53,6 +54,7 @@ BondedMillScene::BondedMillScene(const BondedMillSpec& spec)
   solver.swept_aabbs = false;
   solver.series_integration = true;
   world_ = std::make_unique<PhysicsWorld>(spec.contact, solver);
+  threads_ = world_->threads();
   mill_ = std::make_unique<Mill>(millSpec_, *world_, 0.0);
   if (spec.solver.contact_model == ContactModel::Hertz) {
     // Hertz contacts: the bars on their own capsule law (the world's Hertz contacts see them
@@ -249,13 +251,9 @@ void BondedMillScene::checkHealth() {
                                    Eigen::Vector3d(halfL + m, R + m, top + m));
   const auto fault = findUnhealthyBody(*world_, inside);
   if (!fault) return;
-  std::ostringstream msg;
-  msg << "a ribbon sphere (" << fault->index << ")"
-      << (fault->finite ? " escaped the mill" : " has a non-finite state") << " at t = " << time_
-      << " s, centre (" << fault->position.x() << ", " << fault->position.y() << ", "
-      << fault->position.z() << ") m";
   status_ = RunStatus::Unstable;
-  statusMessage_ = msg.str();
+  statusMessage_ =
+      millFaultMessage("a ribbon sphere (" + std::to_string(fault->index) + ")", *fault, time_);
 }
 
 void BondedMillScene::auditEnergy() {
@@ -327,9 +325,7 @@ void BondedMillScene::step() {
     rigidWork_.gross += w.gross;
   }
   if (audit) auditEnergy();
-  time_ += dt_;
-  ++steps_;
-  sphereSteps_ += liveSpheres_;
+  advanceStep(liveSpheres_);
   for (auto& r : ribbons_) r->bonds().checkBreakage(time_);
   probeBars();
   sieveThroughTrough();

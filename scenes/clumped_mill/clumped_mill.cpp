@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "clumped_mill/kinematic_first_impact.hpp"
+#include "common/mill_fault.hpp"
 #include "core/stats.hpp"
 #include "engine/body_state.hpp"
 #include "engine/world_health.hpp"
@@ -60,6 +61,8 @@ ClumpedMillScene::ClumpedMillScene(const ClumpedMillSpec& spec) : spec_(spec) {
   spec.validate();
   clump_ = std::make_unique<ClumpTemplate>(spec.resolvedRibbon());
   world_ = std::make_unique<PhysicsWorld>(spec.contact, spec.solver);
+  dt_ = world_->timeStep();
+  threads_ = world_->threads();
   mill_ = std::make_unique<Mill>(spec.mill, *world_, 0.0);
   releases_ = planReleases(spec.feeder, spec.mill, clump_->spec(), spec.seed);
   awaitingImpact_.assign(releases_.size(), 0);
@@ -149,13 +152,8 @@ void ClumpedMillScene::checkHealth() {
       Eigen::Vector3d(halfL + m, R + m, std::max(2.0 * R, release) + 0.5));
   const auto fault = findUnhealthyBody(*world_, inside);
   if (!fault) return;
-  std::ostringstream msg;
-  msg << "ribbon " << fault->index
-      << (fault->finite ? " escaped the mill" : " has a non-finite state") << " at t = " << time_
-      << " s, centre (" << fault->position.x() << ", " << fault->position.y() << ", "
-      << fault->position.z() << ") m";
   status_ = RunStatus::Unstable;
-  statusMessage_ = msg.str();
+  statusMessage_ = millFaultMessage("ribbon " + std::to_string(fault->index), *fault, time_);
 }
 
 bool ClumpedMillScene::skipIdleTime() {
@@ -170,7 +168,6 @@ bool ClumpedMillScene::skipIdleTime() {
 
 void ClumpedMillScene::step() {
   if (done()) return;
-  const double dt = world_->timeStep();
   releaseDueRibbons();
   mill_->driveBars(time_);
 
@@ -179,9 +176,7 @@ void ClumpedMillScene::step() {
     preStepVelocity[k] = bodyState(live_[k].body).velocity;
   }
   world_->step();
-  time_ += dt;
-  ++steps_;
-  sphereSteps_ += static_cast<long long>(live_.size()) * clump_->bodyFrameCentres().size();
+  advanceStep(static_cast<long long>(live_.size() * clump_->bodyFrameCentres().size()));
 
   probeFirstImpacts(preStepVelocity);
   retireRibbons();
