@@ -13,10 +13,6 @@ over the ribbons and its 95 % interval when the summary has one (two ribbons or 
 draw the paper's shearable fraction for the run's formula (data/paper/shearable_fraction.csv).
 A run with no fragment or no ribbon finished still gets its figure, saying so.
 """
-import argparse
-import csv
-import json
-import math
 import os
 import sys
 
@@ -26,34 +22,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "render"))
+from plot_common import PAPER_DIR, note, number, open_run, read_csv  # noqa: E402
+
 # The files drop_test writes (scenes/drop/drop_spec.hpp: kDropFragmentsFile, kDropRibbonsFile).
 FRAGMENTS_FILE = "fragments.csv"
 RIBBONS_FILE = "ribbons.csv"
-SUMMARY_FILE = "summary.json"
 DEFAULT_PLOT = "fragment_sizes.png"  # kDropPlotFile, what drop_test asks for
 # m: a fragment is shearable if its longest dimension is at most the shear cell's annulus
 # width (kShearCellAnnulusWidth, src/pipeline/shearable.hpp); the outlet sieve
 # (kOutletSieve, src/pipeline/shear_sequence.hpp).
 SHEARABLE_LIMIT_M = 0.020
 OUTLET_SIEVE_M = 3.35e-3
-PAPER_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "paper")
-
-
-def read_csv(path):
-    """Rows of a CSV whose comment lines start with '#'; [] if the file is missing."""
-    if not os.path.isfile(path):
-        return []
-    with open(path, newline="") as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
-
-
-def number(value):
-    """A finite float, or None (a null, an empty cell, NaN or text)."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        return None
-    return x if math.isfinite(x) else None
 
 
 def paper_shearable(formula):
@@ -79,23 +59,8 @@ def cumulative(fragments, key):
     return xs, ys
 
 
-def note(ax, text):
-    ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center", fontsize=10,
-            color="0.3", wrap=True)
-
-
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("run")
-    ap.add_argument("--out", default=None, help=f"PNG (default: RUN_DIR/{DEFAULT_PLOT})")
-    a = ap.parse_args()
-    summary_path = os.path.join(a.run, SUMMARY_FILE)
-    if not (os.path.isfile(summary_path) and os.path.isfile(os.path.join(a.run, FRAGMENTS_FILE))):
-        print(f"plot_drop.py: {a.run}: not a drop_test run folder "
-              f"(needs {FRAGMENTS_FILE} and {SUMMARY_FILE})", file=sys.stderr)
-        sys.exit(2)
-    with open(summary_path) as f:
-        s = json.load(f)
+    a, s = open_run(__doc__, "plot_drop.py", "drop_test", DEFAULT_PLOT, FRAGMENTS_FILE)
     fragments = []
     for row in read_csv(os.path.join(a.run, FRAGMENTS_FILE)):
         mass, sieve, longest = (number(row.get(k))

@@ -14,10 +14,6 @@ cumulative shear strain at its end, with the target stress and the tolerance wit
 event counts as sheared at the mill's load (an event outside it is drawn hollow), and the lid's
 rise over each rotation. A run with no finished event still gets its figure, saying so.
 """
-import argparse
-import csv
-import json
-import math
 import os
 import sys
 
@@ -26,29 +22,13 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "render"))
+from plot_common import PAPER_DIR, note, number, open_run, read_csv  # noqa: E402
+
 # The files shear_cell writes (scenes/shear_cell/shear_cell_spec.hpp: kCellEventsFile).
 EVENTS_FILE = "events.csv"
-SUMMARY_FILE = "summary.json"
 CONFIG_FILE = "config.yaml"
 DEFAULT_PLOT = "table9_passing.png"  # kCellPlotFile, what shear_cell asks for
-PAPER_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "data", "paper")
-
-
-def read_csv(path):
-    """Rows of a CSV whose comment lines start with '#'; [] if the file is missing."""
-    if not os.path.isfile(path):
-        return []
-    with open(path, newline="") as f:
-        return list(csv.DictReader(line for line in f if not line.startswith("#")))
-
-
-def number(value):
-    """A finite float, or None (a null, an empty cell, NaN or text)."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        return None
-    return x if math.isfinite(x) else None
 
 
 def config_value(run, section, key):
@@ -74,23 +54,8 @@ def table9(condition):
     return sorted((e, p) for e, p in out if p is not None)
 
 
-def note(ax, text):
-    ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center", fontsize=10,
-            color="0.3")
-
-
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("run")
-    ap.add_argument("--out", default=None, help=f"PNG (default: RUN_DIR/{DEFAULT_PLOT})")
-    a = ap.parse_args()
-    summary_path = os.path.join(a.run, SUMMARY_FILE)
-    if not (os.path.isfile(summary_path) and os.path.isfile(os.path.join(a.run, EVENTS_FILE))):
-        print(f"plot_shear_cell.py: {a.run}: not a shear_cell run folder "
-              f"(needs {EVENTS_FILE} and {SUMMARY_FILE})", file=sys.stderr)
-        sys.exit(2)
-    with open(summary_path) as f:
-        s = json.load(f)
+    a, s = open_run(__doc__, "plot_shear_cell.py", "shear_cell", DEFAULT_PLOT, EVENTS_FILE)
     events = []
     for row in read_csv(os.path.join(a.run, EVENTS_FILE)):
         e = number(row.get("event"))
