@@ -90,6 +90,9 @@ ribbonmill_test(test_ribbon_layers_bend validation test_ribbon_layers_bend.cpp)
 # The bond strengths' distribution and the spread fit's statistics (unit), and the spread fit
 # on one-row A strips against Table 5's CoV band (validation, ~40 s).
 ribbonmill_test(test_strength_spread unit test_strength_spread.cpp)
+# Both read calibrate's summary (bend/calibration_report.hpp).
+target_link_libraries(test_strength_spread PRIVATE scene_bend_calibration_report)
+target_link_libraries(test_bend_checks PRIVATE scene_bend_calibration_report)
 ribbonmill_test(test_strength_spread_fit validation test_strength_spread_fit.cpp)
 # bend_test, calibrate and clumped_mill at the edges of their keys (sizes, geometry, no break,
 # calibrate's outputs), and drop_test/bonded_mill's size refusal through the shared ribbon code.

@@ -2,16 +2,20 @@
 # against the paper's peak forces (calibrate). Each has its spec in scene_bend_spec.
 ribbonmill_spec_library(scene_bend_spec bend_spec.cpp calibration_spec.cpp)
 target_link_libraries(scene_bend_spec PUBLIC scene_common_spec)
-ribbonmill_scene(bend EXECUTABLE bend_test
-  SOURCES calibration.cpp calibration_report.cpp calibration_plot.cpp
+ribbonmill_scene(bend EXECUTABLE bend_test SOURCES calibration.cpp
   SNAPSHOT_LINKS scene_common_snapshot)
-# calibrate's report draws its fit with OpenCV directly (calibration_plot.*), not through the
-# renderer; the scene's library links OpenCV for that alone.
-target_link_libraries(scene_bend PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
 target_link_libraries(bend_test PRIVATE opencv_imgcodecs)
 
+# calibrate's report: its files, its console lines and its fit drawn with OpenCV directly
+# (calibration_plot.*, not through the renderer). A library of its own, so that the bend
+# scene's library, which the tests and benchmarks link, links no OpenCV.
+add_library(scene_bend_calibration_report STATIC calibration_report.cpp calibration_plot.cpp)
+target_link_libraries(scene_bend_calibration_report PUBLIC scene_bend
+  PRIVATE opencv_core opencv_imgproc opencv_imgcodecs)
+ribbonmill_warnings(scene_bend_calibration_report)
+
 add_executable(calibrate calibrate_main.cpp)
-target_link_libraries(calibrate PRIVATE scene_bend)
+target_link_libraries(calibrate PRIVATE scene_bend_calibration_report)
 ribbonmill_warnings(calibrate)
 
 ribbonmill_scene_benchmark(bench_bend bench_bend.cpp)
