@@ -58,3 +58,11 @@ def open_run(doc, script, scene, default_plot, data_file):
         sys.exit(2)
     with open(summary_path) as f:
         return a, json.load(f)
+
+
+def save(fig, args, default_plot, script):
+    """Writes the figure to --out, or to RUN/default_plot, and says where."""
+    out = args.out or os.path.join(args.run, default_plot)
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    print(f"{script}: wrote {out}")

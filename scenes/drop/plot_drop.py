@@ -23,7 +23,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import matplotlib.ticker  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "render"))
-from plot_common import PAPER_DIR, note, number, open_run, read_csv  # noqa: E402
+from plot_common import PAPER_DIR, note, number, open_run, read_csv, save  # noqa: E402
 
 # The files drop_test writes (scenes/drop/drop_spec.hpp: kDropFragmentsFile, kDropRibbonsFile).
 FRAGMENTS_FILE = "fragments.csv"
@@ -136,10 +136,7 @@ def main():
                  + (f" at {speed:.2f} m/s" if speed is not None else "")
                  + (f", {angle:.0f}°" if angle is not None else "")
                  + (f" ({s['status']})" if s.get("status") not in (None, "finished") else ""))
-    out = a.out or os.path.join(a.run, DEFAULT_PLOT)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    print(f"plot_drop.py: wrote {out}")
+    save(fig, a, DEFAULT_PLOT, "plot_drop.py")
 
 
 if __name__ == "__main__":

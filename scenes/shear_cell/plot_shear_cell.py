@@ -23,7 +23,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "render"))
-from plot_common import PAPER_DIR, note, number, open_run, read_csv  # noqa: E402
+from plot_common import PAPER_DIR, note, number, open_run, read_csv, save  # noqa: E402
 
 # The files shear_cell writes (scenes/shear_cell/shear_cell_spec.hpp: kCellEventsFile).
 EVENTS_FILE = "events.csv"
@@ -146,10 +146,7 @@ def main():
     status = s.get("status")
     fig.suptitle(f"shear cell: formula {formula} under {condition}"
                  + (f" ({status})" if status not in (None, "finished") else ""))
-    out = a.out or os.path.join(a.run, DEFAULT_PLOT)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    print(f"plot_shear_cell.py: wrote {out}")
+    save(fig, a, DEFAULT_PLOT, "plot_shear_cell.py")
 
 
 if __name__ == "__main__":
